@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(shearbox VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Bit-identical results whatever the compiler fuses: no fused multiply-add contraction.
+add_compile_options(-ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+# Provenance for summary.json.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SHEARBOX_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SHEARBOX_GIT_COMMIT)
+  set(SHEARBOX_GIT_COMMIT "unknown")
+endif()
+
+# The library that the command, the tests and the benchmarks link. Each folder of src/ is one
+# layer (see README "Architecture"); the globs keep the file lists in the folders themselves.
+file(GLOB SHEARBOX_SOURCES CONFIGURE_DEPENDS
+     src/scene/*.cpp src/clump/*.cpp src/dem/*.cpp src/protocol/*.cpp src/report/*.cpp)
+add_library(shearbox_core STATIC ${SHEARBOX_SOURCES})
+target_include_directories(shearbox_core PUBLIC src)
+target_compile_definitions(shearbox_core PUBLIC
+  SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
+target_link_libraries(shearbox_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
+                      OpenMP::OpenMP_CXX)
+
+file(GLOB SHEARBOX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(shearbox ${SHEARBOX_CLI_SOURCES})
+target_link_libraries(shearbox PRIVATE shearbox_core CLI11::CLI11)
+
+enable_testing()
+include(GoogleTest)
+file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
+target_link_libraries(shearbox_tests PRIVATE shearbox_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(shearbox_tests PRIVATE
+  SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
+add_dependencies(shearbox_tests shearbox)
+gtest_discover_tests(shearbox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+if(SHEARBOX_BENCH_SOURCES)
+  add_executable(shearbox_bench ${SHEARBOX_BENCH_SOURCES})
+  target_link_libraries(shearbox_bench PRIVATE shearbox_core benchmark::benchmark)
+  target_compile_definitions(shearbox_bench PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

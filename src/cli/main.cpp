@@ -1,0 +1,30 @@
+// shearbox: the command. Thin: parses arguments and hands over to the library.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.h"
+#include "scene/scene_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"shearbox: DEM simulator of the direct shear test for clumped granular material"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", SHEARBOX_VERSION " (" SHEARBOX_GIT_COMMIT ")");
+  int exit_code = shearbox::cli::kExitOk;
+  shearbox::cli::add_check_command(app, exit_code);
+  shearbox::cli::add_clump_command(app, exit_code);
+  shearbox::cli::add_run_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : shearbox::cli::kExitBadInput;
+  } catch (const shearbox::scene::SceneError& error) {
+    for (const auto& issue : error.issues()) std::fprintf(stderr, "error: %s\n", issue.text().c_str());
+    return shearbox::cli::kExitBadInput;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "error: %s\n", error.what());
+    return shearbox::cli::kExitBadInput;
+  }
+  return exit_code;
+}

@@ -1,0 +1,216 @@
+// SceneSpec: the backend-neutral description of one run, one-to-one with the scene file.
+//
+// Plain structs in SI units (metre, second, kilogram, newton, pascal, radian). Every field says
+// its unit and its default. The parser (scene_parser.h) fills these from JSON, validates them
+// completely and applies the similarity scale; after that `scale.alpha` is 1 and every value is
+// the one that will be simulated. Engines compile a SceneSpec into their own runtime state and
+// never see JSON.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shearbox::scene {
+
+using Vec3 = std::array<double, 3>;
+// Unit quaternion, stored (w, x, y, z). It rotates template-frame vectors into the space frame.
+using Quat = std::array<double, 4>;
+
+struct Material {
+  std::string name;
+  // A rigid material does not deform: a contact with it uses only the other side's constants.
+  bool rigid = false;
+  double density = 0.0;          // kg/m^3; required unless rigid (then 0 and unused)
+  double youngs_modulus = 0.0;   // Pa; required unless rigid
+  double poisson_ratio = 0.3;    // dimensionless, in [-1, 0.5); default 0.3 (NOTES.md)
+  bool operator==(const Material&) const = default;
+};
+
+// Contact parameters of a pair of materials, symmetric in (material_a, material_b).
+struct Interaction {
+  std::string material_a;
+  std::string material_b;
+  double friction = 0.0;     // Coulomb coefficient, >= 0; required
+  double restitution = 0.0;  // normal coefficient of restitution, in (0, 1]; required
+  bool operator==(const Interaction&) const = default;
+};
+
+// One sphere of a clump template, in units of the clump's diameter D.
+struct TemplateSphere {
+  Vec3 center{0.0, 0.0, 0.0};  // units of D, in the template frame
+  double diameter = 1.0;       // units of D, > 0
+  bool operator==(const TemplateSphere&) const = default;
+};
+
+// A clump template. Either a pair {pair_overlap: o}: two spheres of diameter 1 (units of D) whose
+// centres are (1 - o) apart along the template x axis, centred on the origin; or an explicit list
+// of spheres. The parser always fills `spheres`; `pair_overlap` is kept to print the scene back.
+struct ClumpTemplate {
+  std::string name;
+  std::optional<double> pair_overlap;  // in [0, 1); when set, spheres was generated from it
+  std::vector<TemplateSphere> spheres;
+  bool operator==(const ClumpTemplate&) const = default;
+};
+
+enum class BodyShape { sphere, clump };
+
+// An explicitly placed body.
+struct Body {
+  BodyShape shape = BodyShape::sphere;
+  std::string template_name;  // clump only: key of clump_templates
+  double radius = 0.0;        // m; sphere only
+  double diameter = 0.0;      // m; clump only: the clump's D (template lengths are multiplied by it)
+  std::string material;
+  Vec3 position{0.0, 0.0, 0.0};  // m; clump: where the template origin is placed
+  Quat orientation{1.0, 0.0, 0.0, 0.0};  // template frame -> space frame; default identity
+  Vec3 velocity{0.0, 0.0, 0.0};          // m/s; default 0
+  Vec3 angular_velocity{0.0, 0.0, 0.0};  // rad/s, space frame; default 0
+  bool operator==(const Body&) const = default;
+};
+
+// An infinite plane. Particles live on the side the normal points to.
+struct Wall {
+  std::string name;
+  std::string material;
+  Vec3 point{0.0, 0.0, 0.0};     // m, a point of the plane
+  Vec3 normal{0.0, 0.0, 1.0};    // unit after parsing (the parser normalises a non-zero vector)
+  Vec3 velocity{0.0, 0.0, 0.0};  // m/s, prescribed translation; default 0
+  bool operator==(const Wall&) const = default;
+};
+
+enum class SizeDistributionKind { uniform, constant };
+
+// Diameter distribution of a generated population: D drawn in [min_factor, max_factor] * mean.
+struct SizeDistribution {
+  double mean = 0.0;        // m, > 0; required
+  double min_factor = 0.8;  // > 0; default 0.8 (Table 1)
+  double max_factor = 1.2;  // >= min_factor; default 1.2 (Table 1)
+  SizeDistributionKind distribution = SizeDistributionKind::uniform;  // default uniform in D
+  bool operator==(const SizeDistribution&) const = default;
+};
+
+// A generated population of clumps (or spheres), inserted at random without overlap.
+struct ParticlePopulation {
+  std::string template_name;  // key of clump_templates, or "sphere" for single spheres
+  std::string material;
+  SizeDistribution diameter;
+  // Exactly one of count and total_mass is given in the file. The parser keeps what was given.
+  std::optional<std::int64_t> count;   // number of particles, > 0
+  std::optional<double> total_mass;    // kg, > 0: particles are drawn until this mass is reached
+  bool operator==(const ParticlePopulation&) const = default;
+};
+
+// The direct shear box, origin at the centre of the shear plane, z up, shear along x.
+//   z = +upper_height + gap/2 ... top of the upper box (the plate starts there)
+//   z = gap/2 ... bottom edge of the upper box, z = -gap/2 ... top edge of the lower box
+//   z = -(lower_height + gap/2) ... bottom of the lower box
+struct ShearBox {
+  double length = 0.0;        // m, along x; required
+  double width = 0.0;         // m, along y; required
+  double upper_height = 0.0;  // m; required
+  double lower_height = 0.0;  // m; required
+  double gap = 0.0;           // m, between the halves; required, smaller than the smallest sphere
+  double plate_mass = 0.0;    // kg, the floating top plate (W_P = plate_mass g); required
+  std::string side_wall_material;  // required
+  std::string cover_material;      // top plate and bottom of the lower box; required
+  bool operator==(const ShearBox&) const = default;
+};
+
+enum class ProtocolType { free, direct_shear };
+
+struct GrowthStage {
+  double initial_size_factor = 0.5;  // insertion size / final size, in (0, 1]; default 0.5
+  double duration = 0.5;             // s, linear growth from initial to full size; default 0.5
+  double settle_time = 0.1;          // s, at full size before loading; default 0.1
+  bool operator==(const GrowthStage&) const = default;
+};
+
+struct LoadingStage {
+  // Steady state: kinetic energy per particle below this fraction of m g D (m, D the mean
+  // particle mass and diameter) and the plate speed below this fraction of sqrt(g D).
+  double kinetic_energy_fraction = 1e-4;  // default 1e-4
+  double plate_speed_fraction = 1e-3;     // default 1e-3
+  double min_duration = 0.05;             // s; default 0.05
+  double max_duration = 2.0;              // s; the stage ends here even if not steady; default 2
+  bool operator==(const LoadingStage&) const = default;
+};
+
+struct Protocol {
+  ProtocolType type = ProtocolType::free;
+  double duration = 0.0;  // s; free protocol only; required there
+  // direct_shear only:
+  double normal_load = 0.0;         // N, P on the top plate; required
+  double shear_velocity = 0.0;      // m/s, of the lower box along +x; required
+  double shear_displacement = 0.0;  // m, S; required
+  std::array<double, 2> average_window{0.0, 0.0};  // m of shear displacement [from, to]; required
+  GrowthStage growth;
+  LoadingStage loading;
+  bool operator==(const Protocol&) const = default;
+};
+
+// The paper's similarity rules (NOTES.md): length ~ alpha, time ~ alpha^(1/2), mass ~ alpha^3.
+struct Scale {
+  double alpha = 1.0;  // > 0; default 1; after parsing always 1 (the scale is already applied)
+  bool operator==(const Scale&) const = default;
+};
+
+enum class ContactLaw { hertz_mindlin, linear };
+enum class RotationScheme { splitting, paper_euler };
+enum class MassPropertiesMethod { voxel, exact };
+
+struct DemNumerics {
+  // Exactly one of time_step and time_step_fraction is used; if neither is given,
+  // time_step_fraction takes its default.
+  std::optional<double> time_step;           // s, > 0
+  std::optional<double> time_step_fraction;  // of the critical step, in (0, 1]; default 0.1
+  bool force_time_step = false;  // allow a time step above the critical one; default false
+  // Overlap (fraction of the smaller radius) at which the critical step's stiffness is taken.
+  double reference_overlap = 0.1;  // default 0.1
+  ContactLaw contact_law = ContactLaw::hertz_mindlin;
+  RotationScheme rotation_scheme = RotationScheme::splitting;
+  // Verlet skin as a fraction of the smallest sphere radius (no absolute length in the engine).
+  double neighbour_skin = 0.5;  // default 0.5
+  int threads = 0;              // OpenMP threads; 0 = the OpenMP default
+  MassPropertiesMethod mass_properties = MassPropertiesMethod::voxel;
+  double voxel_resolution = 20.0;  // voxels per smallest sphere diameter (h = D_min / N); default 20
+  bool operator==(const DemNumerics&) const = default;
+};
+
+struct Numerics {
+  DemNumerics dem;
+  bool operator==(const Numerics&) const = default;
+};
+
+struct Output {
+  double interval = 0.0;  // s of simulated time between records; 0 = every 100th step; default 0
+  bool bodies = false;    // write bodies.csv; default false
+  bool walls = false;     // write walls.csv; default false
+  bool operator==(const Output&) const = default;
+};
+
+struct SceneSpec {
+  std::uint64_t seed = 0;             // default 0
+  Vec3 gravity{0.0, 0.0, -9.81};      // m/s^2; default (0, 0, -9.81)
+  std::vector<Material> materials;    // sorted by name
+  std::vector<Interaction> interactions;
+  std::vector<ClumpTemplate> clump_templates;  // sorted by name
+  std::vector<Body> bodies;
+  std::vector<Wall> walls;
+  std::vector<ParticlePopulation> particles;
+  std::optional<ShearBox> shear_box;  // required by the direct_shear protocol
+  Protocol protocol;
+  Scale scale;
+  Numerics numerics;
+  Output output;
+  bool operator==(const SceneSpec&) const = default;
+
+  const Material* find_material(const std::string& name) const;
+  const ClumpTemplate* find_template(const std::string& name) const;
+  // The interaction of two materials in either order, or nullptr.
+  const Interaction* find_interaction(const std::string& a, const std::string& b) const;
+};
+
+}  // namespace shearbox::scene
