@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "protocol/engine.h"
 #include "scene/scene_error.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,9 @@ int main(int argc, char** argv) {
   } catch (const shearbox::scene::SceneError& error) {
     for (const auto& issue : error.issues()) std::fprintf(stderr, "error: %s\n", issue.text().c_str());
     return shearbox::cli::kExitBadInput;
+  } catch (const shearbox::protocol::NumericalFailure& error) {
+    std::fprintf(stderr, "error: %s\n", error.what());
+    return shearbox::cli::kExitNumericalFailure;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "error: %s\n", error.what());
     return shearbox::cli::kExitBadInput;

@@ -24,6 +24,10 @@ struct ClumpShape {
   Eigen::Quaterniond template_from_body = Eigen::Quaterniond::Identity();
 };
 
+// The paper's pair (NOTES.md, "Overlap"): two spheres of diameter 1 (units of D), centres
+// (1 - overlap) apart on the template x axis, centred on the origin. overlap in [0, 1).
+scene::ClumpTemplate pair_template(double overlap);
+
 // Template geometry scaled by the diameter D (m).
 ClumpGeometry template_geometry(const scene::ClumpTemplate& clump_template, double diameter);
 

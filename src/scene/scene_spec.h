@@ -100,6 +100,9 @@ struct ParticlePopulation {
   // Exactly one of count and total_mass is given in the file. The parser keeps what was given.
   std::optional<std::int64_t> count;   // number of particles, > 0
   std::optional<double> total_mass;    // kg, > 0: particles are drawn until this mass is reached
+  // Axis-aligned box the particles are inserted in, m. Required by the free protocol; the
+  // direct_shear protocol inserts into the shear box and refuses a region.
+  std::optional<std::array<Vec3, 2>> insertion_region;  // {min, max}
   bool operator==(const ParticlePopulation&) const = default;
 };
 

@@ -1,0 +1,71 @@
+// shearbox run SCENE [--backend dem] --out DIR: one run of the scene's protocol.
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "dem/dem_engine.h"
+#include "protocol/free_protocol.h"
+#include "protocol/world_builder.h"
+#include "report/output_writer.h"
+#include "report/run_summary.h"
+
+namespace shearbox::cli {
+namespace {
+
+struct RunOptions {
+  std::string scene_path;
+  std::string backend = "dem";
+  std::string out_directory;
+  int threads = 0;
+  std::vector<std::string> overrides;
+};
+
+std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const protocol::WorldDefinition& world,
+                                              const scene::SceneSpec& scene, int threads) {
+  scene::DemNumerics numerics = scene.numerics.dem;
+  if (threads > 0) numerics.threads = threads;
+  if (backend == "dem") return std::make_unique<dem::DemEngine>(world, numerics);
+  throw std::invalid_argument("--backend: unknown backend '" + backend + "' (available: dem)");
+}
+
+std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& region) {
+  return {Eigen::Vector3d(region[0][0], region[0][1], region[0][2]),
+          Eigen::Vector3d(region[1][0], region[1][1], region[1][2])};
+}
+
+void run(const RunOptions& options) {
+  const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
+  if (scene.protocol.type != scene::ProtocolType::free)
+    throw std::invalid_argument("/protocol/type: only the free protocol runs in this version");
+  std::filesystem::create_directories(options.out_directory);
+
+  protocol::BuiltWorld built = protocol::build_world(scene);
+  clump::Random random(scene.seed);
+  for (std::size_t p = 0; p < scene.particles.size(); ++p)
+    protocol::insert_population(scene, p, to_region(*scene.particles[p].insertion_region), 1.0, random, built);
+
+  const auto engine = make_engine(options.backend, built.world, scene, options.threads);
+  report::OutputWriter writer(options.out_directory, scene.output, built);
+  const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
+  writer.finish();
+  report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app.add_subcommand("run", "Run a scene's protocol and write its results");
+  command->add_option("scene", options->scene_path, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("--backend", options->backend, "Engine: dem")->check(CLI::IsMember({"dem"}));
+  command->add_option("--out", options->out_directory, "Output folder")->required();
+  command->add_option("--threads", options->threads, "OpenMP threads (default: numerics.dem.threads)")
+      ->check(CLI::NonNegativeNumber);
+  add_override_option(*command, options->overrides);
+  command->callback([options, &exit_code] {
+    run(*options);
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace shearbox::cli

@@ -1,0 +1,90 @@
+// The contact laws, evaluated for one contact. Inline: they sit in the force loop.
+//
+// Hertz-Mindlin (default):
+//   normal      F_n = 4/3 E* sqrt(R*) d^(3/2) - eta sqrt(m* S_n) v_n,  S_n = 2 E* sqrt(R* d)
+//   tangential  F_t = -k_t xi - eta sqrt(m* k_t) v_t,  k_t = 8 G* sqrt(R* d) (Mindlin, no slip)
+// Linear spring-dashpot (option): the Hertz tangent stiffness at the reference overlap
+// d_ref = reference_overlap * (smaller radius), k_n = 2 E* sqrt(R* d_ref), and the Mindlin ratio
+// k_t / k_n = 4 G* / E* that Hertz-Mindlin has at every overlap.
+// Both: the normal force is clipped at zero (no attraction); the Coulomb cap |F_t| <= mu F_n, and
+// while sliding the spring xi is reset to -F_t / k_t. xi lives in the tangent plane: each step it
+// is projected onto the current plane, keeping its length, then grows by v_t dt.
+// d is the overlap, v_n, v_t the normal and tangential parts of the velocity of side b relative
+// to side a at the contact point, the normal pointing from a to b; the force returned acts on b.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "dem/contact_parameters.h"
+#include "scene/scene_spec.h"
+
+namespace shearbox::dem {
+
+struct ContactKinematics {
+  Eigen::Vector3d normal;             // unit, from side a to side b
+  double overlap;                     // m, > 0
+  double effective_radius;            // R*, m
+  double smaller_radius;              // m
+  double effective_mass;              // m*, kg
+  Eigen::Vector3d relative_velocity;  // m/s, of b relative to a at the contact point
+};
+
+template <scene::ContactLaw kLaw, bool kFriction>
+inline Eigen::Vector3d contact_force(const ContactParameters& parameters, const ContactKinematics& k,
+                                     double time_step, double reference_overlap,
+                                     Eigen::Vector3d& tangential_spring) {
+  double elastic_force;
+  double normal_stiffness;  // S_n, tangent stiffness, N/m
+  if constexpr (kLaw == scene::ContactLaw::hertz_mindlin) {
+    const double contact_radius = std::sqrt(k.effective_radius * k.overlap);  // sqrt(R* d)
+    normal_stiffness = 2.0 * parameters.effective_modulus * contact_radius;
+    elastic_force = normal_stiffness * k.overlap * (2.0 / 3.0);
+  } else {
+    normal_stiffness = 2.0 * parameters.effective_modulus *
+                       std::sqrt(k.effective_radius * reference_overlap * k.smaller_radius);
+    elastic_force = normal_stiffness * k.overlap;
+  }
+  const double normal_speed = k.relative_velocity.dot(k.normal);
+  const double damping_force = -parameters.damping * std::sqrt(k.effective_mass * normal_stiffness) * normal_speed;
+  const double normal_force = std::max(elastic_force + damping_force, 0.0);
+  Eigen::Vector3d force = normal_force * k.normal;
+  if constexpr (kFriction) {
+    // Mindlin: k_t = 8 G* sqrt(R* d) = S_n * 4 G* / E*.
+    const double tangential_stiffness =
+        normal_stiffness * 4.0 * parameters.effective_shear_modulus / parameters.effective_modulus;
+    const Eigen::Vector3d tangential_velocity = k.relative_velocity - normal_speed * k.normal;
+    // Rotate the spring into the current tangent plane, keeping its length.
+    const double length_before = tangential_spring.norm();
+    tangential_spring -= tangential_spring.dot(k.normal) * k.normal;
+    const double length_after = tangential_spring.norm();
+    if (length_after > 0.0) tangential_spring *= length_before / length_after;
+    tangential_spring += tangential_velocity * time_step;
+    Eigen::Vector3d tangential_force =
+        -tangential_stiffness * tangential_spring -
+        parameters.damping * std::sqrt(k.effective_mass * tangential_stiffness) * tangential_velocity;
+    const double cap = parameters.friction * normal_force;
+    const double tangential_magnitude = tangential_force.norm();
+    if (tangential_magnitude > cap) {
+      tangential_force *= tangential_magnitude > 0.0 ? cap / tangential_magnitude : 0.0;
+      tangential_spring = tangential_force / -tangential_stiffness;
+    }
+    force += tangential_force;
+  }
+  return force;
+}
+
+// Elastic energy stored in the normal spring at overlap d, J (Hertz: 8/15 E* sqrt(R*) d^(5/2)).
+template <scene::ContactLaw kLaw>
+inline double normal_elastic_energy(const ContactParameters& parameters, const ContactKinematics& k,
+                                    double reference_overlap) {
+  if constexpr (kLaw == scene::ContactLaw::hertz_mindlin) {
+    return 8.0 / 15.0 * parameters.effective_modulus * std::sqrt(k.effective_radius) * std::pow(k.overlap, 2.5);
+  } else {
+    const double stiffness = 2.0 * parameters.effective_modulus *
+                             std::sqrt(k.effective_radius * reference_overlap * k.smaller_radius);
+    return 0.5 * stiffness * k.overlap * k.overlap;
+  }
+}
+
+}  // namespace shearbox::dem

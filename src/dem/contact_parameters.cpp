@@ -1,0 +1,52 @@
+#include "dem/contact_parameters.h"
+
+#include <map>
+#include <stdexcept>
+
+#include "dem/restitution_damping.h"
+
+namespace shearbox::dem {
+namespace {
+
+// Compliance contributions of one side: (1 - nu^2)/E and (2 - nu)/G with G = E / (2 (1 + nu)).
+double normal_compliance(const protocol::MaterialDefinition& m) {
+  return m.rigid ? 0.0 : (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
+}
+double shear_compliance(const protocol::MaterialDefinition& m) {
+  return m.rigid ? 0.0 : 2.0 * (2.0 - m.poisson_ratio) * (1.0 + m.poisson_ratio) / m.youngs_modulus;
+}
+
+}  // namespace
+
+ContactTable::ContactTable(const std::vector<protocol::MaterialDefinition>& materials,
+                           const std::vector<protocol::InteractionDefinition>& interactions,
+                           scene::ContactLaw law)
+    : material_count_(static_cast<int>(materials.size())),
+      table_(materials.size() * materials.size()) {
+  std::map<double, double> damping_of_restitution;  // the bisection is costly: once per value
+  for (const auto& interaction : interactions) {
+    const auto& a = materials.at(static_cast<std::size_t>(interaction.material_a));
+    const auto& b = materials.at(static_cast<std::size_t>(interaction.material_b));
+    const double compliance = normal_compliance(a) + normal_compliance(b);
+    if (compliance <= 0.0)
+      throw std::invalid_argument("interaction " + a.name + "-" + b.name + ": both materials are rigid");
+    auto [it, inserted] = damping_of_restitution.try_emplace(interaction.restitution, 0.0);
+    if (inserted) it->second = damping_for_restitution(law, interaction.restitution);
+    ContactParameters p;
+    p.defined = true;
+    p.effective_modulus = 1.0 / compliance;
+    p.effective_shear_modulus = 1.0 / (shear_compliance(a) + shear_compliance(b));
+    p.friction = interaction.friction;
+    p.damping = it->second;
+    table_[static_cast<std::size_t>(interaction.material_a * material_count_ + interaction.material_b)] = p;
+    table_[static_cast<std::size_t>(interaction.material_b * material_count_ + interaction.material_a)] = p;
+  }
+}
+
+bool ContactTable::any_friction() const {
+  for (const auto& p : table_)
+    if (p.defined && p.friction > 0.0) return true;
+  return false;
+}
+
+}  // namespace shearbox::dem

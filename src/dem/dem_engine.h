@@ -1,0 +1,69 @@
+// The soft-contact DEM engine behind the protocol's Engine interface.
+//
+// One step, in order (each a named stage of dem_engine.cpp):
+//   1. kick_drift     v += dt/2 F/m, x += dt v; rotation (splitting: L += dt/2 T, free rotor;
+//                     paper_euler: Eqs. 8-13); sphere positions from the body poses; walls move
+//   2. neighbours     rebuild the Verlet lists if some sphere or wall moved too far
+//   3. forces         every contact slot computes its force (in parallel, own slot only), then
+//                     every body gathers its slots in a fixed order: bit-identical for any
+//                     thread count
+//   4. kick           v += dt/2 F/m (and L += dt/2 T); checks for NaN and runaway
+#pragma once
+
+#include <memory>
+
+#include "dem/dem_model.h"
+#include "dem/time_step.h"
+#include "protocol/engine.h"
+#include "scene/scene_spec.h"
+
+namespace shearbox::dem {
+
+class DemEngine final : public protocol::Engine {
+ public:
+  // Throws std::invalid_argument (naming /numerics/dem/...) for a time step above the limit.
+  DemEngine(const protocol::WorldDefinition& world, const scene::DemNumerics& numerics);
+
+  std::string backend_name() const override { return "dem"; }
+  double time_step() const override { return model_.time_step; }
+  double time() const override { return data_.time; }
+  std::int64_t steps_taken() const override { return data_.steps; }
+  void step(std::int64_t count) override;
+  protocol::EngineInfo info() const override {
+    return {threads_, critical_step_.limit, critical_step_.rayleigh, data_.neighbour_builds};
+  }
+
+  protocol::BodyStateView bodies() const override;
+  std::int64_t sphere_count() const override { return model_.sphere_count(); }
+
+  Eigen::Vector3d wall_force(int wall) const override { return data_.wall_force[wall]; }
+  Eigen::Vector3d wall_point(int wall) const override { return data_.wall_point[wall]; }
+  void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) override { data_.wall_velocity[wall] = velocity; }
+  void set_external_force(int body, const Eigen::Vector3d& force) override { data_.external_force[body] = force; }
+  void set_size_scale(double factor) override;
+
+  protocol::ContactStatistics contact_statistics() const override;
+  void collect_overlap_ratios(std::vector<double>& ratios) const override;
+  double elastic_energy() const override;
+
+  const DemModel& model() const { return model_; }
+  const DemData& data() const { return data_; }
+  const CriticalTimeStep& critical_step() const { return critical_step_; }
+  int thread_count() const { return threads_; }
+
+ private:
+  void compute_forces();
+  void kick_drift();
+  void kick();
+  void update_sphere_positions();
+
+  DemModel model_;
+  // The sizes as defined; model_.sphere_radius and sphere_offset are these times the size scale.
+  std::vector<double> defined_radius_;
+  std::vector<Eigen::Vector3d> defined_offset_;
+  DemData data_;
+  CriticalTimeStep critical_step_;
+  int threads_ = 1;
+};
+
+}  // namespace shearbox::dem

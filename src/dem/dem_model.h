@@ -1,0 +1,108 @@
+// The DEM engine's runtime model (immutable during a run, but for the sizes that the growth
+// stage rescales) and data (all mutable state),
+// in per-field arrays as MuJoCo's mjModel / mjData. Shapes are given in the comments.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_parameters.h"
+#include "dem/wall_geometry.h"
+#include "scene/scene_spec.h"
+
+namespace shearbox::dem {
+
+// What the scene uses; the step is specialised on these so a scene pays only for its features.
+struct Features {
+  bool clumps = false;    // some body has more than one sphere (else sphere == body)
+  bool friction = false;  // some interaction has friction > 0 (else no tangential history)
+  bool walls = false;     // the scene has walls (else no wall loop)
+};
+
+struct DemModel {
+  Features features;
+  scene::ContactLaw contact_law = scene::ContactLaw::hertz_mindlin;
+  scene::RotationScheme rotation_scheme = scene::RotationScheme::splitting;
+  double time_step = 0.0;          // s
+  double reference_overlap = 0.1;  // of the smaller radius (linear law's stiffness)
+  double skin = 0.0;               // m, Verlet skin = neighbour_skin * smallest radius
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // m/s^2
+  ContactTable contacts;
+
+  // spheres [sphere_count]
+  std::vector<std::int32_t> sphere_body;
+  std::vector<Eigen::Vector3d> sphere_offset;  // m, body frame
+  std::vector<double> sphere_radius;           // m
+  std::vector<std::int32_t> sphere_material;
+
+  // bodies [body_count]; a body's spheres are contiguous from body_first_sphere
+  std::vector<double> body_mass;                      // kg
+  std::vector<double> body_inverse_mass;              // 1/kg
+  std::vector<Eigen::Vector3d> body_inertia;          // kg m^2, principal
+  std::vector<Eigen::Vector3d> body_inverse_inertia;  // 1/(kg m^2)
+  std::vector<std::int32_t> body_first_sphere;
+  std::vector<std::int32_t> body_sphere_count;
+
+  // walls [wall_count]
+  std::vector<WallGeometry> wall_geometry;
+  std::vector<std::int32_t> wall_material;
+
+  std::int64_t sphere_count() const { return static_cast<std::int64_t>(sphere_radius.size()); }
+  std::int64_t body_count() const { return static_cast<std::int64_t>(body_mass.size()); }
+  std::int64_t wall_count() const { return static_cast<std::int64_t>(wall_geometry.size()); }
+};
+
+// One candidate contact of the Verlet list: two spheres of different bodies, or a sphere (b)
+// and a wall (a). Each contact writes only its own slot; bodies gather in a fixed order.
+struct ContactSlot {
+  std::int32_t a;  // sphere index (pairs) or wall index (wall contacts)
+  std::int32_t b;  // sphere index, b > a for pairs
+  bool touching;
+  double overlap_ratio;               // overlap / smaller radius, when touching
+  Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane
+  Eigen::Vector3d force;              // N, on b
+  Eigen::Vector3d point;              // m, contact point
+};
+
+struct DemData {
+  double time = 0.0;        // s
+  std::int64_t steps = 0;
+
+  // bodies [body_count]
+  std::vector<Eigen::Vector3d> position;          // m, centre of mass
+  std::vector<Eigen::Quaterniond> orientation;    // body -> space
+  std::vector<Eigen::Vector3d> velocity;          // m/s
+  std::vector<Eigen::Vector3d> angular_velocity;  // rad/s, space frame
+  std::vector<Eigen::Vector3d> force;             // N, total, space frame
+  std::vector<Eigen::Vector3d> torque;            // N m, about the centre of mass, space frame
+  std::vector<Eigen::Vector3d> external_force;    // N
+
+  // spheres [sphere_count]
+  std::vector<Eigen::Vector3d> sphere_position;           // m, space frame
+  std::vector<Eigen::Vector3d> sphere_position_at_build;  // m, at the last neighbour rebuild
+
+  // walls [wall_count]
+  std::vector<Eigen::Vector3d> wall_point;     // m
+  std::vector<Eigen::Vector3d> wall_velocity;  // m/s
+  std::vector<Eigen::Vector3d> wall_force;     // N, of the particles on the wall
+  std::vector<Eigen::Vector3d> wall_point_at_build;
+  double largest_radius_at_build = 0.0;  // m, radii grow during the growth stage
+
+  // contacts
+  std::vector<ContactSlot> pairs;          // sorted by (a, b)
+  std::vector<ContactSlot> wall_contacts;  // sorted by (b, a)
+  // Per sphere, the slots that act on it, CSR [sphere_count + 1] -> entries. An entry p >= 0 is
+  // pairs[p] with the sphere as b; ~p is pairs[p] with the sphere as a.
+  std::vector<std::int32_t> sphere_pair_start;
+  std::vector<std::int32_t> sphere_pair_entries;
+  std::vector<std::int32_t> sphere_wall_start;  // CSR into wall_contacts (contiguous per sphere)
+  std::int64_t neighbour_builds = 0;
+
+  // statistics of the last step
+  std::int64_t contact_count = 0;
+  double max_overlap_ratio = 0.0;
+};
+
+}  // namespace shearbox::dem

@@ -1,0 +1,182 @@
+#include "dem/neighbour_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace shearbox::dem {
+namespace {
+
+// A uniform grid over the spheres' bounding box with cells no smaller than the largest
+// interaction distance, so that every neighbour of a sphere lies in its cell or the 26 around.
+// Spheres are counting-sorted by cell (cell_start is CSR over cells).
+struct CellGrid {
+  Eigen::Vector3d origin;
+  double cell_size = 0.0;
+  std::int64_t dims[3] = {1, 1, 1};
+  std::vector<std::int32_t> cell_start;
+  std::vector<std::int32_t> sorted_spheres;
+
+  std::int64_t coordinate(const Eigen::Vector3d& x, int axis) const {
+    const auto c = static_cast<std::int64_t>(std::floor((x[axis] - origin[axis]) / cell_size));
+    return std::clamp<std::int64_t>(c, 0, dims[axis] - 1);
+  }
+  std::int64_t cell_of(const Eigen::Vector3d& x) const {
+    return (coordinate(x, 2) * dims[1] + coordinate(x, 1)) * dims[0] + coordinate(x, 0);
+  }
+};
+
+CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_size) {
+  CellGrid grid;
+  Eigen::Vector3d low = positions[0];
+  Eigen::Vector3d high = positions[0];
+  for (const auto& x : positions) {
+    low = low.cwiseMin(x);
+    high = high.cwiseMax(x);
+  }
+  // Never more cells than about 8 per sphere: a few escaped spheres must not blow up memory.
+  const double max_cells = 8.0 * static_cast<double>(positions.size()) + 27.0;
+  grid.cell_size = cell_size;
+  for (;;) {
+    double cells = 1.0;
+    for (int axis = 0; axis < 3; ++axis) cells *= std::floor((high[axis] - low[axis]) / grid.cell_size) + 1.0;
+    if (cells <= max_cells) break;
+    grid.cell_size *= 2.0;
+  }
+  grid.origin = low;
+  for (int axis = 0; axis < 3; ++axis)
+    grid.dims[axis] = static_cast<std::int64_t>(std::floor((high[axis] - low[axis]) / grid.cell_size)) + 1;
+  const std::int64_t cell_count = grid.dims[0] * grid.dims[1] * grid.dims[2];
+  grid.cell_start.assign(static_cast<std::size_t>(cell_count + 1), 0);
+  std::vector<std::int64_t> cell_of_sphere(positions.size());
+  for (std::size_t s = 0; s < positions.size(); ++s) {
+    cell_of_sphere[s] = grid.cell_of(positions[s]);
+    ++grid.cell_start[static_cast<std::size_t>(cell_of_sphere[s] + 1)];
+  }
+  for (std::int64_t c = 0; c < cell_count; ++c)
+    grid.cell_start[static_cast<std::size_t>(c + 1)] += grid.cell_start[static_cast<std::size_t>(c)];
+  std::vector<std::int32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
+  grid.sorted_spheres.resize(positions.size());
+  for (std::size_t s = 0; s < positions.size(); ++s)
+    grid.sorted_spheres[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_sphere[s])]++)] =
+        static_cast<std::int32_t>(s);
+  return grid;
+}
+
+ContactSlot new_slot(std::int32_t a, std::int32_t b) {
+  return {a, b, false, 0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+}
+
+// Carries the springs of `previous` into `current`; both sorted by `key`.
+template <class Key>
+void carry_springs(const std::vector<ContactSlot>& previous, std::vector<ContactSlot>& current, Key key) {
+  std::size_t p = 0;
+  for (auto& slot : current) {
+    while (p < previous.size() && key(previous[p]) < key(slot)) ++p;
+    if (p < previous.size() && key(previous[p]) == key(slot)) {
+      slot.tangential_spring = previous[p].tangential_spring;
+      slot.touching = previous[p].touching;
+    }
+  }
+}
+
+}  // namespace
+
+void build_neighbour_lists(const DemModel& model, DemData& data) {
+  const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
+  const double largest_radius = *std::max_element(model.sphere_radius.begin(), model.sphere_radius.end());
+  const CellGrid grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
+
+  std::vector<ContactSlot> pairs;
+  pairs.reserve(data.pairs.size() + data.pairs.size() / 4 + 16);
+  std::vector<std::int32_t> row;
+  for (std::size_t a = 0; a < sphere_count; ++a) {
+    const Eigen::Vector3d& xa = data.sphere_position[a];
+    const std::int64_t cx = grid.coordinate(xa, 0), cy = grid.coordinate(xa, 1), cz = grid.coordinate(xa, 2);
+    row.clear();
+    for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, grid.dims[2] - 1); ++z)
+      for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, grid.dims[1] - 1); ++y)
+        for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, grid.dims[0] - 1); ++x) {
+          const auto cell = static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0] + x);
+          for (std::int32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
+            const std::int32_t b = grid.sorted_spheres[static_cast<std::size_t>(k)];
+            if (static_cast<std::size_t>(b) <= a || model.sphere_body[a] == model.sphere_body[static_cast<std::size_t>(b)])
+              continue;
+            const double reach = model.sphere_radius[a] + model.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
+            if ((data.sphere_position[static_cast<std::size_t>(b)] - xa).squaredNorm() < reach * reach) row.push_back(b);
+          }
+        }
+    std::sort(row.begin(), row.end());
+    for (const std::int32_t b : row) pairs.push_back(new_slot(static_cast<std::int32_t>(a), b));
+  }
+  auto pair_key = [](const ContactSlot& s) { return std::pair{s.a, s.b}; };
+  carry_springs(data.pairs, pairs, pair_key);
+  data.pairs = std::move(pairs);
+
+  // Per-sphere CSR of the pair slots acting on it, in slot order.
+  data.sphere_pair_start.assign(sphere_count + 1, 0);
+  for (const auto& slot : data.pairs) {
+    ++data.sphere_pair_start[static_cast<std::size_t>(slot.a) + 1];
+    ++data.sphere_pair_start[static_cast<std::size_t>(slot.b) + 1];
+  }
+  for (std::size_t s = 0; s < sphere_count; ++s) data.sphere_pair_start[s + 1] += data.sphere_pair_start[s];
+  data.sphere_pair_entries.resize(2 * data.pairs.size());
+  std::vector<std::int32_t> fill(data.sphere_pair_start.begin(), data.sphere_pair_start.end() - 1);
+  for (std::size_t p = 0; p < data.pairs.size(); ++p) {
+    const auto index = static_cast<std::int32_t>(p);
+    data.sphere_pair_entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(data.pairs[p].a)]++)] = ~index;
+    data.sphere_pair_entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(data.pairs[p].b)]++)] = index;
+  }
+
+  std::vector<ContactSlot> wall_contacts;
+  data.sphere_wall_start.assign(sphere_count + 1, 0);
+  if (model.features.walls) {
+    for (std::size_t s = 0; s < sphere_count; ++s) {
+      for (std::size_t w = 0; w < static_cast<std::size_t>(model.wall_count()); ++w) {
+        WallProximity proximity;
+        if (wall_proximity(model.wall_geometry[w], data.sphere_position[s] - data.wall_point[w],
+                           model.sphere_radius[s] + model.skin, proximity))
+          wall_contacts.push_back(new_slot(static_cast<std::int32_t>(w), static_cast<std::int32_t>(s)));
+      }
+      data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());
+    }
+    auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
+    carry_springs(data.wall_contacts, wall_contacts, wall_key);
+  }
+  data.wall_contacts = std::move(wall_contacts);
+  data.sphere_position_at_build = data.sphere_position;
+  data.wall_point_at_build = data.wall_point;
+  data.largest_radius_at_build = largest_radius;
+  ++data.neighbour_builds;
+}
+
+bool neighbour_lists_expired(const DemModel& model, const DemData& data) {
+  double largest_sphere_move_squared = 0.0;
+  for (std::size_t s = 0; s < data.sphere_position.size(); ++s)
+    largest_sphere_move_squared = std::max(
+        largest_sphere_move_squared, (data.sphere_position[s] - data.sphere_position_at_build[s]).squaredNorm());
+  const double sphere_move = std::sqrt(largest_sphere_move_squared);
+  double wall_move = 0.0;
+  for (std::size_t w = 0; w < data.wall_point.size(); ++w)
+    wall_move = std::max(wall_move, (data.wall_point[w] - data.wall_point_at_build[w]).norm());
+  // Sizes scale uniformly, so no radius grew by more than the largest one did.
+  const double growth = std::max(
+      0.0, *std::max_element(model.sphere_radius.begin(), model.sphere_radius.end()) - data.largest_radius_at_build);
+  return 2.0 * (sphere_move + growth) >= model.skin || sphere_move + growth + wall_move >= model.skin;
+}
+
+std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const DemData& data) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int a = 0; a < static_cast<int>(model.sphere_count()); ++a)
+    for (int b = a + 1; b < static_cast<int>(model.sphere_count()); ++b) {
+      if (model.sphere_body[static_cast<std::size_t>(a)] == model.sphere_body[static_cast<std::size_t>(b)]) continue;
+      const double reach = model.sphere_radius[static_cast<std::size_t>(a)] +
+                           model.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
+      if ((data.sphere_position[static_cast<std::size_t>(a)] - data.sphere_position[static_cast<std::size_t>(b)])
+              .squaredNorm() < reach * reach)
+        pairs.emplace_back(a, b);
+    }
+  return pairs;
+}
+
+}  // namespace shearbox::dem

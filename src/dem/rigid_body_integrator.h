@@ -1,0 +1,28 @@
+// Rotation of a rigid body over one step: the two schemes behind numerics.dem.rotation_scheme.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace shearbox::dem {
+
+// Splitting (default): the free rotor H = sum_k L_k^2 / (2 I_k) split into its three terms, each
+// an exact rotation about one principal axis, composed symmetrically (x/2, y/2, z, y/2, x/2):
+// Dullweber, Leimkuhler and McLachlan (1997). Symplectic and time-reversible; |L| and the
+// space-frame L are conserved to rounding, energy errors stay bounded.
+// q: body -> space; body_momentum: L in the body frame (updated); inertia: principal moments.
+void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
+                      double time_step);
+
+// The paper's explicit scheme: Euler's equations (Eqs. 8-10, Eq. 8 corrected in NOTES.md) for the
+// body angular velocity with the body torque of Eq. 11, the quaternion rate of Eq. 13, both by
+// explicit Euler from the values at the start of the step, then Eq. 6's normalisation.
+void paper_euler_rotation(Eigen::Quaterniond& q, Eigen::Vector3d& body_angular_velocity,
+                          const Eigen::Vector3d& inertia, const Eigen::Vector3d& space_torque, double time_step);
+
+// Rotation kinetic energy 1/2 sum I_k w_k^2 and space-frame angular momentum, for checks.
+double rotational_energy(const Eigen::Vector3d& body_angular_velocity, const Eigen::Vector3d& inertia);
+Eigen::Vector3d space_angular_momentum(const Eigen::Quaterniond& q, const Eigen::Vector3d& body_angular_velocity,
+                                       const Eigen::Vector3d& inertia);
+
+}  // namespace shearbox::dem

@@ -1,0 +1,133 @@
+// The engine interface: what the protocol needs of any backend (the DEM engine of src/dem, the
+// Bullet adapter). It is small on purpose: build a world, step it, move walls, push bodies, and
+// read a state view and wall forces. The protocol never knows which engine it drives.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace shearbox::protocol {
+
+struct MaterialDefinition {
+  std::string name;
+  bool rigid = false;
+  double density = 0.0;         // kg/m^3
+  double youngs_modulus = 0.0;  // Pa
+  double poisson_ratio = 0.0;
+};
+
+struct InteractionDefinition {
+  int material_a = 0;  // index into WorldDefinition::materials
+  int material_b = 0;
+  double friction = 0.0;
+  double restitution = 1.0;
+};
+
+// A rigid body: a sphere, or a clump of spheres given in its principal (body) frame about its
+// centre of mass, with the mass properties computed by src/clump.
+struct BodyDefinition {
+  std::vector<Eigen::Vector3d> sphere_offsets;  // m, body frame, relative to the centre of mass
+  std::vector<double> sphere_radii;             // m
+  int material = 0;
+  double mass = 0.0;                                            // kg
+  Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero();  // kg m^2
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();           // m, centre of mass
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body (principal) -> space
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // m/s
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, space frame
+};
+
+enum class WallShape {
+  plane,  // infinite, one-sided: particles on the side the normal points to
+  panel   // finite rectangle centred on `point`, spanned by axis_u and normal x axis_u
+};
+
+struct WallDefinition {
+  std::string name;
+  WallShape shape = WallShape::plane;
+  int material = 0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // m
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); // unit
+  Eigen::Vector3d axis_u = Eigen::Vector3d::UnitX(); // panel only: unit, normal to `normal`
+  double half_length_u = 0.0;                        // m, panel only
+  double half_length_v = 0.0;                        // m, panel only
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, prescribed translation
+};
+
+struct WorldDefinition {
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2
+  std::vector<MaterialDefinition> materials;
+  std::vector<InteractionDefinition> interactions;
+  std::vector<BodyDefinition> bodies;
+  std::vector<WallDefinition> walls;
+};
+
+// Read-only view of the bodies' state, valid until the next step.
+struct BodyStateView {
+  std::span<const Eigen::Vector3d> position;          // m, centre of mass
+  std::span<const Eigen::Quaterniond> orientation;    // body (principal) -> space
+  std::span<const Eigen::Vector3d> velocity;          // m/s
+  std::span<const Eigen::Vector3d> angular_velocity;  // rad/s, space frame
+};
+
+struct ContactStatistics {
+  std::int64_t contact_count = 0;    // sphere-sphere and sphere-wall contacts in force
+  double max_overlap_ratio = 0.0;    // largest overlap / smaller radius, this step
+};
+
+// Figures an engine reports about itself (0 where they do not apply).
+struct EngineInfo {
+  int threads = 1;
+  double time_step_limit = 0.0;     // s, the stability limit the time step was checked against
+  double rayleigh_time_step = 0.0;  // s
+  std::int64_t neighbour_rebuilds = 0;
+};
+
+// NaN, runaway velocity or overlap beyond a bound. The message names the step and the body.
+class NumericalFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+
+  virtual std::string backend_name() const = 0;
+  virtual double time_step() const = 0;  // s
+  virtual double time() const = 0;       // s, simulated
+  virtual std::int64_t steps_taken() const = 0;
+  virtual EngineInfo info() const = 0;
+
+  // Advances `count` steps. Throws NumericalFailure.
+  virtual void step(std::int64_t count) = 0;
+
+  virtual BodyStateView bodies() const = 0;
+  virtual std::int64_t sphere_count() const = 0;
+
+  // Force exerted by the particles on a wall during the last step, N.
+  virtual Eigen::Vector3d wall_force(int wall) const = 0;
+  virtual Eigen::Vector3d wall_point(int wall) const = 0;
+  virtual void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) = 0;
+
+  // Multiplies every sphere radius and offset by `factor` relative to the definition (the growth
+  // stage). Masses and inertias keep their full-size values, so the stable time step does not
+  // shrink while the particles are small.
+  virtual void set_size_scale(double factor) = 0;
+
+  // A force added to a body every step until changed (besides gravity and contacts), N.
+  virtual void set_external_force(int body, const Eigen::Vector3d& force) = 0;
+
+  virtual ContactStatistics contact_statistics() const = 0;
+  // Overlap / smaller radius of every contact in force now (for percentiles), appended.
+  virtual void collect_overlap_ratios(std::vector<double>& ratios) const = 0;
+  // Elastic energy stored in the contacts now, J.
+  virtual double elastic_energy() const = 0;
+};
+
+}  // namespace shearbox::protocol

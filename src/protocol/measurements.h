@@ -1,0 +1,41 @@
+// Measurements any protocol takes of any engine through the Engine interface.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "protocol/engine.h"
+
+namespace shearbox::protocol {
+
+struct MechanicalEnergy {
+  double translational = 0.0;  // J, 1/2 m v^2
+  double rotational = 0.0;     // J, 1/2 w_b . I w_b
+  double potential = 0.0;      // J, -m g . x (zero at the origin)
+  double elastic = 0.0;        // J, stored in the normal springs
+  double kinetic() const { return translational + rotational; }
+  double total() const { return translational + rotational + potential + elastic; }
+};
+
+MechanicalEnergy mechanical_energy(const Engine& engine, const WorldDefinition& world);
+
+// Distribution of contact overlaps (overlap / smaller radius) sampled over a run: the largest
+// seen, and percentiles from a histogram of fixed bins (1e-4 wide up to 2), so memory does not
+// grow with the run.
+class OverlapStatistics {
+ public:
+  void sample(const Engine& engine);
+  double max_ratio() const { return max_ratio_; }
+  double percentile(double fraction) const;  // upper edge of the bin holding that fraction
+  std::int64_t samples() const { return samples_; }
+
+ private:
+  static constexpr double kBinWidth = 1e-4;
+  static constexpr std::size_t kBins = 20000;
+  std::vector<std::int64_t> counts_ = std::vector<std::int64_t>(kBins + 1, 0);
+  std::vector<double> scratch_;
+  std::int64_t samples_ = 0;
+  double max_ratio_ = 0.0;
+};
+
+}  // namespace shearbox::protocol

@@ -1,0 +1,239 @@
+#include "protocol/world_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace shearbox::protocol {
+namespace {
+
+Eigen::Vector3d to_eigen(const scene::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// Shoemake's uniform random rotation from three uniform numbers.
+Eigen::Quaterniond random_orientation(clump::Random& random) {
+  const double u1 = random.uniform01();
+  const double u2 = 2.0 * std::numbers::pi * random.uniform01();
+  const double u3 = 2.0 * std::numbers::pi * random.uniform01();
+  const double a = std::sqrt(1.0 - u1);
+  const double b = std::sqrt(u1);
+  return Eigen::Quaterniond(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3)).normalized();
+}
+
+// Spheres already placed, bucketed on a uniform grid for the overlap test of insertion.
+class PlacedSpheres {
+ public:
+  PlacedSpheres(const std::array<Eigen::Vector3d, 2>& region, double cell_size)
+      : origin_(region[0]), cell_size_(cell_size) {
+    for (int axis = 0; axis < 3; ++axis)
+      dims_[axis] = std::max<std::int64_t>(
+          1, static_cast<std::int64_t>(std::ceil((region[1][axis] - region[0][axis]) / cell_size)));
+    // Insertion is set-up, not the hot loop: a vector of small vectors is clear and fast enough.
+    cells_.resize(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]));
+  }
+
+  bool overlaps(const Eigen::Vector3d& centre, double radius) const {
+    std::int64_t c[3];
+    for (int axis = 0; axis < 3; ++axis) c[axis] = coordinate(centre, axis);
+    for (std::int64_t z = std::max<std::int64_t>(c[2] - 1, 0); z <= std::min(c[2] + 1, dims_[2] - 1); ++z)
+      for (std::int64_t y = std::max<std::int64_t>(c[1] - 1, 0); y <= std::min(c[1] + 1, dims_[1] - 1); ++y)
+        for (std::int64_t x = std::max<std::int64_t>(c[0] - 1, 0); x <= std::min(c[0] + 1, dims_[0] - 1); ++x)
+          for (const std::size_t k : cells_[static_cast<std::size_t>((z * dims_[1] + y) * dims_[0] + x)]) {
+            const double reach = radius + radii_[k];
+            if ((centres_[k] - centre).squaredNorm() < reach * reach) return true;
+          }
+    return false;
+  }
+
+  void add(const Eigen::Vector3d& centre, double radius) {
+    std::int64_t c[3];
+    for (int axis = 0; axis < 3; ++axis) c[axis] = coordinate(centre, axis);
+    cells_[static_cast<std::size_t>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0])].push_back(centres_.size());
+    centres_.push_back(centre);
+    radii_.push_back(radius);
+  }
+
+ private:
+  std::int64_t coordinate(const Eigen::Vector3d& x, int axis) const {
+    const auto c = static_cast<std::int64_t>(std::floor((x[axis] - origin_[axis]) / cell_size_));
+    return std::clamp<std::int64_t>(c, 0, dims_[axis] - 1);
+  }
+
+  Eigen::Vector3d origin_;
+  double cell_size_;
+  std::int64_t dims_[3] = {1, 1, 1};
+  std::vector<std::vector<std::size_t>> cells_;
+  std::vector<Eigen::Vector3d> centres_;
+  std::vector<double> radii_;
+};
+
+}  // namespace
+
+int material_index(const scene::SceneSpec& scene, const std::string& name) {
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    if (scene.materials[m].name == name) return static_cast<int>(m);
+  throw std::invalid_argument("unknown material '" + name + "'");
+}
+
+TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& center_of_mass,
+                           const Eigen::Quaterniond& body_orientation) {
+  const Eigen::Quaterniond orientation = (body_orientation * origin.body_from_template).normalized();
+  return {center_of_mass - orientation * origin.center_of_mass_in_template, orientation};
+}
+
+BodyFactory::BodyFactory(const scene::SceneSpec& scene) {
+  const auto& numerics = scene.numerics.dem;
+  auto add = [&](const std::string& name, const scene::ClumpTemplate& clump_template) {
+    double smallest_diameter = clump_template.spheres.front().diameter;
+    for (const auto& sphere : clump_template.spheres) smallest_diameter = std::min(smallest_diameter, sphere.diameter);
+    const bool single_sphere = clump_template.spheres.size() == 1;
+    UnitShape unit;
+    unit.shape = clump::make_clump_shape(
+        clump_template, 1.0, 1.0, single_sphere ? scene::MassPropertiesMethod::exact : numerics.mass_properties,
+        smallest_diameter / numerics.voxel_resolution);
+    for (const auto& sphere : clump_template.spheres)
+      unit.bounding_radius = std::max(unit.bounding_radius, to_eigen(sphere.center).norm() + 0.5 * sphere.diameter);
+    shapes_.emplace_back(name, std::move(unit));
+  };
+  scene::ClumpTemplate sphere;
+  sphere.name = "sphere";
+  sphere.spheres = {scene::TemplateSphere{{0.0, 0.0, 0.0}, 1.0}};
+  add("sphere", sphere);
+  for (const auto& clump_template : scene.clump_templates) add(clump_template.name, clump_template);
+}
+
+const BodyFactory::UnitShape& BodyFactory::unit_shape(const std::string& template_name) const {
+  for (const auto& [name, shape] : shapes_)
+    if (name == template_name) return shape;
+  throw std::invalid_argument("unknown clump template '" + template_name + "'");
+}
+
+double BodyFactory::unit_bounding_radius(const std::string& template_name) const {
+  return unit_shape(template_name).bounding_radius;
+}
+
+double BodyFactory::unit_volume(const std::string& template_name) const {
+  return unit_shape(template_name).shape.mass_properties.volume;
+}
+
+BodyDefinition BodyFactory::make(const std::string& template_name, double diameter, int material, double density,
+                                 const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                                 BodyOrigin& origin) const {
+  const clump::ClumpShape& unit = unit_shape(template_name).shape;
+  BodyDefinition body;
+  body.material = material;
+  // Similarity: mass ~ D^3, inertia ~ D^5 at a fixed density; lengths ~ D.
+  const double volume_factor = density * diameter * diameter * diameter;
+  body.mass = unit.mass_properties.mass * volume_factor;
+  body.principal_moments = unit.mass_properties.principal_moments * (volume_factor * diameter * diameter);
+  for (std::size_t s = 0; s < unit.radii.size(); ++s) {
+    body.sphere_offsets.push_back(unit.body_offsets[s] * diameter);
+    body.sphere_radii.push_back(unit.radii[s] * diameter);
+  }
+  body.position = position + orientation * (unit.mass_properties.center_of_mass * diameter);
+  body.orientation = (orientation * unit.template_from_body).normalized();
+  origin.body_from_template = unit.template_from_body.conjugate();
+  origin.diameter = diameter;
+  origin.center_of_mass_in_template = unit.mass_properties.center_of_mass * diameter;
+  return body;
+}
+
+BuiltWorld build_world(const scene::SceneSpec& scene) {
+  BuiltWorld built;
+  WorldDefinition& world = built.world;
+  world.gravity = to_eigen(scene.gravity);
+  for (const auto& m : scene.materials)
+    world.materials.push_back({m.name, m.rigid, m.density, m.youngs_modulus, m.poisson_ratio});
+  for (const auto& i : scene.interactions)
+    world.interactions.push_back(
+        {material_index(scene, i.material_a), material_index(scene, i.material_b), i.friction, i.restitution});
+
+  const BodyFactory factory(scene);
+  for (const auto& b : scene.bodies) {
+    const int material = material_index(scene, b.material);
+    const double density = scene.materials[static_cast<std::size_t>(material)].density;
+    const bool sphere = b.shape == scene::BodyShape::sphere;
+    const Eigen::Quaterniond orientation(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]);
+    BodyOrigin origin;
+    BodyDefinition body = factory.make(sphere ? "sphere" : b.template_name, sphere ? 2.0 * b.radius : b.diameter,
+                                       material, density, to_eigen(b.position), orientation, origin);
+    body.velocity = to_eigen(b.velocity);
+    body.angular_velocity = to_eigen(b.angular_velocity);
+    world.bodies.push_back(std::move(body));
+    built.origins.push_back(origin);
+  }
+  for (const auto& w : scene.walls) {
+    WallDefinition wall;
+    wall.name = w.name;
+    wall.shape = WallShape::plane;
+    wall.material = material_index(scene, w.material);
+    wall.point = to_eigen(w.point);
+    wall.normal = to_eigen(w.normal).normalized();
+    wall.velocity = to_eigen(w.velocity);
+    world.walls.push_back(wall);
+  }
+  return built;
+}
+
+void insert_population(const scene::SceneSpec& scene, std::size_t population_index,
+                       const std::array<Eigen::Vector3d, 2>& region, double size_factor, clump::Random& random,
+                       BuiltWorld& built) {
+  const BodyFactory factory(scene);
+  const auto& population = scene.particles[population_index];
+  const int material = material_index(scene, population.material);
+  const double density = scene.materials[static_cast<std::size_t>(material)].density;
+  const double unit_mass = factory.unit_volume(population.template_name) * density;
+  const double unit_reach = factory.unit_bounding_radius(population.template_name);
+  std::vector<double> diameters;
+  double mass = 0.0;
+  for (std::int64_t n = 0;; ++n) {
+    if (population.count && n >= *population.count) break;
+    if (population.total_mass && mass >= *population.total_mass) break;
+    diameters.push_back(clump::draw_diameter(population.diameter, random));
+    mass += unit_mass * diameters.back() * diameters.back() * diameters.back();
+  }
+  if (diameters.empty()) return;
+  const double largest_diameter = *std::max_element(diameters.begin(), diameters.end());
+
+  PlacedSpheres placed(region, 2.0 * unit_reach * largest_diameter * size_factor);
+  for (const auto& body : built.world.bodies)
+    for (std::size_t s = 0; s < body.sphere_radii.size(); ++s)
+      placed.add(body.position + body.orientation * body.sphere_offsets[s], body.sphere_radii[s]);
+
+  // The body is defined at full size; it is placed as it will be at size_factor, its spheres
+  // drawn towards its centre of mass (the engine's set_size_scale does the same).
+  constexpr int kAttemptsPerParticle = 2000;
+  std::vector<Eigen::Vector3d> centres;
+  for (std::size_t n = 0; n < diameters.size(); ++n) {
+    bool inserted = false;
+    for (int attempt = 0; attempt < kAttemptsPerParticle && !inserted; ++attempt) {
+      const Eigen::Quaterniond orientation = random_orientation(random);
+      BodyOrigin origin;
+      BodyDefinition body = factory.make(population.template_name, diameters[n], material, density,
+                                         Eigen::Vector3d::Zero(), orientation, origin);
+      double reach = 0.0;
+      for (std::size_t s = 0; s < body.sphere_radii.size(); ++s)
+        reach = std::max(reach, size_factor * (body.sphere_offsets[s].norm() + body.sphere_radii[s]));
+      for (int axis = 0; axis < 3; ++axis)
+        body.position[axis] = random.uniform(region[0][axis] + reach, region[1][axis] - reach);
+      centres.clear();
+      bool free = true;
+      for (std::size_t s = 0; s < body.sphere_radii.size() && free; ++s) {
+        centres.push_back(body.position + size_factor * (body.orientation * body.sphere_offsets[s]));
+        free = !placed.overlaps(centres.back(), size_factor * body.sphere_radii[s]);
+      }
+      if (!free) continue;
+      for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) placed.add(centres[s], size_factor * body.sphere_radii[s]);
+      built.world.bodies.push_back(std::move(body));
+      built.origins.push_back(origin);
+      inserted = true;
+    }
+    if (!inserted)
+      throw std::invalid_argument("/particles/" + std::to_string(population_index) + ": random insertion placed only " +
+                                  std::to_string(n) + " of " + std::to_string(diameters.size()) + " particles (" +
+                                  std::to_string(kAttemptsPerParticle) +
+                                  " attempts for the next one); enlarge the region or insert fewer particles");
+  }
+}
+
+}  // namespace shearbox::protocol

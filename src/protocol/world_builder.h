@@ -1,0 +1,81 @@
+// SceneSpec -> WorldDefinition: the part of compiling a scene that every backend shares.
+// Materials and interactions become indices, clumps get their mass properties from src/clump
+// (computed once per template in template units, then scaled by D^3 and D^5), explicit bodies
+// are placed, and generated particles are inserted at random without overlap.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "clump/clump_template.h"
+#include "protocol/engine.h"
+#include "scene/scene_spec.h"
+
+namespace shearbox::protocol {
+
+// How to report a body in the scene's terms.
+struct BodyOrigin {
+  // Template frame -> body (principal) frame: q_space_from_template = q_body * body_from_template.
+  Eigen::Quaterniond body_from_template = Eigen::Quaterniond::Identity();
+  double diameter = 0.0;  // m: the clump's D, or the sphere's diameter
+  // The centre of mass seen from the template origin, in the template frame, m.
+  Eigen::Vector3d center_of_mass_in_template = Eigen::Vector3d::Zero();
+};
+
+// The scene's view of a body: its template origin and template orientation.
+struct TemplatePose {
+  Eigen::Vector3d position;        // m, template origin
+  Eigen::Quaterniond orientation;  // template -> space
+};
+TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& center_of_mass,
+                           const Eigen::Quaterniond& body_orientation);
+
+struct BuiltWorld {
+  WorldDefinition world;
+  std::vector<BodyOrigin> origins;  // [body]
+};
+
+// Makes the bodies of a scene: one clump (or single sphere, template "sphere") of diameter D.
+// Mass properties are computed once per template at D = 1 and density 1, then scaled.
+class BodyFactory {
+ public:
+  explicit BodyFactory(const scene::SceneSpec& scene);
+
+  // A body at rest with its template origin at `position` (m) and the template frame turned by
+  // `orientation` (template -> space).
+  BodyDefinition make(const std::string& template_name, double diameter, int material, double density,
+                      const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                      BodyOrigin& origin) const;
+  // Largest distance from the template origin to a point of the body, for D = 1.
+  double unit_bounding_radius(const std::string& template_name) const;
+  // Volume of the body for D = 1 (the union of its spheres).
+  double unit_volume(const std::string& template_name) const;
+
+ private:
+  struct UnitShape {
+    clump::ClumpShape shape;  // D = 1, density 1
+    double bounding_radius = 0.0;
+  };
+  const UnitShape& unit_shape(const std::string& template_name) const;
+  std::vector<std::pair<std::string, UnitShape>> shapes_;
+};
+
+// Materials, interactions, explicit bodies and scene walls. Particles are not inserted.
+BuiltWorld build_world(const scene::SceneSpec& scene);
+
+// Inserts the population scene.particles[population] at random without overlap inside
+// `region` = {min, max} (m), avoiding the spheres already in `built`. The bodies are defined at
+// full size but placed as they are at size_factor (the growth stage inserts at half size; the
+// engine's set_size_scale(size_factor) shrinks them alike). Deterministic in `random`: all sizes
+// are drawn first, then orientations and positions. Throws std::invalid_argument naming
+// /particles/N when the particles do not fit.
+void insert_population(const scene::SceneSpec& scene, std::size_t population,
+                       const std::array<Eigen::Vector3d, 2>& region, double size_factor, clump::Random& random,
+                       BuiltWorld& built);
+
+// Index of a material in world.materials (scene order), or throws.
+int material_index(const scene::SceneSpec& scene, const std::string& name);
+
+}  // namespace shearbox::protocol

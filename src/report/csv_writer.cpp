@@ -1,0 +1,48 @@
+#include "report/csv_writer.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace shearbox::report {
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
+    : file_(std::fopen(path.c_str(), "w")), path_(path), columns_(columns.size()) {
+  if (!file_) throw std::runtime_error("cannot open " + path + " for writing");
+  for (const auto& column : columns) cell(column);
+  end_row();
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) std::fclose(file_);
+}
+
+CsvWriter& CsvWriter::cell(double value) {
+  if (cells_++) row_ += ',';
+  row_ += fmt::format("{:.17g}", value);
+  return *this;
+}
+
+CsvWriter& CsvWriter::cell(std::int64_t value) {
+  if (cells_++) row_ += ',';
+  row_ += fmt::format("{}", value);
+  return *this;
+}
+
+CsvWriter& CsvWriter::cell(std::string_view text) {
+  if (cells_++) row_ += ',';
+  row_ += text;
+  return *this;
+}
+
+void CsvWriter::end_row() {
+  if (cells_ != columns_)
+    throw std::logic_error(fmt::format("{}: row of {} cells for {} columns", path_, cells_, columns_));
+  row_ += '\n';
+  if (std::fwrite(row_.data(), 1, row_.size(), file_) != row_.size() || std::fflush(file_) != 0)
+    throw std::runtime_error("cannot write to " + path_);
+  row_.clear();
+  cells_ = 0;
+}
+
+}  // namespace shearbox::report

@@ -1,0 +1,35 @@
+// A CSV series written as it is produced: a header, then rows appended and flushed, so a crash
+// loses at most the row being written. Numbers are printed with 17 significant digits
+// (round-trip exact), so equal files mean equal results.
+#pragma once
+
+#include <cstdio>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shearbox::report {
+
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  // Cells of one row, in column order: numbers or text.
+  CsvWriter& cell(double value);
+  CsvWriter& cell(std::int64_t value);
+  CsvWriter& cell(std::string_view text);
+  void end_row();  // writes the row and flushes
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  std::string row_;
+  std::size_t columns_ = 0;
+  std::size_t cells_ = 0;
+};
+
+}  // namespace shearbox::report

@@ -1,0 +1,67 @@
+#include "report/output_writer.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace shearbox::report {
+
+OutputWriter::OutputWriter(const std::string& directory, const scene::Output& output,
+                           const protocol::BuiltWorld& built)
+    : built_(built), terminal_(isatty(STDERR_FILENO) != 0) {
+  if (output.bodies)
+    bodies_ = std::make_unique<CsvWriter>(
+        directory + "/bodies.csv", std::vector<std::string>{"t", "id", "x", "y", "z", "qw", "qx", "qy", "qz", "vx",
+                                                            "vy", "vz", "wx", "wy", "wz"});
+  if (output.walls)
+    walls_ = std::make_unique<CsvWriter>(directory + "/walls.csv",
+                                         std::vector<std::string>{"t", "wall", "fx", "fy", "fz"});
+}
+
+void OutputWriter::record(const protocol::Engine& engine) {
+  const double t = engine.time();
+  if (bodies_) {
+    // Positions and orientations in the scene's terms: the template origin and frame.
+    const protocol::BodyStateView view = engine.bodies();
+    for (std::size_t b = 0; b < view.position.size(); ++b) {
+      const auto pose = protocol::template_pose(built_.origins[b], view.position[b], view.orientation[b]);
+      bodies_->cell(t).cell(static_cast<std::int64_t>(b));
+      for (int i = 0; i < 3; ++i) bodies_->cell(pose.position[i]);
+      bodies_->cell(pose.orientation.w()).cell(pose.orientation.x()).cell(pose.orientation.y()).cell(pose.orientation.z());
+      for (int i = 0; i < 3; ++i) bodies_->cell(view.velocity[b][i]);
+      for (int i = 0; i < 3; ++i) bodies_->cell(view.angular_velocity[b][i]);
+      bodies_->end_row();
+    }
+  }
+  if (walls_) {
+    for (std::size_t w = 0; w < built_.world.walls.size(); ++w) {
+      const Eigen::Vector3d force = engine.wall_force(static_cast<int>(w));
+      walls_->cell(t).cell(built_.world.walls[w].name).cell(force.x()).cell(force.y()).cell(force.z());
+      walls_->end_row();
+    }
+  }
+}
+
+void OutputWriter::progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) {
+  if (!terminal_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (start_steps_ < 0) {
+    start_steps_ = engine.steps_taken();
+    start_ = now;
+  }
+  if (now - last_progress_ < std::chrono::milliseconds(250) && fraction_done < 1.0) return;
+  last_progress_ = now;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double steps_per_s = elapsed > 0.0 ? static_cast<double>(engine.steps_taken() - start_steps_) / elapsed : 0.0;
+  const double eta = fraction_done > 0.0 ? elapsed * (1.0 - fraction_done) / fraction_done : 0.0;
+  std::fprintf(stderr, "\r%s %5.1f %%  t = %.4g s  %.0f steps/s  ETA %.0f s   ", stage.c_str(),
+               100.0 * fraction_done, engine.time(), steps_per_s, eta);
+  std::fflush(stderr);
+}
+
+void OutputWriter::finish() {
+  if (terminal_ && start_steps_ >= 0) std::fprintf(stderr, "\n");
+}
+
+}  // namespace shearbox::report

@@ -1,0 +1,36 @@
+// Writes a run's records as it goes: bodies.csv (output.bodies) and walls.csv (output.walls),
+// and one progress line on stderr when stderr is a terminal.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "protocol/run_observer.h"
+#include "protocol/world_builder.h"
+#include "report/csv_writer.h"
+#include "scene/scene_spec.h"
+
+namespace shearbox::report {
+
+class OutputWriter final : public protocol::RunObserver {
+ public:
+  OutputWriter(const std::string& directory, const scene::Output& output, const protocol::BuiltWorld& built);
+
+  void record(const protocol::Engine& engine) override;
+  void progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) override;
+  // Ends the progress line.
+  void finish();
+
+ private:
+  const protocol::BuiltWorld& built_;
+  std::unique_ptr<CsvWriter> bodies_;
+  std::unique_ptr<CsvWriter> walls_;
+  bool terminal_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_progress_{};
+  std::int64_t start_steps_ = -1;
+};
+
+}  // namespace shearbox::report

@@ -1,0 +1,216 @@
+#include "scene/json_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace shearbox::scene {
+
+void IssueList::add(std::string pointer, std::string reason) {
+  issues_.push_back(SceneIssue{std::move(pointer), std::move(reason)});
+}
+
+std::string child_pointer(const std::string& parent, std::string_view key) {
+  std::string pointer = parent + "/";
+  for (const char c : key) {
+    if (c == '~')
+      pointer += "~0";
+    else if (c == '/')
+      pointer += "~1";
+    else
+      pointer += c;
+  }
+  return pointer;
+}
+
+std::string child_pointer(const std::string& parent, std::size_t index) {
+  return parent + "/" + std::to_string(index);
+}
+
+std::string quote_value(const Json& value) {
+  constexpr std::size_t kLongest = 60;
+  std::string text = value.dump();
+  if (text.size() > kLongest) text = text.substr(0, kLongest) + "...";
+  return text;
+}
+
+std::string format_number(double value) { return fmt::format("{}", value); }
+
+bool Range::contains(double value) const {
+  const bool above = lower_end == End::open ? value > lower : value >= lower;
+  const bool below = upper_end == End::open ? value < upper : value <= upper;
+  return above && below;
+}
+
+std::string Range::describe() const {
+  const bool bounded_below = std::isfinite(lower);
+  const bool bounded_above = std::isfinite(upper);
+  if (bounded_below && bounded_above)
+    return fmt::format("in {}{}, {}{}", lower_end == End::open ? "(" : "[", format_number(lower),
+                       format_number(upper), upper_end == End::open ? ")" : "]");
+  if (bounded_below) return (lower_end == End::open ? "> " : ">= ") + format_number(lower);
+  return (upper_end == End::open ? "< " : "<= ") + format_number(upper);
+}
+
+Range greater_than(double lower) { return Range{.lower = lower, .lower_end = Range::End::open}; }
+Range at_least(double lower) { return Range{.lower = lower, .lower_end = Range::End::closed}; }
+Range interval(double lower, Range::End lower_end, double upper, Range::End upper_end) {
+  return Range{lower, lower_end, upper, upper_end};
+}
+
+void ValueReader::fail(std::string reason) const { issues_->add(pointer_, std::move(reason)); }
+
+std::optional<double> ValueReader::number(const Range& range) const {
+  if (!present()) return std::nullopt;
+  if (!json_->is_number()) {
+    fail("must be a number (got " + quote_value(*json_) + ")");
+    return std::nullopt;
+  }
+  const double value = json_->get<double>();
+  const bool unbounded = !std::isfinite(range.lower) && !std::isfinite(range.upper);
+  if (!unbounded && !range.contains(value)) {
+    fail("must be " + range.describe() + " (got " + quote_value(*json_) + ")");
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<std::int64_t> ValueReader::integer(std::int64_t minimum) const {
+  if (!present()) return std::nullopt;
+  // 2^63 as a double: every integral double below it converts to int64 exactly.
+  constexpr double kInt64Limit = 9223372036854775808.0;
+  const auto reject = [&] {
+    fail("must be an integer >= " + std::to_string(minimum) + " (got " + quote_value(*json_) + ")");
+    return std::nullopt;
+  };
+  if (json_->is_number_unsigned()) {
+    const auto value = json_->get<std::uint64_t>();
+    if (value > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) return reject();
+    return static_cast<std::int64_t>(value) >= minimum ? std::optional(static_cast<std::int64_t>(value))
+                                                       : reject();
+  }
+  if (json_->is_number_integer()) {
+    const auto value = json_->get<std::int64_t>();
+    return value >= minimum ? std::optional(value) : reject();
+  }
+  if (json_->is_number_float()) {
+    const double value = json_->get<double>();
+    if (value != std::floor(value) || value < -kInt64Limit || value >= kInt64Limit) return reject();
+    const auto integral = static_cast<std::int64_t>(value);
+    return integral >= minimum ? std::optional(integral) : reject();
+  }
+  return reject();
+}
+
+std::optional<std::uint64_t> ValueReader::unsigned_integer() const {
+  if (!present()) return std::nullopt;
+  if (json_->is_number_unsigned()) return json_->get<std::uint64_t>();
+  fail("must be an unsigned integer (got " + quote_value(*json_) + ")");
+  return std::nullopt;
+}
+
+std::optional<bool> ValueReader::boolean() const {
+  if (!present()) return std::nullopt;
+  if (json_->is_boolean()) return json_->get<bool>();
+  fail("must be true or false (got " + quote_value(*json_) + ")");
+  return std::nullopt;
+}
+
+std::optional<std::string> ValueReader::string() const {
+  if (!present()) return std::nullopt;
+  if (json_->is_string()) return json_->get<std::string>();
+  fail("must be a string (got " + quote_value(*json_) + ")");
+  return std::nullopt;
+}
+
+std::optional<std::vector<double>> ValueReader::numbers(std::size_t size, const Range& range) const {
+  if (!present()) return std::nullopt;
+  if (!json_->is_array() || json_->size() != size) {
+    fail("must be an array of " + std::to_string(size) + " numbers (got " + quote_value(*json_) + ")");
+    return std::nullopt;
+  }
+  std::vector<double> values;
+  bool valid = true;
+  for (const auto& element : elements()) {
+    const auto value = element.number(range);
+    valid = valid && value.has_value();
+    values.push_back(value.value_or(0.0));
+  }
+  if (!valid) return std::nullopt;
+  return values;
+}
+
+std::optional<Vec3> ValueReader::vec3(const Range& range) const {
+  const auto values = numbers(3, range);
+  if (!values) return std::nullopt;
+  return Vec3{(*values)[0], (*values)[1], (*values)[2]};
+}
+
+std::vector<ValueReader> ValueReader::elements() const {
+  std::vector<ValueReader> readers;
+  if (!present()) return readers;
+  if (!json_->is_array()) {
+    fail("must be an array (got " + quote_value(*json_) + ")");
+    return readers;
+  }
+  for (std::size_t i = 0; i < json_->size(); ++i)
+    readers.emplace_back(&(*json_)[i], child_pointer(pointer_, i), *issues_);
+  return readers;
+}
+
+ObjectReader::ObjectReader(const ValueReader& value) : value_(value) {
+  if (!value_.present()) return;
+  is_object_ = value_.json()->is_object();
+  if (!is_object_) value_.fail("must be an object (got " + quote_value(*value_.json()) + ")");
+}
+
+ObjectReader::~ObjectReader() {
+  if (!is_object_ || accept_all_) return;
+  std::string accepted;
+  for (const auto& key : accepted_) {
+    if (!accepted.empty()) accepted += ", ";
+    accepted += key;
+  }
+  for (const auto& [key, unused] : value_.json()->items()) {
+    if (std::find(accepted_.begin(), accepted_.end(), key) != accepted_.end()) continue;
+    value_.issues().add(child_pointer(value_.pointer(), key),
+                        accepted.empty() ? "unknown key (this object takes no keys)"
+                                         : "unknown key (accepted keys: " + accepted + ")");
+  }
+}
+
+const Json* ObjectReader::member(std::string_view key) {
+  if (std::find(accepted_.begin(), accepted_.end(), key) == accepted_.end()) accepted_.emplace_back(key);
+  if (!is_object_) return nullptr;
+  const auto found = value_.json()->find(key);
+  return found == value_.json()->end() ? nullptr : &*found;
+}
+
+bool ObjectReader::has(std::string_view key) { return member(key) != nullptr; }
+
+ValueReader ObjectReader::optional(std::string_view key) {
+  return ValueReader(member(key), child_pointer(value_.pointer(), key), value_.issues());
+}
+
+ValueReader ObjectReader::required(std::string_view key) {
+  ValueReader reader = optional(key);
+  // Inside an absent or mistyped object the missing member is not reported again.
+  if (!reader.present() && is_object_) reader.fail("is required");
+  return reader;
+}
+
+void ObjectReader::refuse(std::string_view key, const std::string& reason) {
+  const ValueReader reader = optional(key);
+  if (reader.present()) reader.fail(reason);
+}
+
+std::vector<std::pair<std::string, ValueReader>> ObjectReader::members() {
+  std::vector<std::pair<std::string, ValueReader>> result;
+  if (!is_object_) return result;
+  accept_all_ = true;
+  for (const auto& [key, value] : value_.json()->items())
+    result.emplace_back(key, ValueReader(&value, child_pointer(value_.pointer(), key), value_.issues()));
+  return result;
+}
+
+}  // namespace shearbox::scene

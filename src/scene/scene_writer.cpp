@@ -1,0 +1,177 @@
+// print_scene: SceneSpec -> JSON in the scene schema, every default written out, so the printed
+// scene is the complete record of a run and reads back equal.
+#include <fmt/format.h>
+
+#include "scene/json_reader.h"
+#include "scene/scene_names.h"
+#include "scene/scene_parser.h"
+
+namespace shearbox::scene {
+
+namespace {
+
+template <typename Enum, std::size_t N>
+Json name_json(const NameTable<Enum, N>& table, Enum value) {
+  return std::string(name_of(table, value));
+}
+
+Json material_json(const Material& material) {
+  if (material.rigid) return Json{{"rigid", true}};
+  return Json{{"rigid", false},
+              {"density", material.density},
+              {"youngs_modulus", material.youngs_modulus},
+              {"poisson_ratio", material.poisson_ratio}};
+}
+
+Json interaction_json(const Interaction& interaction) {
+  return Json{{"materials", {interaction.material_a, interaction.material_b}},
+              {"friction", interaction.friction},
+              {"restitution", interaction.restitution}};
+}
+
+Json template_json(const ClumpTemplate& clump_template) {
+  if (clump_template.pair_overlap) return Json{{"pair_overlap", *clump_template.pair_overlap}};
+  Json spheres = Json::array();
+  for (const auto& sphere : clump_template.spheres)
+    spheres.push_back(Json{{"center", sphere.center}, {"diameter", sphere.diameter}});
+  return Json{{"spheres", spheres}};
+}
+
+Json body_json(const Body& body) {
+  Json json;
+  if (body.shape == BodyShape::sphere) {
+    json["shape"] = kSphereTemplate;
+    json["radius"] = body.radius;
+  } else {
+    json["template"] = body.template_name;
+    json["diameter"] = body.diameter;
+  }
+  json["material"] = body.material;
+  json["position"] = body.position;
+  if (body.shape == BodyShape::clump) json["orientation"] = body.orientation;
+  json["velocity"] = body.velocity;
+  json["angular_velocity"] = body.angular_velocity;
+  return json;
+}
+
+Json wall_json(const Wall& wall) {
+  return Json{{"name", wall.name},
+              {"material", wall.material},
+              {"point", wall.point},
+              {"normal", wall.normal},
+              {"velocity", wall.velocity}};
+}
+
+Json population_json(const ParticlePopulation& population) {
+  const SizeDistribution& size = population.diameter;
+  Json json{{"template", population.template_name},
+            {"material", population.material},
+            {"diameter",
+             {{"mean", size.mean},
+              {"min_factor", size.min_factor},
+              {"max_factor", size.max_factor},
+              {"distribution", name_json(kDistributionNames, size.distribution)}}}};
+  if (population.count) json["count"] = *population.count;
+  if (population.total_mass) json["total_mass"] = *population.total_mass;
+  if (population.insertion_region)
+    json["insertion_region"] = Json{{"min", (*population.insertion_region)[0]}, {"max", (*population.insertion_region)[1]}};
+  return json;
+}
+
+Json shear_box_json(const ShearBox& box) {
+  return Json{{"length", box.length},
+              {"width", box.width},
+              {"upper_height", box.upper_height},
+              {"lower_height", box.lower_height},
+              {"gap", box.gap},
+              {"plate_mass", box.plate_mass},
+              {"side_wall_material", box.side_wall_material},
+              {"cover_material", box.cover_material}};
+}
+
+Json protocol_json(const Protocol& protocol) {
+  Json json{{"type", name_json(kProtocolNames, protocol.type)}};
+  if (protocol.type == ProtocolType::free) {
+    json["duration"] = protocol.duration;
+    return json;
+  }
+  json["normal_load"] = protocol.normal_load;
+  json["shear_velocity"] = protocol.shear_velocity;
+  json["shear_displacement"] = protocol.shear_displacement;
+  json["average_window"] = protocol.average_window;
+  json["growth"] = Json{{"initial_size_factor", protocol.growth.initial_size_factor},
+                        {"duration", protocol.growth.duration},
+                        {"settle_time", protocol.growth.settle_time}};
+  json["loading"] = Json{{"kinetic_energy_fraction", protocol.loading.kinetic_energy_fraction},
+                         {"plate_speed_fraction", protocol.loading.plate_speed_fraction},
+                         {"min_duration", protocol.loading.min_duration},
+                         {"max_duration", protocol.loading.max_duration}};
+  return json;
+}
+
+Json dem_json(const DemNumerics& dem) {
+  Json json;
+  if (dem.time_step) json["time_step"] = *dem.time_step;
+  if (dem.time_step_fraction) json["time_step_fraction"] = *dem.time_step_fraction;
+  json["force_time_step"] = dem.force_time_step;
+  json["reference_overlap"] = dem.reference_overlap;
+  json["contact_law"] = name_json(kContactLawNames, dem.contact_law);
+  json["rotation_scheme"] = name_json(kRotationSchemeNames, dem.rotation_scheme);
+  json["neighbour_skin"] = dem.neighbour_skin;
+  json["threads"] = dem.threads;
+  json["mass_properties"] = name_json(kMassPropertiesNames, dem.mass_properties);
+  json["voxel_resolution"] = dem.voxel_resolution;
+  return json;
+}
+
+// Each element of `items` converted by `to_json`, as a JSON array.
+template <typename T, typename Convert>
+Json array_json(const std::vector<T>& items, Convert to_json) {
+  Json json = Json::array();
+  for (const auto& item : items) json.push_back(to_json(item));
+  return json;
+}
+
+// A name -> value object of named items (materials, templates).
+template <typename T, typename Convert>
+Json named_json(const std::vector<T>& items, Convert to_json) {
+  Json json = Json::object();
+  for (const auto& item : items) json[item.name] = to_json(item);
+  return json;
+}
+
+}  // namespace
+
+std::string print_scene(const SceneSpec& scene) {
+  Json json;
+  json["seed"] = scene.seed;
+  json["gravity"] = scene.gravity;
+  json["scale"] = Json{{"alpha", scene.scale.alpha}};
+  json["materials"] = named_json(scene.materials, material_json);
+  json["interactions"] = array_json(scene.interactions, interaction_json);
+  json["clump_templates"] = named_json(scene.clump_templates, template_json);
+  json["bodies"] = array_json(scene.bodies, body_json);
+  json["walls"] = array_json(scene.walls, wall_json);
+  json["particles"] = array_json(scene.particles, population_json);
+  if (scene.shear_box) json["shear_box"] = shear_box_json(*scene.shear_box);
+  json["protocol"] = protocol_json(scene.protocol);
+  json["numerics"] = Json{{"dem", dem_json(scene.numerics.dem)}};
+  json["output"] = Json{{"interval", scene.output.interval},
+                        {"bodies", scene.output.bodies},
+                        {"walls", scene.output.walls}};
+  return json.dump(2);
+}
+
+std::string scene_hash(const SceneSpec& scene) {
+  // FNV-1a, 64 bits.
+  constexpr std::uint64_t kOffsetBasis = 14695981039346656037ULL;
+  constexpr std::uint64_t kPrime = 1099511628211ULL;
+  std::uint64_t hash = kOffsetBasis;
+  for (const char c : print_scene(scene)) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= kPrime;
+  }
+  return fmt::format("{:016x}", hash);
+}
+
+}  // namespace shearbox::scene
