@@ -2,6 +2,7 @@
 // shipped scenes pass and print a resolved scene that reads back equal.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>

@@ -265,7 +265,7 @@ TEST(SceneBadInputs, CollectsEveryIssue) {
 TEST(SceneBadInputs, TooManyParticlesRefusedFast) {
   const auto start = std::chrono::steady_clock::now();
   expect_issue(kBaseScene, {{"/particles/count", "1e12"}}, "/particles",
-               "estimated solid volume 6.5449846949787e+05 m^3");
+               "estimated solid volume 670206 m^3 is 6.61932e+09 of the shear box volume 0.00010125 m^3");
   expect_issue(kBaseScene, {{"/particles/count", "1e12"}}, "/particles", "more than 0.74");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
@@ -279,7 +279,7 @@ TEST(SceneBadInputs, TooMuchMassForTheInsertionRegion) {
                    "insertion_region": {"min": [0, 0, 0], "max": [0.01, 0.01, 0.01]}}],
     "protocol": {"type": "free", "duration": 1}
   })";
-  expect_issue(json, {}, "/particles/0", "estimated solid volume 0.0004 m^3");
+  expect_issue(json, {}, "/particles/0", "estimated solid volume 0.0004 m^3 is 400 of the insertion region volume 1e-06 m^3");
 }
 
 TEST(SceneBadInputs, MalformedJsonGivesLineAndColumn) {
@@ -320,7 +320,7 @@ constexpr const char* kDirectShearEveryField = R"({
                "average_window": [0.001, 0.002],
                "growth": {"initial_size_factor": 0.6, "duration": 0.3, "settle_time": 0.05},
                "loading": {"kinetic_energy_fraction": 2e-4, "plate_speed_fraction": 3e-3,
-                           "min_duration": 0.07, "max_duration": 0.9}},
+                           "ramp_duration": 0.03, "min_duration": 0.07, "max_duration": 0.9}},
   "numerics": {"dem": {"time_step": 1e-6, "reference_overlap": 0.2, "neighbour_skin": 0.4, "voxel_resolution": 10}},
   "output": {"interval": 0.001}
 })";
@@ -393,6 +393,7 @@ TEST(SceneScale, AlphaFourScalesEveryFieldByItsFactor) {
   EXPECT_EQ(p_b.growth.settle_time, p_a.growth.settle_time * time);
   EXPECT_EQ(p_b.loading.kinetic_energy_fraction, p_a.loading.kinetic_energy_fraction);
   EXPECT_EQ(p_b.loading.plate_speed_fraction, p_a.loading.plate_speed_fraction);
+  EXPECT_EQ(p_b.loading.ramp_duration, p_a.loading.ramp_duration * time);
   EXPECT_EQ(p_b.loading.min_duration, p_a.loading.min_duration * time);
   EXPECT_EQ(p_b.loading.max_duration, p_a.loading.max_duration * time);
   EXPECT_EQ(*b.numerics.dem.time_step, *a.numerics.dem.time_step * time);
@@ -435,7 +436,8 @@ TEST(SceneOverrides, NumberStringAndCreatedMembers) {
 }
 
 TEST(SceneOverrides, PathThroughANumberIsAnIssue) {
-  expect_issue(kBaseScene, {{"/seed/x", "1"}}, "/seed/x", "cannot apply --set: /seed is not an object or an array");
+  expect_issue(kBaseScene, {{"/protocol/normal_load/x", "1"}}, "/protocol/normal_load/x",
+               "cannot apply --set: /protocol/normal_load is not an object or an array");
   expect_issue(kBaseScene, {{"/bodies/5/radius", "1"}}, "/bodies/5/radius", "/bodies has no element \"5\"");
 }
 

@@ -1,10 +1,13 @@
 // shearbox run SCENE [--backend dem] --out DIR: one run of the scene's protocol.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "dem/dem_engine.h"
+#include "protocol/direct_shear.h"
 #include "protocol/free_protocol.h"
+#include "protocol/shear_box.h"
 #include "protocol/world_builder.h"
 #include "report/output_writer.h"
 #include "report/run_summary.h"
@@ -33,22 +36,52 @@ std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& regio
           Eigen::Vector3d(region[1][0], region[1][1], region[1][2])};
 }
 
-void run(const RunOptions& options) {
-  const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
-  if (scene.protocol.type != scene::ProtocolType::free)
-    throw std::invalid_argument("/protocol/type: only the free protocol runs in this version");
-  std::filesystem::create_directories(options.out_directory);
-
+void run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
   protocol::BuiltWorld built = protocol::build_world(scene);
   clump::Random random(scene.seed);
   for (std::size_t p = 0; p < scene.particles.size(); ++p)
     protocol::insert_population(scene, p, to_region(*scene.particles[p].insertion_region), 1.0, random, built);
-
   const auto engine = make_engine(options.backend, built.world, scene, options.threads);
-  report::OutputWriter writer(options.out_directory, scene.output, built);
+  report::OutputWriter writer(options.out_directory, scene, built);
   const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
+}
+
+void run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
+  protocol::BuiltWorld built = protocol::build_world(scene);
+  const scene::ShearBox& box = *scene.shear_box;
+  // Flanges as wide as the shear displacement plus the largest particle.
+  double largest_diameter = 0.0;
+  for (const auto& population : scene.particles)
+    largest_diameter = std::max(largest_diameter, population.diameter.mean * population.diameter.max_factor);
+  const protocol::ShearBoxWalls walls = protocol::add_shear_box_walls(
+      box, protocol::material_index(scene, box.side_wall_material), protocol::material_index(scene, box.cover_material),
+      scene.protocol.shear_displacement + 2.0 * largest_diameter, built.world);
+  const protocol::ShearBoxLevels levels = protocol::shear_box_levels(box);
+  const std::array<Eigen::Vector3d, 2> interior{Eigen::Vector3d(-0.5 * box.length, -0.5 * box.width, levels.bottom),
+                                                Eigen::Vector3d(0.5 * box.length, 0.5 * box.width, levels.plate_start)};
+  const double initial_size = scene.protocol.growth.initial_size_factor;
+  clump::Random random(scene.seed);
+  for (std::size_t p = 0; p < scene.particles.size(); ++p)
+    protocol::insert_population(scene, p, interior, initial_size, random, built);
+
+  const auto engine = make_engine(options.backend, built.world, scene, options.threads);
+  engine->set_size_scale(initial_size);
+  report::OutputWriter writer(options.out_directory, scene, built);
+  const protocol::DirectShearResult result =
+      protocol::run_direct_shear(*engine, built, walls, scene, protocol::DirectShearOptions{}, writer);
+  writer.finish();
+  report::write_summary(options.out_directory, report::direct_shear_summary(result, *engine, scene));
+}
+
+void run(const RunOptions& options) {
+  const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
+  std::filesystem::create_directories(options.out_directory);
+  if (scene.protocol.type == scene::ProtocolType::free)
+    run_free_protocol(options, scene);
+  else
+    run_direct_shear_protocol(options, scene);
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ void pair_forces(const DemModel& model, DemData& data, int threads) {
     max_ratio = std::max(max_ratio, slot.overlap_ratio);
   }
   data.contact_count = contacts;
+  data.particle_contact_count = contacts;
   data.max_overlap_ratio = max_ratio;
 }
 
@@ -358,7 +359,7 @@ protocol::BodyStateView DemEngine::bodies() const {
 }
 
 protocol::ContactStatistics DemEngine::contact_statistics() const {
-  return {data_.contact_count, data_.max_overlap_ratio};
+  return {data_.contact_count, data_.particle_contact_count, data_.max_overlap_ratio};
 }
 
 void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {

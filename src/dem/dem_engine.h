@@ -39,6 +39,7 @@ class DemEngine final : public protocol::Engine {
   Eigen::Vector3d wall_force(int wall) const override { return data_.wall_force[wall]; }
   Eigen::Vector3d wall_point(int wall) const override { return data_.wall_point[wall]; }
   void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) override { data_.wall_velocity[wall] = velocity; }
+  void move_wall(int wall, const Eigen::Vector3d& point) override { data_.wall_point[wall] = point; }
   void set_external_force(int body, const Eigen::Vector3d& force) override { data_.external_force[body] = force; }
   void set_size_scale(double factor) override;
 

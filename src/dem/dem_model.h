@@ -101,7 +101,8 @@ struct DemData {
   std::int64_t neighbour_builds = 0;
 
   // statistics of the last step
-  std::int64_t contact_count = 0;
+  std::int64_t contact_count = 0;           // all contacts in force
+  std::int64_t particle_contact_count = 0;  // sphere-sphere contacts in force
   double max_overlap_ratio = 0.0;
 };
 

@@ -77,6 +77,7 @@ struct BodyStateView {
 
 struct ContactStatistics {
   std::int64_t contact_count = 0;    // sphere-sphere and sphere-wall contacts in force
+  std::int64_t particle_contact_count = 0;  // sphere-sphere contacts in force
   double max_overlap_ratio = 0.0;    // largest overlap / smaller radius, this step
 };
 
@@ -114,6 +115,8 @@ class Engine {
   virtual Eigen::Vector3d wall_force(int wall) const = 0;
   virtual Eigen::Vector3d wall_point(int wall) const = 0;
   virtual void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) = 0;
+  // Puts a wall's point elsewhere at once (the plate lowered onto the packing), m.
+  virtual void move_wall(int wall, const Eigen::Vector3d& point) = 0;
 
   // Multiplies every sphere radius and offset by `factor` relative to the definition (the growth
   // stage). Masses and inertias keep their full-size values, so the stable time step does not

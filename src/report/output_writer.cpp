@@ -7,9 +7,17 @@
 
 namespace shearbox::report {
 
-OutputWriter::OutputWriter(const std::string& directory, const scene::Output& output,
+OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec& scene,
                            const protocol::BuiltWorld& built)
     : built_(built), terminal_(isatty(STDERR_FILENO) != 0) {
+  const scene::Output& output = scene.output;
+  if (scene.protocol.type == scene::ProtocolType::direct_shear)
+    series_ = std::make_unique<CsvWriter>(
+        directory + "/series.csv",
+        std::vector<std::string>{"t", "stage", "shear_displacement", "x_star", "plate_z", "z_star", "F_N", "F_S", "mu_b",
+                                 "contacts", "max_overlap_ratio", "kinetic_energy", "F_S_upper_x_minus",
+                                 "F_S_upper_x_plus", "F_S_upper_y", "F_S_plate", "F_S_upper_flange", "plate_force_z",
+                                 "bottom_force_z", "lower_box_force_x"});
   if (output.bodies)
     bodies_ = std::make_unique<CsvWriter>(
         directory + "/bodies.csv", std::vector<std::string>{"t", "id", "x", "y", "z", "qw", "qx", "qy", "qz", "vx",
@@ -43,10 +51,23 @@ void OutputWriter::record(const protocol::Engine& engine) {
   }
 }
 
+void OutputWriter::series(const protocol::ShearSeriesRecord& r) {
+  shear_displacement_ = r.shear_displacement;
+  if (!series_) return;
+  series_->cell(r.time).cell(r.stage).cell(r.shear_displacement).cell(r.x_star).cell(r.plate_z).cell(r.z_star);
+  series_->cell(r.normal_force).cell(r.shear_force).cell(r.mu_b).cell(r.contacts).cell(r.max_overlap_ratio);
+  series_->cell(r.kinetic_energy);
+  for (const double part : r.shear_force_parts) series_->cell(part);
+  series_->cell(r.plate_force_z).cell(r.bottom_force_z).cell(r.lower_box_force_x);
+  series_->end_row();
+}
+
 void OutputWriter::progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) {
   if (!terminal_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (start_steps_ < 0) {
+  if (start_steps_ < 0 || stage != stage_) {
+    if (start_steps_ >= 0) std::fprintf(stderr, "\n");
+    stage_ = stage;
     start_steps_ = engine.steps_taken();
     start_ = now;
   }
@@ -55,8 +76,8 @@ void OutputWriter::progress(const std::string& stage, double fraction_done, cons
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double steps_per_s = elapsed > 0.0 ? static_cast<double>(engine.steps_taken() - start_steps_) / elapsed : 0.0;
   const double eta = fraction_done > 0.0 ? elapsed * (1.0 - fraction_done) / fraction_done : 0.0;
-  std::fprintf(stderr, "\r%s %5.1f %%  t = %.4g s  %.0f steps/s  ETA %.0f s   ", stage.c_str(),
-               100.0 * fraction_done, engine.time(), steps_per_s, eta);
+  std::fprintf(stderr, "\r%-8s %5.1f %%  t = %.4g s  shear displacement = %.4g m  %.0f steps/s  ETA %.0f s   ",
+               stage.c_str(), 100.0 * fraction_done, engine.time(), shear_displacement_, steps_per_s, eta);
   std::fflush(stderr);
 }
 

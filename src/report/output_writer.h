@@ -1,5 +1,5 @@
-// Writes a run's records as it goes: bodies.csv (output.bodies) and walls.csv (output.walls),
-// and one progress line on stderr when stderr is a terminal.
+// Writes a run's records as it goes: series.csv (direct_shear), bodies.csv (output.bodies) and
+// walls.csv (output.walls), and one progress line on stderr when stderr is a terminal.
 #pragma once
 
 #include <chrono>
@@ -16,21 +16,25 @@ namespace shearbox::report {
 
 class OutputWriter final : public protocol::RunObserver {
  public:
-  OutputWriter(const std::string& directory, const scene::Output& output, const protocol::BuiltWorld& built);
+  OutputWriter(const std::string& directory, const scene::SceneSpec& scene, const protocol::BuiltWorld& built);
 
   void record(const protocol::Engine& engine) override;
   void progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) override;
+  void series(const protocol::ShearSeriesRecord& record) override;
   // Ends the progress line.
   void finish();
 
  private:
   const protocol::BuiltWorld& built_;
+  std::unique_ptr<CsvWriter> series_;
   std::unique_ptr<CsvWriter> bodies_;
   std::unique_ptr<CsvWriter> walls_;
   bool terminal_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_progress_{};
   std::int64_t start_steps_ = -1;
+  std::string stage_;
+  double shear_displacement_ = 0.0;  // m, of the last series record
 };
 
 }  // namespace shearbox::report

@@ -11,18 +11,17 @@ nlohmann::json energy_json(const protocol::MechanicalEnergy& e) {
           {"elastic", e.elastic},             {"total", e.total()}};
 }
 
-}  // namespace
-
-nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const protocol::Engine& engine,
-                                const scene::SceneSpec& scene) {
+// What every run reports: the engine, its speed, and where the result came from.
+nlohmann::json run_summary(const char* protocol, std::int64_t steps_taken, double wall_time_s,
+                           const protocol::Engine& engine, const scene::SceneSpec& scene) {
   const protocol::EngineInfo info = engine.info();
-  const double steps = static_cast<double>(result.steps);
+  const double steps = static_cast<double>(steps_taken);
   const double bodies = static_cast<double>(engine.bodies().position.size());
-  const double per_second = result.wall_time_s > 0.0 ? 1.0 / result.wall_time_s : 0.0;
+  const double per_second = wall_time_s > 0.0 ? 1.0 / wall_time_s : 0.0;
   nlohmann::json summary;
   summary["backend"] = engine.backend_name();
-  summary["protocol"] = "free";
-  summary["steps"] = result.steps;
+  summary["protocol"] = protocol;
+  summary["steps"] = steps_taken;
   summary["time_step"] = engine.time_step();
   summary["time_step_limit"] = info.time_step_limit;
   summary["rayleigh_time_step"] = info.rayleigh_time_step;
@@ -30,19 +29,68 @@ nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const pro
   summary["threads"] = info.threads;
   summary["bodies"] = static_cast<std::int64_t>(bodies);
   summary["spheres"] = engine.sphere_count();
-  summary["wall_time_s"] = result.wall_time_s;
+  summary["wall_time_s"] = wall_time_s;
   summary["sphere_steps_per_s"] = static_cast<double>(engine.sphere_count()) * steps * per_second;
   summary["body_steps_per_s"] = bodies * steps * per_second;
   summary["neighbour_rebuilds"] = info.neighbour_rebuilds;
+  summary["provenance"] = {{"version", SHEARBOX_VERSION},
+                           {"git_commit", SHEARBOX_GIT_COMMIT},
+                           {"scene_hash", scene::scene_hash(scene)}};
+  return summary;
+}
+
+}  // namespace
+
+nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const protocol::Engine& engine,
+                                const scene::SceneSpec& scene) {
+  nlohmann::json summary = run_summary("free", result.steps, result.wall_time_s, engine, scene);
   summary["max_overlap_ratio"] = result.max_overlap_ratio;
   summary["max_overlap_ratio_p99"] = result.overlap_ratio_p99;
   // Without moving walls or external forces the loss is what damping and friction dissipated.
   summary["energy"] = {{"initial", energy_json(result.energy_initial)},
                        {"final", energy_json(result.energy_final)},
                        {"loss", result.energy_initial.total() - result.energy_final.total()}};
-  summary["provenance"] = {{"version", SHEARBOX_VERSION},
-                           {"git_commit", SHEARBOX_GIT_COMMIT},
-                           {"scene_hash", scene::scene_hash(scene)}};
+  return summary;
+}
+
+nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, const protocol::Engine& engine,
+                                    const scene::SceneSpec& scene) {
+  std::int64_t steps = 0;
+  double wall_time = 0.0;
+  double max_overlap = 0.0;
+  nlohmann::json stages;
+  for (std::size_t i = 0; i < result.stages.size(); ++i) {
+    const auto& stage = result.stages[i];
+    steps += stage.steps;
+    wall_time += stage.wall_time_s;
+    max_overlap = std::max(max_overlap, stage.max_overlap_ratio);
+    stages[protocol::stage_name(static_cast<protocol::ShearStage>(i))] = {
+        {"steps", stage.steps},
+        {"wall_time_s", stage.wall_time_s},
+        {"end_time", stage.end_time},
+        {"max_overlap_ratio", stage.max_overlap_ratio},
+        {"max_overlap_ratio_p99", stage.overlap_ratio_p99}};
+  }
+  nlohmann::json summary = run_summary("direct_shear", steps, wall_time, engine, scene);
+  summary["mu_b_mean"] = result.mu_b_mean;
+  summary["mu_b_peak"] = result.mu_b_peak;
+  summary["x_star_at_peak"] = result.x_star_at_peak;
+  summary["dilation_final"] = result.dilation_final;
+  summary["packing_fraction"] = result.packing_fraction;
+  summary["coordination_number"] = result.coordination_number;
+  summary["escaped_particles"] = result.escaped_particles;
+  summary["loading_converged"] = result.loading_converged;
+  summary["mean_diameter"] = result.mean_diameter;
+  summary["plate_z_after_loading"] = result.plate_z_after_loading;
+  summary["max_overlap_ratio"] = max_overlap;
+  summary["max_overlap_ratio_per_stage"] = {{"growth", result.stages[0].max_overlap_ratio},
+                                            {"loading", result.stages[1].max_overlap_ratio},
+                                            {"shear", result.stages[2].max_overlap_ratio}};
+  summary["stages"] = stages;
+  summary["checks"] = {{"plate_force_mean", result.plate_force_mean},
+                       {"plate_force_error", result.plate_force_error},
+                       {"lower_box_force_x_mean", result.lower_box_force_x_mean},
+                       {"shear_balance_error", result.shear_balance_error}};
   return summary;
 }
 

@@ -278,6 +278,7 @@ LoadingStage read_loading(const ValueReader& value) {
   LoadingStage loading;
   set_if(reader.optional("kinetic_energy_fraction").number(greater_than(0.0)), loading.kinetic_energy_fraction);
   set_if(reader.optional("plate_speed_fraction").number(greater_than(0.0)), loading.plate_speed_fraction);
+  set_if(reader.optional("ramp_duration").number(at_least(0.0)), loading.ramp_duration);
   set_if(reader.optional("min_duration").number(at_least(0.0)), loading.min_duration);
   const ValueReader max_duration = reader.optional("max_duration");
   set_if(max_duration.number(at_least(0.0)), loading.max_duration);

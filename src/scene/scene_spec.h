@@ -25,7 +25,7 @@ struct Material {
   bool rigid = false;
   double density = 0.0;          // kg/m^3; required unless rigid (then 0 and unused)
   double youngs_modulus = 0.0;   // Pa; required unless rigid
-  double poisson_ratio = 0.3;    // dimensionless, in [-1, 0.5); default 0.3 (NOTES.md)
+  double poisson_ratio = 0.3;    // dimensionless, in (-1, 0.5); default 0.3 (NOTES.md)
   bool operator==(const Material&) const = default;
 };
 
@@ -132,6 +132,8 @@ struct GrowthStage {
 };
 
 struct LoadingStage {
+  // The plate is first lowered onto the packing, then the load rises linearly from 0 to P.
+  double ramp_duration = 0.02;            // s; default 0.02
   // Steady state: kinetic energy per particle below this fraction of m g D (m, D the mean
   // particle mass and diameter) and the plate speed below this fraction of sqrt(g D).
   double kinetic_energy_fraction = 1e-4;  // default 1e-4

@@ -1,6 +1,7 @@
 #include "scene/scene_validation.h"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <cstdint>
 #include <map>
 #include <numbers>
@@ -137,7 +138,7 @@ void check_interactions_complete(const SceneSpec& scene, const ScenePointers& po
     add_moving(scene.bodies[i].material, child_pointer(child_pointer("/bodies", i), "material"), false);
   for (std::size_t i = 0; i < scene.particles.size(); ++i) {
     const ParticlePopulation& population = scene.particles[i];
-    const bool many = !population.count || *population.count >= 2;  // total_mass counts as many
+    const bool many = population.total_mass || population.count.value_or(0) >= 2;  // total_mass counts as many
     add_moving(population.material, child_pointer(pointers.populations[i], "material"), many);
   }
   std::vector<std::pair<std::string, std::string>> walls;  // material, pointer
@@ -212,12 +213,15 @@ double estimated_solid_volume(const SceneSpec& scene, const ParticlePopulation& 
          mean_cubed_diameter_factor(population.diameter);
 }
 
+// Derived values in messages: six significant digits.
+std::string format_estimate(double value) { return fmt::format("{:.6g}", value); }
+
 void check_fill(double solid_volume, double container_volume, const std::string& container,
                 const std::string& pointer, IssueList& issues) {
   if (container_volume <= 0.0 || solid_volume <= kMaxSolidFraction * container_volume) return;
-  issues.add(pointer, "the particles' estimated solid volume " + format_number(solid_volume) + " m^3 is " +
-                          format_number(solid_volume / container_volume) + " of the " + container + " volume " +
-                          format_number(container_volume) + " m^3, more than " + format_number(kMaxSolidFraction) +
+  issues.add(pointer, "the particles' estimated solid volume " + format_estimate(solid_volume) + " m^3 is " +
+                          format_estimate(solid_volume / container_volume) + " of the " + container + " volume " +
+                          format_estimate(container_volume) + " m^3, more than " + format_number(kMaxSolidFraction) +
                           "; give fewer particles or a larger " + container);
 }
 
@@ -238,7 +242,7 @@ void check_box(const SceneSpec& scene, const ScenePointers& pointers, IssueList&
     }
     if (smallest_sphere > 0.0 && box.gap >= smallest_sphere)
       issues.add("/shear_box/gap", "must be smaller than the smallest sphere diameter of the particles, " +
-                                       format_number(smallest_sphere) + " m (got " + format_number(box.gap) + ")");
+                                       format_estimate(smallest_sphere) + " m (got " + format_number(box.gap) + ")");
     const double box_volume = box.length * box.width * (box.upper_height + box.lower_height + box.gap);
     check_fill(solid_volume, box_volume, "shear box", "/particles", issues);
     return;

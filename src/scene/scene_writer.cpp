@@ -104,6 +104,7 @@ Json protocol_json(const Protocol& protocol) {
                         {"settle_time", protocol.growth.settle_time}};
   json["loading"] = Json{{"kinetic_energy_fraction", protocol.loading.kinetic_energy_fraction},
                          {"plate_speed_fraction", protocol.loading.plate_speed_fraction},
+                         {"ramp_duration", protocol.loading.ramp_duration},
                          {"min_duration", protocol.loading.min_duration},
                          {"max_duration", protocol.loading.max_duration}};
   return json;

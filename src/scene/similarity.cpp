@@ -24,6 +24,18 @@ void visit_vec3(Vec3& vector, Dimension dimension, const std::function<void(doub
   for (double& component : vector) visit(component, dimension);
 }
 
+void visit_direct_shear_fields(Protocol& protocol, const std::function<void(double&, Dimension)>& visit) {
+  visit(protocol.normal_load, Dimension::force);
+  visit(protocol.shear_velocity, Dimension::velocity);
+  visit(protocol.shear_displacement, Dimension::length);
+  for (double& end : protocol.average_window) visit(end, Dimension::length);
+  visit(protocol.growth.duration, Dimension::time);
+  visit(protocol.growth.settle_time, Dimension::time);
+  visit(protocol.loading.ramp_duration, Dimension::time);
+  visit(protocol.loading.min_duration, Dimension::time);
+  visit(protocol.loading.max_duration, Dimension::time);
+}
+
 }  // namespace
 
 void for_each_dimensional_field(SceneSpec& scene, const std::function<void(double&, Dimension)>& visit) {
@@ -54,17 +66,7 @@ void for_each_dimensional_field(SceneSpec& scene, const std::function<void(doubl
   // Only the fields of the protocol's type: the others keep their defaults, as printed.
   Protocol& protocol = scene.protocol;
   if (protocol.type == ProtocolType::free) visit(protocol.duration, Dimension::time);
-  if (protocol.type == ProtocolType::direct_shear) {
-    visit_direct_shear_fields(protocol, visit);
-  }
-  if (scene.numerics, Dimension::force);
-  visit(protocol.shear_velocity, Dimension::velocity);
-  visit(protocol.shear_displacement, Dimension::length);
-  for (double& end : protocol.average_window) visit(end, Dimension::length);
-  visit(protocol.growth.duration, Dimension::time);
-  visit(protocol.growth.settle_time, Dimension::time);
-  visit(protocol.loading.min_duration, Dimension::time);
-  visit(protocol.loading.max_duration, Dimension::time);
+  if (protocol.type == ProtocolType::direct_shear) visit_direct_shear_fields(protocol, visit);
   if (scene.numerics.dem.time_step) visit(*scene.numerics.dem.time_step, Dimension::time);
   visit(scene.output.interval, Dimension::time);
 }

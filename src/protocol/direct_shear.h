@@ -1,0 +1,78 @@
+// The `direct_shear` protocol: the paper's three stages on any engine.
+//
+//   growth   particles inserted at random at initial_size_factor of their size inside the closed
+//            box grow linearly to full size over growth.duration, then settle for settle_time
+//   loading  the plate is lowered onto the packing and left free (top_plate.h) while the load
+//            rises from 0 to P over ramp_duration; the stage ends at steady state: kinetic
+//            energy per particle below kinetic_energy_fraction * m g D and plate speed below
+//            plate_speed_fraction * sqrt(g D) (m, D the mean particle mass and diameter), once
+//            min_duration has passed, or at max_duration (then `loading_converged` is false)
+//   shear    the lower box moves at shear_velocity along +x until shear_displacement
+//
+// Measured (Eqs. 14-16 of the paper): F_N = P + W_P + W_M (W_M: particles whose centre of mass
+// is above the shear plane z = 0), F_S = the x-forces of the particles on the upper box (its four
+// side walls, the plate and the upper flange, each also reported), mu_b = F_S / F_N, x* = x / D,
+// z* = (plate height - plate height when shear starts) / D. Records average the forces over the
+// output interval.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "protocol/engine.h"
+#include "protocol/run_observer.h"
+#include "protocol/shear_box.h"
+#include "protocol/top_plate.h"
+#include "protocol/world_builder.h"
+#include "scene/scene_spec.h"
+
+namespace shearbox::protocol {
+
+enum class ShearStage { growth, loading, shear };
+const char* stage_name(ShearStage stage);
+
+struct StageFigures {
+  std::int64_t steps = 0;
+  double wall_time_s = 0.0;
+  double end_time = 0.0;             // s, simulated
+  double max_overlap_ratio = 0.0;    // largest seen at any step of the stage
+  double overlap_ratio_p99 = 0.0;    // over the contacts at the records of the stage
+};
+
+struct DirectShearResult {
+  std::array<StageFigures, 3> stages;  // growth, loading, shear
+  bool loading_converged = false;
+  double mean_diameter = 0.0;           // m, D of x* and z*
+  double plate_z_after_loading = 0.0;   // m
+  double packing_fraction = 0.0;        // after loading: particle volume / box volume below the plate
+  double coordination_number = 0.0;     // after loading: 2 x sphere-sphere contacts / particles
+  double mu_b_mean = 0.0;               // over average_window (per-step mu_b)
+  double mu_b_peak = 0.0;               // largest record during shear
+  double x_star_at_peak = 0.0;
+  double dilation_final = 0.0;          // z* at the end
+  std::int64_t escaped_particles = 0;
+  // Checks over the averaging window: the plate's particle force against the load P, and F_S
+  // against the x-force on the lower box (Newton's third law through the sample), relative.
+  double plate_force_mean = 0.0;        // N
+  double plate_force_error = 0.0;       // |plate force - (P + W_P)| / (P + W_P)
+  double lower_box_force_x_mean = 0.0;  // N
+  double shear_balance_error = 0.0;     // |F_S + F_lower_x| / |F_S|
+};
+
+struct DirectShearOptions {
+  // Start with the shear stage from a packing given in `built` (from a state file).
+  bool from_state = false;
+  double plate_velocity = 0.0;  // m/s, the plate's velocity in the state
+  // Called once loading is done (for --save-state), with the plate's velocity.
+  std::function<void(const Engine&, double plate_velocity)> after_loading;
+};
+
+// `built` holds the particles and `walls` the box (add_shear_box_walls). The engine was made
+// from built.world; for a fresh run its size scale is the growth stage's initial one.
+DirectShearResult run_direct_shear(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls,
+                                   const scene::SceneSpec& scene, const DirectShearOptions& options,
+                                   RunObserver& observer);
+
+}  // namespace shearbox::protocol
