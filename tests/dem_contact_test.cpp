@@ -113,9 +113,8 @@ ImpactRecord run_impact(const ImpactSetup& setup) {
   };
   auto normal_force = [&] {
     if (!setup.pair) return -engine.wall_force(0).z();  // the wall's force on the sphere is +z
-    double f = 0.0;
-    for (const auto& slot : engine.data().pairs)
-      if (slot.touching) f += slot.force.dot(Eigen::Vector3d::UnitX());
+    double f = 0.0;  // on sphere b (the right one), along +x
+    for (const Eigen::Vector3d& force : engine.data().pair_force) f += force.x();
     return f;
   };
 

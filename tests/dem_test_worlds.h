@@ -121,6 +121,70 @@ inline protocol::BodyDefinition clump(const scene::ClumpTemplate& t, double diam
   return body;
 }
 
+// A copy of `prototype` (a body built with its template origin at 0 and no turn) with its
+// template origin at `origin` and its template frame turned by `turn`.
+inline protocol::BodyDefinition placed(const protocol::BodyDefinition& prototype, const Eigen::Vector3d& origin,
+                                       const Eigen::Quaterniond& turn) {
+  protocol::BodyDefinition body = prototype;
+  body.position = origin + turn * prototype.position;
+  body.orientation = (turn * prototype.orientation).normalized();
+  return body;
+}
+
+// A uniformly random rotation (four uniform components, normalised, rejected near zero).
+inline Eigen::Quaterniond random_turn(clump::Random& random) {
+  for (;;) {
+    const Eigen::Quaterniond q(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1),
+                               random.uniform(-1, 1));
+    const double n = q.norm();
+    if (n > 0.1 && n <= 1.0) return q.normalized();
+  }
+}
+
+// Bodies on a jittered nx x ny x nz lattice starting at `low`: cycling through `kinds` (the
+// prototypes of placed(); a sphere's diameter is drawn in [0.8, 1.2] x `sphere_diameter` when the
+// kind is a single sphere), with random turns, velocities (components in [-speed, speed]) and
+// angular velocities (in [-spin, spin]). Deterministic in `seed`.
+struct LatticeOptions {
+  int nx = 4, ny = 4, nz = 4;
+  Eigen::Vector3d low = Eigen::Vector3d::Zero();  // m, first lattice site
+  double spacing = 0.02;                          // m
+  double jitter = 0.0;                            // m, each coordinate in [-jitter, jitter]
+  double speed = 0.0;                             // m/s
+  double spin = 0.0;                              // rad/s
+  bool random_turns = true;                       // else every template frame is the space frame
+  Eigen::Vector3d stretch = Eigen::Vector3d::Ones();  // spacing factors per axis
+  std::uint64_t seed = 1;
+};
+
+inline void add_lattice(std::vector<protocol::BodyDefinition>& bodies,
+                        const std::vector<protocol::BodyDefinition>& kinds, const LatticeOptions& o) {
+  clump::Random random(o.seed);
+  std::size_t next = 0;
+  for (int k = 0; k < o.nz; ++k)
+    for (int j = 0; j < o.ny; ++j)
+      for (int i = 0; i < o.nx; ++i) {
+        const Eigen::Vector3d site = o.low + o.spacing * Eigen::Vector3d(i, j, k).cwiseProduct(o.stretch) +
+                                     Eigen::Vector3d(random.uniform(-o.jitter, o.jitter),
+                                                     random.uniform(-o.jitter, o.jitter),
+                                                     random.uniform(-o.jitter, o.jitter));
+        const protocol::BodyDefinition& kind = kinds[next++ % kinds.size()];
+        protocol::BodyDefinition body =
+            placed(kind, site, o.random_turns ? random_turn(random) : Eigen::Quaterniond::Identity());
+        if (kind.sphere_radii.size() == 1) {
+          // Polydisperse spheres: the same density, radius x [0.8, 1.2].
+          const double factor = random.uniform(0.8, 1.2);
+          body.sphere_radii[0] *= factor;
+          body.mass *= factor * factor * factor;
+          body.principal_moments *= factor * factor * factor * factor * factor;
+        }
+        body.velocity = o.speed * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+        body.angular_velocity =
+            o.spin * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+        bodies.push_back(body);
+      }
+}
+
 // ---- walls ----
 
 inline protocol::WallDefinition plane_wall(const Eigen::Vector3d& point, const Eigen::Vector3d& normal, int material,
@@ -134,6 +198,16 @@ inline protocol::WallDefinition plane_wall(const Eigen::Vector3d& point, const E
   // Any unit vector normal to `normal` (unused by planes, but kept valid).
   w.axis_u = normal.unitOrthogonal();
   return w;
+}
+
+// The six walls of the box [low, high], normals inwards.
+inline void add_box(std::vector<protocol::WallDefinition>& walls, const Eigen::Vector3d& low,
+                    const Eigen::Vector3d& high, int material) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const Eigen::Vector3d n = Eigen::Vector3d::Unit(axis);
+    walls.push_back(plane_wall(low, n, material, "low"));
+    walls.push_back(plane_wall(high, -n, material, "high"));
+  }
 }
 
 // ---- numerics ----

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "dem/dem_engine.h"
@@ -9,6 +10,7 @@
 #include "protocol/free_protocol.h"
 #include "protocol/shear_box.h"
 #include "protocol/world_builder.h"
+#include "report/atomic_file.h"
 #include "report/output_writer.h"
 #include "report/run_summary.h"
 
@@ -20,6 +22,8 @@ struct RunOptions {
   std::string backend = "dem";
   std::string out_directory;
   int threads = 0;
+  std::string save_state_path;
+  std::string from_state_path;
   std::vector<std::string> overrides;
 };
 
@@ -51,32 +55,62 @@ void run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene)
 void run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
   protocol::BuiltWorld built = protocol::build_world(scene);
   const scene::ShearBox& box = *scene.shear_box;
-  // Flanges as wide as the shear displacement plus the largest particle.
+  // Flanges as wide as the shear displacement plus two of the largest particles.
   double largest_diameter = 0.0;
   for (const auto& population : scene.particles)
     largest_diameter = std::max(largest_diameter, population.diameter.mean * population.diameter.max_factor);
   const protocol::ShearBoxWalls walls = protocol::add_shear_box_walls(
       box, protocol::material_index(scene, box.side_wall_material), protocol::material_index(scene, box.cover_material),
       scene.protocol.shear_displacement + 2.0 * largest_diameter, built.world);
-  const protocol::ShearBoxLevels levels = protocol::shear_box_levels(box);
-  const std::array<Eigen::Vector3d, 2> interior{Eigen::Vector3d(-0.5 * box.length, -0.5 * box.width, levels.bottom),
-                                                Eigen::Vector3d(0.5 * box.length, 0.5 * box.width, levels.plate_start)};
+
+  protocol::DirectShearOptions shear_options;
+  std::optional<scene::PackingState> state;
   const double initial_size = scene.protocol.growth.initial_size_factor;
-  clump::Random random(scene.seed);
-  for (std::size_t p = 0; p < scene.particles.size(); ++p)
-    protocol::insert_population(scene, p, interior, initial_size, random, built);
+  if (!options.from_state_path.empty()) {
+    state = scene::load_packing_state(options.from_state_path);
+    protocol::add_bodies(scene, state->bodies, built);
+    shear_options.from_state = true;
+    shear_options.plate_velocity = state->plate_velocity;
+  } else {
+    const protocol::ShearBoxLevels levels = protocol::shear_box_levels(box);
+    const std::array<Eigen::Vector3d, 2> interior{
+        Eigen::Vector3d(-0.5 * box.length, -0.5 * box.width, levels.bottom),
+        Eigen::Vector3d(0.5 * box.length, 0.5 * box.width, levels.plate_start)};
+    clump::Random random(scene.seed);
+    for (std::size_t p = 0; p < scene.particles.size(); ++p)
+      protocol::insert_population(scene, p, interior, initial_size, random, built);
+  }
 
   const auto engine = make_engine(options.backend, built.world, scene, options.threads);
-  engine->set_size_scale(initial_size);
+  if (state) {
+    engine->move_wall(walls.plate, Eigen::Vector3d(0.0, 0.0, state->plate_z));
+    // The same engine continues exactly; another one starts from the bodies alone.
+    if (state->engine && state->engine->backend == engine->backend_name()) engine->restore_exact_state(*state->engine);
+  } else {
+    engine->set_size_scale(initial_size);
+  }
+  if (!options.save_state_path.empty())
+    shear_options.after_loading = [&](const protocol::Engine& loaded, double plate_velocity) {
+      scene::PackingState saved;
+      saved.scene_hash = scene::scene_hash(scene);
+      saved.bodies = protocol::scene_bodies(loaded, built);
+      saved.plate_z = loaded.wall_point(walls.plate).z();
+      saved.plate_velocity = plate_velocity;
+      saved.engine = loaded.exact_state();
+      report::write_file_atomically(options.save_state_path, scene::print_packing_state(saved));
+    };
   report::OutputWriter writer(options.out_directory, scene, built);
   const protocol::DirectShearResult result =
-      protocol::run_direct_shear(*engine, built, walls, scene, protocol::DirectShearOptions{}, writer);
+      protocol::run_direct_shear(*engine, built, walls, scene, shear_options, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::direct_shear_summary(result, *engine, scene));
 }
 
 void run(const RunOptions& options) {
   const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
+  const bool state_options = !options.save_state_path.empty() || !options.from_state_path.empty();
+  if (state_options && scene.protocol.type != scene::ProtocolType::direct_shear)
+    throw std::invalid_argument("--save-state/--from-state: only the direct_shear protocol has a loaded packing");
   std::filesystem::create_directories(options.out_directory);
   if (scene.protocol.type == scene::ProtocolType::free)
     run_free_protocol(options, scene);
@@ -94,6 +128,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_option("--out", options->out_directory, "Output folder")->required();
   command->add_option("--threads", options->threads, "OpenMP threads (default: numerics.dem.threads)")
       ->check(CLI::NonNegativeNumber);
+  command->add_option("--save-state", options->save_state_path, "Write the packing after loading to FILE (JSON)");
+  command->add_option("--from-state", options->from_state_path,
+                      "Shear the packing in FILE (from --save-state) instead of growing and loading one")
+      ->check(CLI::ExistingFile);
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] {
     run(*options);

@@ -46,27 +46,28 @@ inline Eigen::Vector3d contact_force(const ContactParameters& parameters, const 
     elastic_force = normal_stiffness * k.overlap;
   }
   const double normal_speed = k.relative_velocity.dot(k.normal);
-  const double damping_force = -parameters.damping * std::sqrt(k.effective_mass * normal_stiffness) * normal_speed;
-  const double normal_force = std::max(elastic_force + damping_force, 0.0);
+  const double normal_damping = parameters.damping * std::sqrt(k.effective_mass * normal_stiffness);
+  const double normal_force = std::max(elastic_force - normal_damping * normal_speed, 0.0);
   Eigen::Vector3d force = normal_force * k.normal;
   if constexpr (kFriction) {
-    // Mindlin: k_t = 8 G* sqrt(R* d) = S_n * 4 G* / E*.
-    const double tangential_stiffness =
-        normal_stiffness * 4.0 * parameters.effective_shear_modulus / parameters.effective_modulus;
+    // Mindlin: k_t = 8 G* sqrt(R* d) = S_n * 4 G* / E*; its damping eta sqrt(m* k_t).
+    const double tangential_stiffness = normal_stiffness * parameters.tangential_ratio;
+    const double tangential_damping = normal_damping * parameters.sqrt_tangential_ratio;
     const Eigen::Vector3d tangential_velocity = k.relative_velocity - normal_speed * k.normal;
     // Rotate the spring into the current tangent plane, keeping its length.
-    const double length_before = tangential_spring.norm();
-    tangential_spring -= tangential_spring.dot(k.normal) * k.normal;
-    const double length_after = tangential_spring.norm();
-    if (length_after > 0.0) tangential_spring *= length_before / length_after;
+    const double length_before_squared = tangential_spring.squaredNorm();
+    if (length_before_squared > 0.0) {
+      tangential_spring -= tangential_spring.dot(k.normal) * k.normal;
+      const double length_after_squared = tangential_spring.squaredNorm();
+      if (length_after_squared > 0.0) tangential_spring *= std::sqrt(length_before_squared / length_after_squared);
+    }
     tangential_spring += tangential_velocity * time_step;
     Eigen::Vector3d tangential_force =
-        -tangential_stiffness * tangential_spring -
-        parameters.damping * std::sqrt(k.effective_mass * tangential_stiffness) * tangential_velocity;
+        -tangential_stiffness * tangential_spring - tangential_damping * tangential_velocity;
     const double cap = parameters.friction * normal_force;
-    const double tangential_magnitude = tangential_force.norm();
-    if (tangential_magnitude > cap) {
-      tangential_force *= tangential_magnitude > 0.0 ? cap / tangential_magnitude : 0.0;
+    const double tangential_magnitude_squared = tangential_force.squaredNorm();
+    if (tangential_magnitude_squared > cap * cap) {
+      tangential_force *= cap / std::sqrt(tangential_magnitude_squared);
       tangential_spring = tangential_force / -tangential_stiffness;
     }
     force += tangential_force;

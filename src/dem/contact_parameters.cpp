@@ -1,5 +1,6 @@
 #include "dem/contact_parameters.h"
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -38,6 +39,8 @@ ContactTable::ContactTable(const std::vector<protocol::MaterialDefinition>& mate
     p.effective_shear_modulus = 1.0 / (shear_compliance(a) + shear_compliance(b));
     p.friction = interaction.friction;
     p.damping = it->second;
+    p.tangential_ratio = 4.0 * p.effective_shear_modulus / p.effective_modulus;
+    p.sqrt_tangential_ratio = std::sqrt(p.tangential_ratio);
     table_[static_cast<std::size_t>(interaction.material_a * material_count_ + interaction.material_b)] = p;
     table_[static_cast<std::size_t>(interaction.material_b * material_count_ + interaction.material_a)] = p;
   }

@@ -14,6 +14,8 @@ struct ContactParameters {
   double effective_shear_modulus = 0;  // G*, Pa: 1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b
   double friction = 0;            // Coulomb coefficient
   double damping = 0;             // eta of restitution_damping.h, from the restitution
+  double tangential_ratio = 0;    // k_t / k_n = 4 G* / E* (Mindlin)
+  double sqrt_tangential_ratio = 0;
 };
 
 // Square table over materials, row-major: parameters(a, b) == parameters(b, a). A rigid side

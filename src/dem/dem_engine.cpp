@@ -14,20 +14,32 @@
 namespace shearbox::dem {
 namespace {
 
-// Loops shorter than this run on one thread: waking a team costs more than it saves. The
+// Scenes with fewer spheres run on one thread: waking a team costs more than it saves. The
 // results do not depend on it (every slot is computed alike; sums are gathered in a fixed order).
 constexpr std::int64_t kParallelMinimum = 512;
 
 // ---- stage 3: forces, specialised on the contact law and friction, chosen once. ----
 
+// Adds one thread's contact count and largest overlap to the step's statistics. Both are exact
+// and order-free (an integer sum, a maximum), so the result does not depend on the threads.
+void add_statistics(DemData& data, std::int64_t contacts, std::int64_t particle_contacts, double max_ratio) {
+#pragma omp atomic
+  data.contact_count += contacts;
+#pragma omp atomic
+  data.particle_contact_count += particle_contacts;
+#pragma omp critical(shearbox_dem_max_overlap)
+  data.max_overlap_ratio = std::max(data.max_overlap_ratio, max_ratio);
+}
+
+// The stages below are called by every thread of the step's team (or outside any parallel
+// region, by one): their loops are `omp for` work-sharing loops with static schedules.
 template <scene::ContactLaw kLaw, bool kFriction>
-void pair_forces(const DemModel& model, DemData& data, int threads) {
+void pair_forces(const DemModel& model, DemData& data) {
   const double dt = model.time_step;
   const auto pair_count = static_cast<std::int64_t>(data.pairs.size());
   std::int64_t contacts = 0;
   double max_ratio = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads) if (pair_count > kParallelMinimum) \
-    reduction(+ : contacts) reduction(max : max_ratio)
+#pragma omp for schedule(static)
   for (std::int64_t p = 0; p < pair_count; ++p) {
     ContactSlot& slot = data.pairs[p];
     const Eigen::Vector3d between = data.sphere_position[slot.b] - data.sphere_position[slot.a];
@@ -38,6 +50,9 @@ void pair_forces(const DemModel& model, DemData& data, int threads) {
     if (distance_squared >= reach * reach) {
       slot.touching = false;
       if constexpr (kFriction) slot.tangential_spring.setZero();
+      data.pair_force[p].setZero();
+      data.pair_torque_a[p].setZero();
+      data.pair_torque_b[p].setZero();
       continue;
     }
     const double distance = std::sqrt(distance_squared);
@@ -49,31 +64,33 @@ void pair_forces(const DemModel& model, DemData& data, int threads) {
     const std::int32_t body_a = model.sphere_body[slot.a];
     const std::int32_t body_b = model.sphere_body[slot.b];
     k.effective_mass = 1.0 / (model.body_inverse_mass[body_a] + model.body_inverse_mass[body_b]);
-    slot.point = data.sphere_position[slot.a] + (radius_a - 0.5 * k.overlap) * k.normal;
-    k.relative_velocity = data.velocity[body_b] - data.velocity[body_a] +
-                          data.angular_velocity[body_b].cross(slot.point - data.position[body_b]) -
-                          data.angular_velocity[body_a].cross(slot.point - data.position[body_a]);
+    const Eigen::Vector3d point = data.sphere_position[slot.a] + (radius_a - 0.5 * k.overlap) * k.normal;
+    const Eigen::Vector3d arm_a = point - data.position[body_a];
+    const Eigen::Vector3d arm_b = point - data.position[body_b];
+    k.relative_velocity = data.velocity[body_b] - data.velocity[body_a] + data.angular_velocity[body_b].cross(arm_b) -
+                          data.angular_velocity[body_a].cross(arm_a);
     const ContactParameters& parameters =
         model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
-    slot.force = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
+    const Eigen::Vector3d force =
+        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
+    data.pair_force[p] = force;
+    data.pair_torque_a[p] = force.cross(arm_a);  // arm x (-force)
+    data.pair_torque_b[p] = arm_b.cross(force);
     slot.touching = true;
     slot.overlap_ratio = k.overlap / k.smaller_radius;
     ++contacts;
     max_ratio = std::max(max_ratio, slot.overlap_ratio);
   }
-  data.contact_count = contacts;
-  data.particle_contact_count = contacts;
-  data.max_overlap_ratio = max_ratio;
+  add_statistics(data, contacts, contacts, max_ratio);
 }
 
 template <scene::ContactLaw kLaw, bool kFriction>
-void wall_forces(const DemModel& model, DemData& data, int threads) {
+void wall_forces(const DemModel& model, DemData& data) {
   const double dt = model.time_step;
   const auto slot_count = static_cast<std::int64_t>(data.wall_contacts.size());
   std::int64_t contacts = 0;
-  double max_ratio = data.max_overlap_ratio;
-#pragma omp parallel for schedule(static) num_threads(threads) if (slot_count > kParallelMinimum) \
-    reduction(+ : contacts) reduction(max : max_ratio)
+  double max_ratio = 0.0;
+#pragma omp for schedule(static)
   for (std::int64_t c = 0; c < slot_count; ++c) {
     ContactSlot& slot = data.wall_contacts[c];
     const std::int32_t sphere = slot.b;
@@ -84,6 +101,8 @@ void wall_forces(const DemModel& model, DemData& data, int threads) {
                         proximity)) {
       slot.touching = false;
       if constexpr (kFriction) slot.tangential_spring.setZero();
+      data.wall_contact_force[c].setZero();
+      data.wall_contact_torque[c].setZero();
       continue;
     }
     ContactKinematics k;
@@ -93,47 +112,51 @@ void wall_forces(const DemModel& model, DemData& data, int threads) {
     k.smaller_radius = radius;
     const std::int32_t body = model.sphere_body[sphere];
     k.effective_mass = model.body_mass[body];
-    slot.point = data.sphere_position[sphere] - (radius - 0.5 * k.overlap) * k.normal;
-    k.relative_velocity = data.velocity[body] + data.angular_velocity[body].cross(slot.point - data.position[body]) -
-                          data.wall_velocity[wall];
+    const Eigen::Vector3d arm = data.sphere_position[sphere] - (radius - 0.5 * k.overlap) * k.normal - data.position[body];
+    k.relative_velocity = data.velocity[body] + data.angular_velocity[body].cross(arm) - data.wall_velocity[wall];
     const ContactParameters& parameters = model.contacts(model.wall_material[wall], model.sphere_material[sphere]);
-    slot.force = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
+    const Eigen::Vector3d force =
+        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
+    data.wall_contact_force[c] = force;
+    data.wall_contact_torque[c] = arm.cross(force);
     slot.touching = true;
     slot.overlap_ratio = k.overlap / radius;
     ++contacts;
     max_ratio = std::max(max_ratio, slot.overlap_ratio);
   }
-  data.contact_count += contacts;
-  data.max_overlap_ratio = max_ratio;
+  add_statistics(data, contacts, 0, max_ratio);
   // Serial, in slot order: the same sum for any thread count.
-  for (auto& f : data.wall_force) f.setZero();
-  for (const auto& slot : data.wall_contacts)
-    if (slot.touching) data.wall_force[slot.a] -= slot.force;
+#pragma omp barrier
+#pragma omp single
+  {
+    for (auto& f : data.wall_force) f.setZero();
+    for (std::size_t c = 0; c < data.wall_contacts.size(); ++c)
+      data.wall_force[data.wall_contacts[c].a] -= data.wall_contact_force[c];
+  }
 }
 
 // Every body sums the slots of its spheres in CSR order (fixed whatever the threads).
-void gather_body_forces(const DemModel& model, DemData& data, int threads) {
+void gather_body_forces(const DemModel& model, DemData& data) {
   const std::int64_t body_count = model.body_count();
-#pragma omp parallel for schedule(static) num_threads(threads) if (body_count > kParallelMinimum)
+#pragma omp for schedule(static)
   for (std::int64_t b = 0; b < body_count; ++b) {
     Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
     Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-    const Eigen::Vector3d& centre = data.position[b];
     const std::int32_t first = model.body_first_sphere[b];
     for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
       for (std::int32_t e = data.sphere_pair_start[s]; e < data.sphere_pair_start[s + 1]; ++e) {
         const std::int32_t entry = data.sphere_pair_entries[e];
-        const ContactSlot& slot = data.pairs[entry >= 0 ? entry : ~entry];
-        if (!slot.touching) continue;
-        const Eigen::Vector3d f = entry >= 0 ? slot.force : Eigen::Vector3d(-slot.force);
-        force += f;
-        torque += (slot.point - centre).cross(f);
+        if (entry >= 0) {
+          force += data.pair_force[entry];
+          torque += data.pair_torque_b[entry];
+        } else {
+          force -= data.pair_force[~entry];
+          torque += data.pair_torque_a[~entry];
+        }
       }
       for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
-        const ContactSlot& slot = data.wall_contacts[c];
-        if (!slot.touching) continue;
-        force += slot.force;
-        torque += (slot.point - centre).cross(slot.force);
+        force += data.wall_contact_force[c];
+        torque += data.wall_contact_torque[c];
       }
     }
     data.force[b] = force;
@@ -142,13 +165,20 @@ void gather_body_forces(const DemModel& model, DemData& data, int threads) {
 }
 
 template <scene::ContactLaw kLaw, bool kFriction>
-void all_forces(const DemModel& model, DemData& data, int threads) {
-  pair_forces<kLaw, kFriction>(model, data, threads);
-  if (model.features.walls) wall_forces<kLaw, kFriction>(model, data, threads);
-  gather_body_forces(model, data, threads);
+void all_forces(const DemModel& model, DemData& data) {
+#pragma omp single
+  {
+    data.contact_count = 0;
+    data.particle_contact_count = 0;
+    data.max_overlap_ratio = 0.0;
+  }
+  pair_forces<kLaw, kFriction>(model, data);
+  if (model.features.walls) wall_forces<kLaw, kFriction>(model, data);
+#pragma omp barrier
+  gather_body_forces(model, data);
 }
 
-using ForceStage = void (*)(const DemModel&, DemData&, int);
+using ForceStage = void (*)(const DemModel&, DemData&);
 
 // Without friction no tangential spring is kept; clumps differ from spheres only in stages 1 and 4.
 ForceStage force_stage(const DemModel& model) {
@@ -244,15 +274,16 @@ void DemEngine::set_size_scale(double factor) {
   update_sphere_positions();
 }
 
-void DemEngine::compute_forces() { force_stage(model_)(model_, data_, threads_); }
+void DemEngine::compute_forces() { force_stage(model_)(model_, data_); }
 
 void DemEngine::update_sphere_positions() {
   const std::int64_t sphere_count = model_.sphere_count();
   if (!model_.features.clumps) {
+#pragma omp for schedule(static)
     for (std::int64_t s = 0; s < sphere_count; ++s) data_.sphere_position[s] = data_.position[model_.sphere_body[s]];
     return;
   }
-#pragma omp parallel for schedule(static) num_threads(threads_) if (sphere_count > kParallelMinimum)
+#pragma omp for schedule(static)
   for (std::int64_t s = 0; s < sphere_count; ++s) {
     const std::int32_t b = model_.sphere_body[s];
     data_.sphere_position[s] = data_.position[b] + data_.orientation[b] * model_.sphere_offset[s];
@@ -265,7 +296,7 @@ void DemEngine::kick_drift() {
   const std::int64_t body_count = model_.body_count();
   const bool clumps = model_.features.clumps;
   const bool splitting = model_.rotation_scheme == scene::RotationScheme::splitting;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (body_count > kParallelMinimum)
+#pragma omp for schedule(static)
   for (std::int64_t b = 0; b < body_count; ++b) {
     data_.velocity[b] += 0.5 * dt * model_.body_inverse_mass[b] * data_.force[b];
     data_.position[b] += dt * data_.velocity[b];
@@ -288,19 +319,19 @@ void DemEngine::kick_drift() {
       data_.angular_velocity[b] = q * body_angular_velocity;  // Eq. 12
     }
   }
+#pragma omp single nowait
   for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
   update_sphere_positions();
 }
 
-// Stage 4: the second half kick, and the checks.
+// Stage 4: the second half kick; finds the first body that ran away.
 void DemEngine::kick() {
   const double dt = model_.time_step;
   const std::int64_t body_count = model_.body_count();
   const bool clumps = model_.features.clumps;
   const bool splitting = model_.rotation_scheme == scene::RotationScheme::splitting;
   std::int64_t failed_body = body_count;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (body_count > kParallelMinimum) \
-    reduction(min : failed_body)
+#pragma omp for schedule(static)
   for (std::int64_t b = 0; b < body_count; ++b) {
     data_.velocity[b] += 0.5 * dt * model_.body_inverse_mass[b] * data_.force[b];
     if (!clumps) {
@@ -317,12 +348,19 @@ void DemEngine::kick() {
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
       failed_body = std::min(failed_body, b);
   }
-  if (failed_body < body_count) {
+#pragma omp critical(shearbox_dem_failed_body)
+  failed_body_ = std::min(failed_body_, failed_body);
+}
+
+// After a step: the message of the first fault (a runaway body, an overlap beyond the bound), or "".
+std::string DemEngine::fault() const {
+  const double dt = model_.time_step;
+  if (failed_body_ < model_.body_count()) {
     std::ostringstream what;
-    what << "body " << failed_body << " has velocity (" << data_.velocity[failed_body].transpose()
-         << ") m/s, angular velocity (" << data_.angular_velocity[failed_body].transpose()
+    what << "body " << failed_body_ << " has velocity (" << data_.velocity[failed_body_].transpose()
+         << ") m/s, angular velocity (" << data_.angular_velocity[failed_body_].transpose()
          << ") rad/s: NaN or runaway (moves more than its radius in one step of " << dt << " s)";
-    throw protocol::NumericalFailure(failure_message(data_.steps, what.str()));
+    return failure_message(data_.steps, what.str());
   }
   if (data_.max_overlap_ratio >= 1.0) {
     for (const auto& slot : data_.pairs)
@@ -331,26 +369,108 @@ void DemEngine::kick() {
         what << "contact of sphere " << slot.a << " (body " << model_.sphere_body[slot.a] << ") and sphere "
              << slot.b << " (body " << model_.sphere_body[slot.b] << ") overlaps by " << slot.overlap_ratio
              << " of the smaller radius (bound 1)";
-        throw protocol::NumericalFailure(failure_message(data_.steps, what.str()));
+        return failure_message(data_.steps, what.str());
       }
     for (const auto& slot : data_.wall_contacts)
       if (slot.touching && slot.overlap_ratio >= 1.0) {
         std::ostringstream what;
         what << "contact of sphere " << slot.b << " (body " << model_.sphere_body[slot.b] << ") with wall "
              << slot.a << " overlaps by " << slot.overlap_ratio << " of the radius (bound 1)";
-        throw protocol::NumericalFailure(failure_message(data_.steps, what.str()));
+        return failure_message(data_.steps, what.str());
       }
   }
+  return {};
 }
 
+// One parallel region for all `count` steps: the stages share out their loops, and the serial
+// parts (neighbour rebuilds, wall sums, checks) run in `omp single` blocks.
 void DemEngine::step(std::int64_t count) {
+  const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
+  std::string failure;
+#pragma omp parallel num_threads(team)
   for (std::int64_t i = 0; i < count; ++i) {
     kick_drift();
-    if (neighbour_lists_expired(model_, data_)) build_neighbour_lists(model_, data_);
+#pragma omp single
+    {
+      if (neighbour_lists_expired(model_, data_)) build_neighbour_lists(model_, data_);
+      failed_body_ = model_.body_count();
+    }
     compute_forces();
     kick();
-    ++data_.steps;
-    data_.time = static_cast<double>(data_.steps) * model_.time_step;
+#pragma omp barrier
+#pragma omp single
+    {
+      failure = fault();
+      ++data_.steps;
+      data_.time = static_cast<double>(data_.steps) * model_.time_step;
+    }
+    if (!failure.empty()) break;
+  }
+  if (!failure.empty()) throw protocol::NumericalFailure(failure);
+}
+
+namespace {
+scene::Vec3 to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d to_vector(const scene::Vec3& v) { return {v[0], v[1], v[2]}; }
+}  // namespace
+
+scene::ExactEngineState DemEngine::exact_state() const {
+  scene::ExactEngineState state;
+  state.backend = backend_name();
+  state.time = data_.time;
+  state.steps = data_.steps;
+  for (std::int64_t b = 0; b < model_.body_count(); ++b) {
+    state.position.push_back(to_array(data_.position[b]));
+    const Eigen::Quaterniond& q = data_.orientation[b];
+    state.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
+    state.velocity.push_back(to_array(data_.velocity[b]));
+    state.angular_velocity.push_back(to_array(data_.angular_velocity[b]));
+    state.force.push_back(to_array(data_.force[b]));
+    state.torque.push_back(to_array(data_.torque[b]));
+  }
+  for (const auto& slot : data_.pairs)
+    if (slot.touching) state.springs.push_back({slot.a, slot.b, false, to_array(slot.tangential_spring)});
+  for (const auto& slot : data_.wall_contacts)
+    if (slot.touching) state.springs.push_back({slot.b, slot.a, true, to_array(slot.tangential_spring)});
+  return state;
+}
+
+void DemEngine::restore_exact_state(const scene::ExactEngineState& state) {
+  const auto body_count = static_cast<std::size_t>(model_.body_count());
+  if (state.backend != backend_name() || state.position.size() != body_count)
+    throw std::invalid_argument("state file: the exact state is of backend '" + state.backend + "' with " +
+                                std::to_string(state.position.size()) + " bodies, not of this engine ('" +
+                                backend_name() + "', " + std::to_string(body_count) + " bodies)");
+  data_.time = state.time;
+  data_.steps = state.steps;
+  for (std::size_t b = 0; b < body_count; ++b) {
+    data_.position[b] = to_vector(state.position[b]);
+    const auto& q = state.orientation[b];
+    data_.orientation[b] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    data_.velocity[b] = to_vector(state.velocity[b]);
+    data_.angular_velocity[b] = to_vector(state.angular_velocity[b]);
+    data_.force[b] = to_vector(state.force[b]);
+    data_.torque[b] = to_vector(state.torque[b]);
+  }
+  update_sphere_positions();
+  build_neighbour_lists(model_, data_);
+  for (auto& slot : data_.pairs) slot.tangential_spring.setZero();
+  for (auto& slot : data_.wall_contacts) slot.tangential_spring.setZero();
+  // Both lists are sorted: pairs by (a, b), wall contacts by (sphere, wall).
+  auto find = [](std::vector<ContactSlot>& slots, std::int32_t first, std::int32_t second, bool wall) -> ContactSlot* {
+    const auto key = [wall](const ContactSlot& s) { return wall ? std::pair{s.b, s.a} : std::pair{s.a, s.b}; };
+    const auto it = std::lower_bound(slots.begin(), slots.end(), std::pair{first, second},
+                                     [&](const ContactSlot& s, const std::pair<std::int32_t, std::int32_t>& k) {
+                                       return key(s) < k;
+                                     });
+    return it != slots.end() && key(*it) == std::pair{first, second} ? &*it : nullptr;
+  };
+  for (const auto& spring : state.springs) {
+    ContactSlot* slot = find(spring.with_wall ? data_.wall_contacts : data_.pairs, static_cast<std::int32_t>(spring.sphere),
+                             static_cast<std::int32_t>(spring.other), spring.with_wall);
+    if (!slot) throw std::invalid_argument("state file: a contact spring names a contact that is not in reach");
+    slot->tangential_spring = to_vector(spring.spring);
+    slot->touching = true;
   }
 }
 

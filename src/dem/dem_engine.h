@@ -43,6 +43,9 @@ class DemEngine final : public protocol::Engine {
   void set_external_force(int body, const Eigen::Vector3d& force) override { data_.external_force[body] = force; }
   void set_size_scale(double factor) override;
 
+  scene::ExactEngineState exact_state() const override;
+  void restore_exact_state(const scene::ExactEngineState& state) override;
+
   protocol::ContactStatistics contact_statistics() const override;
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
   double elastic_energy() const override;
@@ -51,11 +54,13 @@ class DemEngine final : public protocol::Engine {
   const DemData& data() const { return data_; }
   const CriticalTimeStep& critical_step() const { return critical_step_; }
   int thread_count() const { return threads_; }
+  void set_threads(int threads) { threads_ = threads; }
 
  private:
   void compute_forces();
   void kick_drift();
   void kick();
+  std::string fault() const;
   void update_sphere_positions();
 
   DemModel model_;
@@ -65,6 +70,7 @@ class DemEngine final : public protocol::Engine {
   DemData data_;
   CriticalTimeStep critical_step_;
   int threads_ = 1;
+  std::int64_t failed_body_ = 0;  // first runaway body of the step, body_count if none
 };
 
 }  // namespace shearbox::dem

@@ -55,15 +55,14 @@ struct DemModel {
 };
 
 // One candidate contact of the Verlet list: two spheres of different bodies, or a sphere (b)
-// and a wall (a). Each contact writes only its own slot; bodies gather in a fixed order.
+// and a wall (a). Each contact writes only its own slot (and its entries of the force arrays
+// of DemData); bodies gather in a fixed order.
 struct ContactSlot {
   std::int32_t a;  // sphere index (pairs) or wall index (wall contacts)
   std::int32_t b;  // sphere index, b > a for pairs
   bool touching;
   double overlap_ratio;               // overlap / smaller radius, when touching
   Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane
-  Eigen::Vector3d force;              // N, on b
-  Eigen::Vector3d point;              // m, contact point
 };
 
 struct DemData {
@@ -93,6 +92,14 @@ struct DemData {
   // contacts
   std::vector<ContactSlot> pairs;          // sorted by (a, b)
   std::vector<ContactSlot> wall_contacts;  // sorted by (b, a)
+  // What each slot contributes, zero when not touching; apart from the slots so that the gather
+  // reads only these compact arrays. [pairs]:
+  std::vector<Eigen::Vector3d> pair_force;     // N, on sphere b (sphere a gets minus this)
+  std::vector<Eigen::Vector3d> pair_torque_a;  // N m, on a's body about its centre of mass
+  std::vector<Eigen::Vector3d> pair_torque_b;  // N m, on b's body
+  // [wall_contacts]:
+  std::vector<Eigen::Vector3d> wall_contact_force;   // N, on the sphere (the wall gets minus this)
+  std::vector<Eigen::Vector3d> wall_contact_torque;  // N m, on the sphere's body
   // Per sphere, the slots that act on it, CSR [sphere_count + 1] -> entries. An entry p >= 0 is
   // pairs[p] with the sphere as b; ~p is pairs[p] with the sphere as a.
   std::vector<std::int32_t> sphere_pair_start;

@@ -63,9 +63,7 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_si
   return grid;
 }
 
-ContactSlot new_slot(std::int32_t a, std::int32_t b) {
-  return {a, b, false, 0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-}
+ContactSlot new_slot(std::int32_t a, std::int32_t b) { return {a, b, false, 0.0, Eigen::Vector3d::Zero()}; }
 
 // Carries the springs of `previous` into `current`; both sorted by `key`.
 template <class Key>
@@ -112,6 +110,9 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
   auto pair_key = [](const ContactSlot& s) { return std::pair{s.a, s.b}; };
   carry_springs(data.pairs, pairs, pair_key);
   data.pairs = std::move(pairs);
+  data.pair_force.assign(data.pairs.size(), Eigen::Vector3d::Zero());
+  data.pair_torque_a.assign(data.pairs.size(), Eigen::Vector3d::Zero());
+  data.pair_torque_b.assign(data.pairs.size(), Eigen::Vector3d::Zero());
 
   // Per-sphere CSR of the pair slots acting on it, in slot order.
   data.sphere_pair_start.assign(sphere_count + 1, 0);
@@ -144,6 +145,8 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
     carry_springs(data.wall_contacts, wall_contacts, wall_key);
   }
   data.wall_contacts = std::move(wall_contacts);
+  data.wall_contact_force.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
+  data.wall_contact_torque.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
   data.sphere_position_at_build = data.sphere_position;
   data.wall_point_at_build = data.wall_point;
   data.largest_radius_at_build = largest_radius;

@@ -15,10 +15,11 @@ struct ImpactState {
   double rate;
 };
 
-double clipped_force(double exponent, double eta, const ImpactState& s) {
+double clipped_force(bool hertz, double eta, const ImpactState& s) {
   const double x = std::max(s.overlap, 0.0);
-  const double elastic = std::pow(x, exponent);
-  const double stiffness = exponent * std::pow(x, exponent - 1.0);  // S = dF/dx
+  const double root = std::sqrt(x);
+  const double elastic = hertz ? x * root : x;       // x^(3/2) or x
+  const double stiffness = hertz ? 1.5 * root : 1.0;  // S = dF/dx
   const double force = elastic + eta * std::sqrt(stiffness) * s.rate;
   return force > 0.0 ? force : 0.0;
 }
@@ -26,7 +27,7 @@ double clipped_force(double exponent, double eta, const ImpactState& s) {
 }  // namespace
 
 double restitution_for_damping(scene::ContactLaw law, double eta) {
-  const double exponent = law == scene::ContactLaw::hertz_mindlin ? 1.5 : 1.0;
+  const bool hertz = law == scene::ContactLaw::hertz_mindlin;
   // The undamped contact lasts about 3.2 (Hertz, in this scaling) or pi (linear). At this step
   // e changes by 3e-7 against a step ten times smaller (measured for eta = 0.1 and 0.5); near
   // x = 0 the Hertz stiffness is singular, which costs RK4 its order there, not convergence.
@@ -34,7 +35,7 @@ double restitution_for_damping(scene::ContactLaw law, double eta) {
   ImpactState s{0.0, 1.0};
   for (int i = 0; i < 10'000'000; ++i) {
     auto derivative = [&](const ImpactState& y) {
-      return ImpactState{y.rate, -clipped_force(exponent, eta, y)};
+      return ImpactState{y.rate, -clipped_force(hertz, eta, y)};
     };
     const ImpactState k1 = derivative(s);
     const ImpactState k2 = derivative({s.overlap + 0.5 * step * k1.overlap, s.rate + 0.5 * step * k1.rate});
@@ -44,7 +45,7 @@ double restitution_for_damping(scene::ContactLaw law, double eta) {
                            s.rate + step / 6.0 * (k1.rate + 2.0 * k2.rate + 2.0 * k3.rate + k4.rate)};
     if (next.overlap <= 0.0 && next.rate < 0.0) return -next.rate;
     // Clipped for good: the force is zero and stays zero while separating.
-    if (next.rate < 0.0 && clipped_force(exponent, eta, next) == 0.0) return -next.rate;
+    if (next.rate < 0.0 && clipped_force(hertz, eta, next) == 0.0) return -next.rate;
     s = next;
   }
   throw std::runtime_error("restitution_for_damping: the impact did not end");

@@ -7,34 +7,45 @@
 namespace shearbox::dem {
 namespace {
 
-// Exact flow of H_k = L_k^2 / (2 I_k) for h: the body turns about its axis k by theta = h L_k / I_k,
-// so q <- q (cos theta/2, sin theta/2 e_k) and the body components of the fixed spatial L turn by
-// -theta about e_k.
-void rotate_about_axis(Eigen::Quaterniond& q, Eigen::Vector3d& momentum, const Eigen::Vector3d& inertia,
-                       int axis, double h) {
-  const double angle = h * momentum[axis] / inertia[axis];
-  const int i = (axis + 1) % 3;
-  const int j = (axis + 2) % 3;
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
+// The flow of H_k = L_k^2 / (2 I_k) for h turns the body about its axis k by theta = h L_k / I_k:
+// q <- q (cos phi/2, sin phi/2 e_k), and the body components of the fixed spatial L turn by -phi
+// about e_k. We turn by the Cayley angle phi = 2 atan(theta / 2) = theta - theta^3/12 + ...,
+// which needs no trigonometry (sin and cos were a third of a clump step): it is the exact flow
+// of a slightly modified H_k(L_k), so each sub-step stays symplectic and keeps L_k, |L| and the
+// spatial L exactly (to rounding); the error is O(theta^3), below the splitting's own.
+template <int kAxis>
+inline void rotate_about_axis(Eigen::Quaterniond& q, Eigen::Vector3d& momentum, const Eigen::Vector3d& inertia,
+                              double h) {
+  constexpr int i = (kAxis + 1) % 3;
+  constexpr int j = (kAxis + 2) % 3;
+  const double half_angle = 0.5 * h * momentum[kAxis] / inertia[kAxis];  // tan(phi / 2)
+  const double denominator = 1.0 / (1.0 + half_angle * half_angle);
+  const double c = (1.0 - half_angle * half_angle) * denominator;  // cos(phi)
+  const double s = 2.0 * half_angle * denominator;                  // sin(phi)
   const double li = momentum[i];
   const double lj = momentum[j];
   momentum[i] = c * li + s * lj;
   momentum[j] = -s * li + c * lj;
-  Eigen::Quaterniond turn(std::cos(0.5 * angle), 0.0, 0.0, 0.0);
-  turn.vec()[axis] = std::sin(0.5 * angle);
-  q = q * turn;
+  // q <- q (1, tan(phi/2) e_k): the turn times 1/cos(phi/2); rotate_free_body normalises q at
+  // the end. Written out: (w, v) (1, t e_k) = (w - t v_k, v + t w e_k + t v x e_k).
+  const double t = half_angle;
+  const double w = q.w();
+  const Eigen::Vector3d v = q.vec();
+  q.w() = w - t * v[kAxis];
+  q.vec()[kAxis] = v[kAxis] + t * w;
+  q.vec()[i] = v[i] + t * v[j];  // (v x e_k)_i = v_j
+  q.vec()[j] = v[j] - t * v[i];  // (v x e_k)_j = -v_i
 }
 
 }  // namespace
 
 void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
                       double time_step) {
-  rotate_about_axis(q, body_momentum, inertia, 0, 0.5 * time_step);
-  rotate_about_axis(q, body_momentum, inertia, 1, 0.5 * time_step);
-  rotate_about_axis(q, body_momentum, inertia, 2, time_step);
-  rotate_about_axis(q, body_momentum, inertia, 1, 0.5 * time_step);
-  rotate_about_axis(q, body_momentum, inertia, 0, 0.5 * time_step);
+  rotate_about_axis<0>(q, body_momentum, inertia, 0.5 * time_step);
+  rotate_about_axis<1>(q, body_momentum, inertia, 0.5 * time_step);
+  rotate_about_axis<2>(q, body_momentum, inertia, time_step);
+  rotate_about_axis<1>(q, body_momentum, inertia, 0.5 * time_step);
+  rotate_about_axis<0>(q, body_momentum, inertia, 0.5 * time_step);
   q.normalize();
 }
 

@@ -7,9 +7,10 @@
 namespace shearbox::dem {
 
 // Splitting (default): the free rotor H = sum_k L_k^2 / (2 I_k) split into its three terms, each
-// an exact rotation about one principal axis, composed symmetrically (x/2, y/2, z, y/2, x/2):
-// Dullweber, Leimkuhler and McLachlan (1997). Symplectic and time-reversible; |L| and the
-// space-frame L are conserved to rounding, energy errors stay bounded.
+// a rotation about one principal axis, composed symmetrically (x/2, y/2, z, y/2, x/2):
+// Dullweber, Leimkuhler and McLachlan (1997), with Cayley rotations (rigid_body_integrator.cpp).
+// Symplectic and time-reversible; |L| and the space-frame L are conserved to rounding, energy
+// errors stay bounded.
 // q: body -> space; body_momentum: L in the body frame (updated); inertia: principal moments.
 void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
                       double time_step);

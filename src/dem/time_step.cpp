@@ -1,5 +1,6 @@
 #include "dem/time_step.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,7 +15,35 @@ struct MaterialExtremes {
   double smallest_radius = std::numeric_limits<double>::infinity();
   double normal_mass = std::numeric_limits<double>::infinity();      // kg
   double tangential_mass = std::numeric_limits<double>::infinity();  // kg
+  // Largest M / m over the bodies (>= 1): the contact damps with eta sqrt(M k) (M the body's
+  // mass, m* of two), so a mode of effective mass m has the damping ratio eta/2 sqrt(M / m).
+  double normal_mass_ratio = 1.0;
+  double tangential_mass_ratio = 1.0;
 };
+
+// Largest (p x t) . I^-1 (p x t) over unit t: the largest eigenvalue of [p]x^T I^-1 [p]x, with
+// I diagonal (body frame). 1/M plus this is the inverse effective mass at p for the worst force
+// direction.
+double rotational_compliance(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia) {
+  Eigen::Matrix3d cross;
+  cross << 0.0, -p.z(), p.y(), p.z(), 0.0, -p.x(), -p.y(), p.x(), 0.0;
+  const Eigen::Matrix3d compliance = cross.transpose() * inverse_inertia.asDiagonal() * cross;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(compliance, Eigen::EigenvaluesOnly);
+  return solver.eigenvalues().maxCoeff();
+}
+
+// Directions on the unit sphere (Fibonacci lattice) where tangential contacts are sampled.
+std::vector<Eigen::Vector3d> sample_directions(int count) {
+  std::vector<Eigen::Vector3d> directions;
+  const double golden_angle = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < count; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / count;
+    const double ring = std::sqrt(1.0 - z * z);
+    directions.emplace_back(ring * std::cos(golden_angle * i), ring * std::sin(golden_angle * i), z);
+  }
+  return directions;
+}
 
 double verlet_limit(double stiffness, double mass, double damping_ratio) {
   return 2.0 * std::sqrt(mass / stiffness) * (std::sqrt(1.0 + damping_ratio * damping_ratio) - damping_ratio);
@@ -24,23 +53,35 @@ double verlet_limit(double stiffness, double mass, double damping_ratio) {
 
 CriticalTimeStep critical_time_step(const DemModel& model, const std::vector<protocol::MaterialDefinition>& materials) {
   std::vector<MaterialExtremes> extremes(materials.size());
+  const std::vector<Eigen::Vector3d> directions = sample_directions(128);
   for (std::int64_t b = 0; b < model.body_count(); ++b) {
     const std::int32_t first = model.body_first_sphere[b];
-    const double inertia = model.body_inertia[b].minCoeff();
-    double largest_offset = 0.0;
+    const Eigen::Vector3d& inverse_inertia = model.body_inverse_inertia[b];
+    const bool clump = model.body_sphere_count[b] > 1;
+    double normal_compliance = 0.0;      // largest over the body's contact points, 1/kg
+    double tangential_compliance = 0.0;  // 1/kg
     double smallest_radius = std::numeric_limits<double>::infinity();
-    double largest_reach = 0.0;
     for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
-      largest_offset = std::max(largest_offset, model.sphere_offset[s].norm());
-      largest_reach = std::max(largest_reach, model.sphere_offset[s].norm() + model.sphere_radius[s]);
-      smallest_radius = std::min(smallest_radius, model.sphere_radius[s]);
+      const Eigen::Vector3d& centre = model.sphere_offset[s];
+      const double radius = model.sphere_radius[s];
+      smallest_radius = std::min(smallest_radius, radius);
+      // A normal force passes through the sphere centre: its arm is the centre's offset.
+      normal_compliance = std::max(normal_compliance, rotational_compliance(centre, inverse_inertia));
+      if (!clump) {  // a sphere: exactly r^2 / I
+        tangential_compliance = std::max(tangential_compliance, radius * radius * inverse_inertia.maxCoeff());
+        continue;
+      }
+      for (const Eigen::Vector3d& n : directions)
+        tangential_compliance = std::max(tangential_compliance, rotational_compliance(centre + radius * n, inverse_inertia));
     }
     auto& e = extremes[model.sphere_material[first]];
     e.present = true;
     e.smallest_radius = std::min(e.smallest_radius, smallest_radius);
     const double inverse_mass = model.body_inverse_mass[b];
-    e.normal_mass = std::min(e.normal_mass, 1.0 / (inverse_mass + largest_offset * largest_offset / inertia));
-    e.tangential_mass = std::min(e.tangential_mass, 1.0 / (inverse_mass + largest_reach * largest_reach / inertia));
+    e.normal_mass = std::min(e.normal_mass, 1.0 / (inverse_mass + normal_compliance));
+    e.tangential_mass = std::min(e.tangential_mass, 1.0 / (inverse_mass + tangential_compliance));
+    e.normal_mass_ratio = std::max(e.normal_mass_ratio, 1.0 + model.body_mass[b] * normal_compliance);
+    e.tangential_mass_ratio = std::max(e.tangential_mass_ratio, 1.0 + model.body_mass[b] * tangential_compliance);
   }
 
   CriticalTimeStep result{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -52,12 +93,13 @@ CriticalTimeStep critical_time_step(const DemModel& model, const std::vector<pro
     const double mass_factor = with_wall ? 1.0 : 0.5;
     const double normal_stiffness =
         2.0 * p.effective_modulus * std::sqrt(effective_radius * model.reference_overlap * radius);
-    const double damping_ratio = 0.5 * p.damping;
+    const double damping_ratio = 0.5 * p.damping * std::sqrt(e.normal_mass_ratio);
     result.limit = std::min(result.limit, verlet_limit(normal_stiffness, mass_factor * e.normal_mass, damping_ratio));
     if (model.features.friction && p.friction > 0.0) {
       const double tangential_stiffness = normal_stiffness * 4.0 * p.effective_shear_modulus / p.effective_modulus;
-      result.limit =
-          std::min(result.limit, verlet_limit(tangential_stiffness, mass_factor * e.tangential_mass, damping_ratio));
+      const double tangential_damping_ratio = 0.5 * p.damping * std::sqrt(e.tangential_mass_ratio);
+      result.limit = std::min(result.limit, verlet_limit(tangential_stiffness, mass_factor * e.tangential_mass,
+                                                         tangential_damping_ratio));
     }
   };
   for (std::size_t a = 0; a < extremes.size(); ++a) {
@@ -76,6 +118,8 @@ CriticalTimeStep critical_time_step(const DemModel& model, const std::vector<pro
       pair.smallest_radius = std::min(pair.smallest_radius, extremes[b].smallest_radius);
       pair.normal_mass = std::min(pair.normal_mass, extremes[b].normal_mass);
       pair.tangential_mass = std::min(pair.tangential_mass, extremes[b].tangential_mass);
+      pair.normal_mass_ratio = std::max(pair.normal_mass_ratio, extremes[b].normal_mass_ratio);
+      pair.tangential_mass_ratio = std::max(pair.tangential_mass_ratio, extremes[b].tangential_mass_ratio);
       consider(pair, static_cast<int>(a), static_cast<int>(b), false);
     }
     for (const std::int32_t wall_material : model.wall_material)

@@ -1,13 +1,17 @@
 // The critical time step of the DEM engine (README "Time step").
 //
 // Velocity Verlet is stable for a damped oscillator of natural frequency w0 and damping ratio
-// zeta while dt < (2 / w0) (sqrt(1 + zeta^2) - zeta). Both laws damp with zeta = eta / 2
-// (restitution_damping.h). For each pair of materials that can touch, take the stiffest contact:
+// zeta while dt < (2 / w0) (sqrt(1 + zeta^2) - zeta). Both laws damp with eta sqrt(M k)
+// (restitution_damping.h, M the translational m*), so a mode of effective mass m has
+// zeta = eta/2 sqrt(M / m), taken at the largest M / m of the bodies. For each pair of materials
+// that can touch, take the stiffest contact:
 // the smallest sphere at the reference overlap d = reference_overlap * r (Hertz tangent
 // stiffness S_n = 2 E* sqrt(R* d), R* = r/2 with a sphere, r with a wall), and the lightest
-// effective mass:
-//   normal mode      k = S_n,            m = 1 / (1/M + a^2 / I_min),        a = largest sphere offset
-//   tangential mode  k = S_n 4 G* / E*,  m = 1 / (1/M + (a + r)^2 / I_min)   (contact on the surface)
+// effective mass at a contact point p of a body (mass M, principal inertia I) for the worst
+// force direction, 1/m = 1/M + max_t (p x t) . I^-1 (p x t):
+//   normal mode      k = S_n,            p = a sphere centre (a normal force passes through it)
+//   tangential mode  k = S_n 4 G* / E*,  p = a point of a sphere surface (128 sampled directions
+//                                         per sphere; exact r^2/I for a lone sphere: m = 2M/7)
 // halved for a sphere-sphere contact (two such bodies). The limit is the smallest of these.
 #pragma once
 

@@ -208,7 +208,10 @@ class DirectShearRun {
     const std::int64_t growth_steps = std::max<std::int64_t>(1, steps_for(growth.duration));
     const double initial = growth.initial_size_factor;
     run_steps(growth_steps, false, [&](std::int64_t n) {
-      engine_.set_size_scale(initial + (1.0 - initial) * static_cast<double>(n) / static_cast<double>(growth_steps));
+      // The last step is exactly full size (initial + (1 - initial) need not round to 1).
+      engine_.set_size_scale(n == growth_steps ? 1.0
+                                               : initial + (1.0 - initial) * static_cast<double>(n) /
+                                                               static_cast<double>(growth_steps));
     });
     run_steps(steps_for(growth.settle_time), false, [](std::int64_t) {});
     end_stage();

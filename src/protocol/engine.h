@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/packing_state.h"
+
 namespace shearbox::protocol {
 
 struct MaterialDefinition {
@@ -125,6 +127,12 @@ class Engine {
 
   // A force added to a body every step until changed (besides gravity and contacts), N.
   virtual void set_external_force(int body, const Eigen::Vector3d& force) = 0;
+
+  // Exact restart: the engine's own state (bodies in its frames, the last step's forces, contact
+  // springs), so that the same engine continues bit for bit from a state file.
+  virtual scene::ExactEngineState exact_state() const = 0;
+  // Called on an engine built from the same bodies; throws std::invalid_argument on a mismatch.
+  virtual void restore_exact_state(const scene::ExactEngineState& state) = 0;
 
   virtual ContactStatistics contact_statistics() const = 0;
   // Overlap / smaller radius of every contact in force now (for percentiles), appended.

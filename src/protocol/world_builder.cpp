@@ -133,23 +133,16 @@ BodyDefinition BodyFactory::make(const std::string& template_name, double diamet
   body.position = position + orientation * (unit.mass_properties.center_of_mass * diameter);
   body.orientation = (orientation * unit.template_from_body).normalized();
   origin.body_from_template = unit.template_from_body.conjugate();
+  origin.template_name = template_name;
   origin.diameter = diameter;
   origin.center_of_mass_in_template = unit.mass_properties.center_of_mass * diameter;
   return body;
 }
 
-BuiltWorld build_world(const scene::SceneSpec& scene) {
-  BuiltWorld built;
+void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, BuiltWorld& built) {
   WorldDefinition& world = built.world;
-  world.gravity = to_eigen(scene.gravity);
-  for (const auto& m : scene.materials)
-    world.materials.push_back({m.name, m.rigid, m.density, m.youngs_modulus, m.poisson_ratio});
-  for (const auto& i : scene.interactions)
-    world.interactions.push_back(
-        {material_index(scene, i.material_a), material_index(scene, i.material_b), i.friction, i.restitution});
-
   const BodyFactory factory(scene);
-  for (const auto& b : scene.bodies) {
+  for (const auto& b : bodies) {
     const int material = material_index(scene, b.material);
     const double density = scene.materials[static_cast<std::size_t>(material)].density;
     const bool sphere = b.shape == scene::BodyShape::sphere;
@@ -162,6 +155,43 @@ BuiltWorld build_world(const scene::SceneSpec& scene) {
     world.bodies.push_back(std::move(body));
     built.origins.push_back(origin);
   }
+}
+
+std::vector<scene::Body> scene_bodies(const Engine& engine, const BuiltWorld& built) {
+  const BodyStateView view = engine.bodies();
+  std::vector<scene::Body> bodies;
+  for (std::size_t b = 0; b < view.position.size(); ++b) {
+    const BodyOrigin& origin = built.origins[b];
+    const TemplatePose pose = template_pose(origin, view.position[b], view.orientation[b]);
+    scene::Body body;
+    const bool sphere = origin.template_name == "sphere";
+    body.shape = sphere ? scene::BodyShape::sphere : scene::BodyShape::clump;
+    body.template_name = sphere ? "" : origin.template_name;
+    body.radius = sphere ? 0.5 * origin.diameter : 0.0;
+    body.diameter = sphere ? 0.0 : origin.diameter;
+    body.material = built.world.materials[static_cast<std::size_t>(built.world.bodies[b].material)].name;
+    body.position = {pose.position.x(), pose.position.y(), pose.position.z()};
+    body.orientation = sphere ? scene::Quat{1.0, 0.0, 0.0, 0.0}
+                              : scene::Quat{pose.orientation.w(), pose.orientation.x(), pose.orientation.y(),
+                                            pose.orientation.z()};
+    body.velocity = {view.velocity[b].x(), view.velocity[b].y(), view.velocity[b].z()};
+    body.angular_velocity = {view.angular_velocity[b].x(), view.angular_velocity[b].y(), view.angular_velocity[b].z()};
+    bodies.push_back(body);
+  }
+  return bodies;
+}
+
+BuiltWorld build_world(const scene::SceneSpec& scene) {
+  BuiltWorld built;
+  WorldDefinition& world = built.world;
+  world.gravity = to_eigen(scene.gravity);
+  for (const auto& m : scene.materials)
+    world.materials.push_back({m.name, m.rigid, m.density, m.youngs_modulus, m.poisson_ratio});
+  for (const auto& i : scene.interactions)
+    world.interactions.push_back(
+        {material_index(scene, i.material_a), material_index(scene, i.material_b), i.friction, i.restitution});
+
+  add_bodies(scene, scene.bodies, built);
   for (const auto& w : scene.walls) {
     WallDefinition wall;
     wall.name = w.name;

@@ -19,6 +19,7 @@ namespace shearbox::protocol {
 struct BodyOrigin {
   // Template frame -> body (principal) frame: q_space_from_template = q_body * body_from_template.
   Eigen::Quaterniond body_from_template = Eigen::Quaterniond::Identity();
+  std::string template_name;  // "sphere" for a single sphere
   double diameter = 0.0;  // m: the clump's D, or the sphere's diameter
   // The centre of mass seen from the template origin, in the template frame, m.
   Eigen::Vector3d center_of_mass_in_template = Eigen::Vector3d::Zero();
@@ -64,6 +65,12 @@ class BodyFactory {
 
 // Materials, interactions, explicit bodies and scene walls. Particles are not inserted.
 BuiltWorld build_world(const scene::SceneSpec& scene);
+
+// Appends bodies given in the scene's schema (the scene's, or a state file's).
+void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, BuiltWorld& built);
+
+// The engine's bodies in the scene's schema (template origin and frame), for state files.
+std::vector<scene::Body> scene_bodies(const Engine& engine, const BuiltWorld& built);
 
 // Inserts the population scene.particles[population] at random without overlap inside
 // `region` = {min, max} (m), avoiding the spheres already in `built`. The bodies are defined at

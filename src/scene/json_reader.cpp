@@ -1,8 +1,12 @@
 #include "scene/json_reader.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace shearbox::scene {
 
@@ -211,6 +215,39 @@ std::vector<std::pair<std::string, ValueReader>> ObjectReader::members() {
   for (const auto& [key, value] : value_.json()->items())
     result.emplace_back(key, ValueReader(&value, child_pointer(value_.pointer(), key), value_.issues()));
   return result;
+}
+
+namespace {
+
+// "line L, column C: REASON" from nlohmann's byte position (1-based: the character that failed).
+std::string describe_parse_error(const std::string& text, const Json::parse_error& error) {
+  const std::size_t offset = std::min<std::size_t>(error.byte == 0 ? 0 : error.byte - 1, text.size());
+  const auto failed = text.begin() + static_cast<std::ptrdiff_t>(offset);
+  const auto line = 1 + std::count(text.begin(), failed, '\n');
+  const std::size_t newline = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
+  const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
+  const std::size_t column = offset - line_start + 1;
+  // nlohmann's message reads "[json.exception.parse_error.101] parse error at ...: REASON".
+  std::string reason = error.what();
+  if (const std::size_t colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
+  return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + reason;
+}
+
+}  // namespace
+
+Json parse_json_document(const std::string& text) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& error) {
+    throw SceneError({SceneIssue{"", describe_parse_error(text, error)}});
+  }
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file || std::filesystem::is_directory(path))
+    throw SceneError({SceneIssue{"", "cannot read " + what + " \"" + path + "\""}});
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace shearbox::scene

@@ -26,6 +26,11 @@ namespace shearbox::scene {
 // Keys keep the order of the file, so the printed scene and the issues follow the document.
 using Json = nlohmann::ordered_json;
 
+// Parses JSON text; malformed JSON is a SceneError "line L, column C: REASON".
+Json parse_json_document(const std::string& text);
+// The whole file; an unreadable one is a SceneError naming `what` and the path.
+std::string read_text_file(const std::string& path, const std::string& what);
+
 class IssueList {
  public:
   void add(std::string pointer, std::string reason);

@@ -18,7 +18,12 @@ std::string join_issues(const std::vector<SceneIssue>& issues) {
 
 }  // namespace
 
-std::string SceneIssue::text() const { return (pointer.empty() ? "(root)" : pointer) + ": " + reason; }
+std::string SceneIssue::text() const {
+  // Appended piece by piece: g++ 12 warns (-Wrestrict, a false positive) on the one-line sum.
+  std::string text = pointer.empty() ? std::string("(root)") : pointer;
+  text.append(": ").append(reason);
+  return text;
+}
 
 SceneError::SceneError(std::vector<SceneIssue> issues)
     : std::runtime_error(join_issues(issues)), issues_(std::move(issues)) {}

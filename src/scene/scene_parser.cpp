@@ -15,20 +15,6 @@ namespace shearbox::scene {
 
 namespace {
 
-// "line L, column C: REASON" from nlohmann's byte position (1-based: the character that failed).
-std::string describe_parse_error(const std::string& text, const Json::parse_error& error) {
-  const std::size_t offset = std::min<std::size_t>(error.byte == 0 ? 0 : error.byte - 1, text.size());
-  const auto failed = text.begin() + static_cast<std::ptrdiff_t>(offset);
-  const auto line = 1 + std::count(text.begin(), failed, '\n');
-  const std::size_t newline = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
-  const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
-  const std::size_t column = offset - line_start + 1;
-  // nlohmann's message reads "[json.exception.parse_error.101] parse error at ...: REASON".
-  std::string reason = error.what();
-  if (const std::size_t colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
-  return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + reason;
-}
-
 // RFC 6901 reference tokens of a pointer ("/a~1b/0" -> {"a/b", "0"}); nullopt if malformed.
 std::optional<std::vector<std::string>> pointer_tokens(const std::string& pointer) {
   std::vector<std::string> tokens;
@@ -96,12 +82,7 @@ Override parse_override(const std::string& text) {
 }
 
 SceneSpec parse_scene(const std::string& json_text, const std::vector<Override>& overrides) {
-  Json document;
-  try {
-    document = Json::parse(json_text);
-  } catch (const Json::parse_error& error) {
-    throw SceneError({SceneIssue{"", describe_parse_error(json_text, error)}});
-  }
+  Json document = parse_json_document(json_text);
   IssueList issues;
   for (const auto& override_value : overrides) apply_override(document, override_value, issues);
   ScenePointers pointers;
@@ -113,11 +94,7 @@ SceneSpec parse_scene(const std::string& json_text, const std::vector<Override>&
 }
 
 SceneSpec load_scene(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file || std::filesystem::is_directory(path))
-    throw SceneError({SceneIssue{"", "cannot read scene file \"" + path + "\""}});
-  const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-  return parse_scene(text, overrides);
+  return parse_scene(read_text_file(path, "scene file"), overrides);
 }
 
 }  // namespace shearbox::scene

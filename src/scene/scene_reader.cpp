@@ -135,36 +135,6 @@ std::optional<Quat> read_orientation(const ValueReader& value) {
   return normalised(quaternion);
 }
 
-Body read_body(const ValueReader& value) {
-  ObjectReader reader(value);
-  Body body;
-  const ValueReader shape = reader.optional("shape");
-  const ValueReader template_name = reader.optional("template");
-  if (!reader.is_object()) return body;
-  if (shape.present() == template_name.present()) {
-    reader.fail("needs exactly one of shape (\"sphere\") and template");
-    reader.accept_all();
-    return body;
-  }
-  set_if(reader.required("material").string(), body.material);
-  set_if(reader.required("position").vec3(), body.position);
-  set_if(reader.optional("velocity").vec3(), body.velocity);
-  set_if(reader.optional("angular_velocity").vec3(), body.angular_velocity);
-  if (shape.present()) {
-    constexpr std::array<std::pair<std::string_view, BodyShape>, 1> kShapes{{{kSphereTemplate, BodyShape::sphere}}};
-    shape.choice<BodyShape>(kShapes);
-    body.shape = BodyShape::sphere;
-    set_if(reader.required("radius").number(greater_than(0.0)), body.radius);
-    for (const char* key : {"diameter", "orientation"}) reader.refuse(key, "only used by a template body");
-    return body;
-  }
-  body.shape = BodyShape::clump;
-  set_if(template_name.string(), body.template_name);
-  set_if(reader.required("diameter").number(greater_than(0.0)), body.diameter);
-  set_if(read_orientation(reader.optional("orientation")), body.orientation);
-  reader.refuse("radius", "only used by a sphere body (shape \"sphere\"); a template body has a diameter");
-  return body;
-}
 
 Wall read_wall(const ValueReader& value) {
   ObjectReader reader(value);
@@ -387,6 +357,37 @@ auto read_list(const ValueReader& value, Read read_element) {
 }
 
 }  // namespace
+
+Body read_body(const ValueReader& value) {
+  ObjectReader reader(value);
+  Body body;
+  const ValueReader shape = reader.optional("shape");
+  const ValueReader template_name = reader.optional("template");
+  if (!reader.is_object()) return body;
+  if (shape.present() == template_name.present()) {
+    reader.fail("needs exactly one of shape (\"sphere\") and template");
+    reader.accept_all();
+    return body;
+  }
+  set_if(reader.required("material").string(), body.material);
+  set_if(reader.required("position").vec3(), body.position);
+  set_if(reader.optional("velocity").vec3(), body.velocity);
+  set_if(reader.optional("angular_velocity").vec3(), body.angular_velocity);
+  if (shape.present()) {
+    constexpr std::array<std::pair<std::string_view, BodyShape>, 1> kShapes{{{kSphereTemplate, BodyShape::sphere}}};
+    shape.choice<BodyShape>(kShapes);
+    body.shape = BodyShape::sphere;
+    set_if(reader.required("radius").number(greater_than(0.0)), body.radius);
+    for (const char* key : {"diameter", "orientation"}) reader.refuse(key, "only used by a template body");
+    return body;
+  }
+  body.shape = BodyShape::clump;
+  set_if(template_name.string(), body.template_name);
+  set_if(reader.required("diameter").number(greater_than(0.0)), body.diameter);
+  set_if(read_orientation(reader.optional("orientation")), body.orientation);
+  reader.refuse("radius", "only used by a sphere body (shape \"sphere\"); a template body has a diameter");
+  return body;
+}
 
 std::vector<TemplateSphere> pair_template_spheres(double overlap) {
   const double half_distance = (1.0 - overlap) / 2.0;

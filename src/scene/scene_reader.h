@@ -19,6 +19,9 @@ struct ScenePointers {
 
 SceneSpec read_scene(const Json& document, IssueList& issues, ScenePointers& pointers);
 
+// One element of the scene's `bodies` list (state files reuse it).
+Body read_body(const ValueReader& value);
+
 // Spheres (units of D) of the pair template with overlap o: two of diameter 1 at x = -(1-o)/2
 // and +(1-o)/2.
 std::vector<TemplateSphere> pair_template_spheres(double overlap);

@@ -5,6 +5,7 @@
 #include "scene/json_reader.h"
 #include "scene/scene_names.h"
 #include "scene/scene_parser.h"
+#include "scene/scene_writer.h"
 
 namespace shearbox::scene {
 
@@ -35,23 +36,6 @@ Json template_json(const ClumpTemplate& clump_template) {
   for (const auto& sphere : clump_template.spheres)
     spheres.push_back(Json{{"center", sphere.center}, {"diameter", sphere.diameter}});
   return Json{{"spheres", spheres}};
-}
-
-Json body_json(const Body& body) {
-  Json json;
-  if (body.shape == BodyShape::sphere) {
-    json["shape"] = kSphereTemplate;
-    json["radius"] = body.radius;
-  } else {
-    json["template"] = body.template_name;
-    json["diameter"] = body.diameter;
-  }
-  json["material"] = body.material;
-  json["position"] = body.position;
-  if (body.shape == BodyShape::clump) json["orientation"] = body.orientation;
-  json["velocity"] = body.velocity;
-  json["angular_velocity"] = body.angular_velocity;
-  return json;
 }
 
 Json wall_json(const Wall& wall) {
@@ -142,6 +126,24 @@ Json named_json(const std::vector<T>& items, Convert to_json) {
 }
 
 }  // namespace
+
+Json body_json(const Body& body) {
+  Json json;
+  if (body.shape == BodyShape::sphere) {
+    json["shape"] = kSphereTemplate;
+    json["radius"] = body.radius;
+  } else {
+    json["template"] = body.template_name;
+    json["diameter"] = body.diameter;
+  }
+  json["material"] = body.material;
+  json["position"] = body.position;
+  if (body.shape == BodyShape::clump) json["orientation"] = body.orientation;
+  json["velocity"] = body.velocity;
+  json["angular_velocity"] = body.angular_velocity;
+  return json;
+}
+
 
 std::string print_scene(const SceneSpec& scene) {
   Json json;

@@ -1,0 +1,101 @@
+// DEM engine throughput (issue: "fast from the start"). Prints sphere-steps per second.
+//
+// SettledPour: scenes/pour.json (993 Table 1 pair clumps, 25 % overlap, in a 10 x 10 cm box of
+// walls; Hertz-Mindlin with history, E = 58 MPa, nu = 0.3, mu = 0.8, e = 0.7, dt = 1e-5 s) is
+// poured and settled once per process (0.5 s simulated), then each iteration runs 10,000 steps
+// from the settled state on 1 or 2 threads.
+// FeatureCost: the same number of single spheres, alone and with one clump added, so the clump
+// path's cost (rotation, sphere placement) shows as the difference per sphere-step.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "dem/dem_engine.h"
+#include "protocol/world_builder.h"
+#include "scene/scene_parser.h"
+
+namespace {
+
+using shearbox::dem::DemEngine;
+
+constexpr std::int64_t kMeasuredSteps = 10'000;
+
+std::array<Eigen::Vector3d, 2> region_of(const shearbox::scene::ParticlePopulation& population) {
+  const auto& r = *population.insertion_region;
+  return {Eigen::Vector3d(r[0][0], r[0][1], r[0][2]), Eigen::Vector3d(r[1][0], r[1][1], r[1][2])};
+}
+
+shearbox::protocol::BuiltWorld pour_world(const shearbox::scene::SceneSpec& scene) {
+  shearbox::protocol::BuiltWorld built = shearbox::protocol::build_world(scene);
+  shearbox::clump::Random random(scene.seed);
+  shearbox::protocol::insert_population(scene, 0, region_of(scene.particles[0]), 1.0, random, built);
+  return built;
+}
+
+// The settled pour, made once.
+const DemEngine& settled_pour() {
+  static const std::unique_ptr<DemEngine> engine = [] {
+    const auto scene = shearbox::scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/pour.json");
+    const auto built = pour_world(scene);
+    auto settled = std::make_unique<DemEngine>(built.world, scene.numerics.dem);
+    settled->step(std::llround(scene.protocol.duration / settled->time_step()));
+    std::fprintf(stderr, "settled pour: %lld spheres, %lld contacts, max overlap %.3f of the radius\n",
+                 static_cast<long long>(settled->sphere_count()),
+                 static_cast<long long>(settled->contact_statistics().contact_count),
+                 settled->contact_statistics().max_overlap_ratio);
+    return settled;
+  }();
+  return *engine;
+}
+
+void report(benchmark::State& state, const DemEngine& engine, std::int64_t steps_per_iteration) {
+  state.counters["sphere_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(engine.sphere_count() * steps_per_iteration), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["spheres"] = static_cast<double>(engine.sphere_count());
+  state.counters["contacts"] = static_cast<double>(engine.contact_statistics().contact_count);
+}
+
+void SettledPour(benchmark::State& state) {
+  const DemEngine& settled = settled_pour();
+  for (auto _ : state) {
+    state.PauseTiming();
+    DemEngine engine = settled;
+    engine.set_threads(static_cast<int>(state.range(0)));
+    state.ResumeTiming();
+    engine.step(kMeasuredSteps);
+    benchmark::DoNotOptimize(engine.data().position.data());
+  }
+  report(state, settled, kMeasuredSteps);
+}
+BENCHMARK(SettledPour)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
+
+// Single spheres settled in the pour box; with_clump adds one pair clump on top.
+void FeatureCost(benchmark::State& state) {
+  const bool with_clump = state.range(0) != 0;
+  auto scene = shearbox::scene::load_scene(
+      SHEARBOX_SOURCE_DIR "/scenes/pour.json",
+      {{"/particles/template", "\"sphere\""}, {"/particles/count", "1986"}, {"/protocol/duration", "0.3"}});
+  auto built = pour_world(scene);
+  if (with_clump) {
+    shearbox::scene::Body clump;
+    clump.shape = shearbox::scene::BodyShape::clump;
+    clump.template_name = "pair25";
+    clump.diameter = 7.31e-3;
+    clump.material = "particle";
+    clump.position = {0.0, 0.0, 0.5};
+    shearbox::protocol::add_bodies(scene, {clump}, built);
+  }
+  DemEngine engine(built.world, scene.numerics.dem);
+  engine.set_threads(1);
+  engine.step(std::llround(scene.protocol.duration / engine.time_step()));  // settle
+  constexpr std::int64_t steps = 2000;
+  for (auto _ : state) engine.step(steps);
+  state.counters["clump_path"] = engine.model().features.clumps ? 1.0 : 0.0;
+  report(state, engine, steps);
+}
+BENCHMARK(FeatureCost)->Arg(0)->Arg(1)->ArgName("with_clump")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

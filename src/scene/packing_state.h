@@ -1,0 +1,53 @@
+// A packing handed from one run to another (--save-state / --from-state): the bodies in the
+// scene's body schema (template frame, so any backend can read them), the plate, and optionally
+// the exact state of the engine that wrote it, so the same engine continues bit for bit.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene_spec.h"
+
+namespace shearbox::scene {
+
+// Exact engine state in the engine's own frames: body (principal) frames, forces of the last
+// step, and the tangential springs of the contacts.
+struct ExactEngineState {
+  std::string backend;
+  double time = 0.0;  // s
+  std::int64_t steps = 0;
+  std::vector<Vec3> position;          // m, centres of mass
+  std::vector<Quat> orientation;       // body -> space (w, x, y, z)
+  std::vector<Vec3> velocity;          // m/s
+  std::vector<Vec3> angular_velocity;  // rad/s
+  std::vector<Vec3> force;             // N
+  std::vector<Vec3> torque;            // N m
+  struct Spring {
+    std::int64_t sphere = 0;
+    std::int64_t other = 0;  // sphere index, or wall index when with_wall
+    bool with_wall = false;
+    Vec3 spring{0.0, 0.0, 0.0};  // m
+    bool operator==(const Spring&) const = default;
+  };
+  std::vector<Spring> springs;
+  bool operator==(const ExactEngineState&) const = default;
+};
+
+struct PackingState {
+  std::string scene_hash;  // of the scene that made it (information; not enforced)
+  std::vector<Body> bodies;
+  double plate_z = 0.0;         // m
+  double plate_velocity = 0.0;  // m/s
+  std::optional<ExactEngineState> engine;
+  bool operator==(const PackingState&) const = default;
+};
+
+std::string print_packing_state(const PackingState& state);
+// Throws SceneError naming the pointer inside the state file (malformed JSON: line and column).
+PackingState parse_packing_state(const std::string& json_text);
+PackingState load_packing_state(const std::string& path);
+
+}  // namespace shearbox::scene

@@ -1,0 +1,153 @@
+// The Verlet neighbour lists against brute force: on a moving random packing of spheres and
+// clumps in a box, every touching pair (and every sphere touching a wall) is in the lists at
+// every step, a rebuilt list is exactly the brute-force one, and the contact forces do not depend
+// on the skin.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <utility>
+
+#include "dem/neighbour_list.h"
+#include "dem_test_worlds.h"
+
+namespace shearbox::dem {
+namespace {
+
+constexpr double kSize = 0.01;  // m: the clumps' D, the spheres' mean diameter
+
+// 6 x 6 x 6 bodies cycling sphere / pair clump (exact mass properties) / asymmetric triplet
+// (voxels) on a lattice of 1.6 D (dense: the pairs' bounding spheres are 1.6 D across) with
+// random turns and velocities of up to 0.5 m/s, e = 0.8, mu = 0.3, inside a box, under a
+// gravity of 20 g that collapses it into a dense pile within the first 1500 steps.
+protocol::WorldDefinition moving_packing() {
+  protocol::WorldDefinition world;
+  world.gravity = {0.0, 0.0, -20.0 * 9.81};
+  world.materials = {testing::elastic_material(1.0e7), testing::rigid_material()};
+  world.interactions = {testing::interaction(0, 0, 0.3, 0.8), testing::interaction(0, 1, 0.3, 0.8)};
+  const std::vector<protocol::BodyDefinition> kinds = {
+      testing::sphere(0.5 * kSize, 2500.0, 0, Eigen::Vector3d::Zero()),
+      testing::clump(clump::pair_template(0.4), kSize, 2500.0, 0, Eigen::Vector3d::Zero(),
+                     Eigen::Quaterniond::Identity(), scene::MassPropertiesMethod::exact),
+      testing::clump(testing::asymmetric_triplet_template(), kSize, 2500.0, 0, Eigen::Vector3d::Zero())};
+  testing::LatticeOptions lattice;
+  lattice.nx = lattice.ny = lattice.nz = 6;
+  lattice.spacing = 1.6 * kSize;
+  lattice.low = Eigen::Vector3d::Constant(0.8 * kSize);
+  lattice.jitter = 0.02 * kSize;
+  lattice.speed = 0.5;
+  lattice.spin = 20.0;
+  lattice.seed = 11;
+  testing::add_lattice(world.bodies, kinds, lattice);
+  testing::add_box(world.walls, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(9.6 * kSize), 1);
+  return world;
+}
+
+scene::DemNumerics packing_numerics(double skin) {
+  scene::DemNumerics n = testing::numerics();
+  n.time_step_fraction = 0.3;
+  n.neighbour_skin = skin;
+  return n;
+}
+
+// Touching pairs by brute force (brute_force_pairs gives those within r_a + r_b + skin).
+std::vector<std::pair<int, int>> touching_pairs(const DemEngine& engine) {
+  const DemModel& model = engine.model();
+  const DemData& data = engine.data();
+  std::vector<std::pair<int, int>> touching;
+  for (const auto& [a, b] : brute_force_pairs(model, data)) {
+    const double reach = model.sphere_radius[a] + model.sphere_radius[b];
+    if ((data.sphere_position[a] - data.sphere_position[b]).squaredNorm() < reach * reach) touching.emplace_back(a, b);
+  }
+  return touching;
+}
+
+constexpr int kCollapseSteps = 1500;
+
+// Every step of 600, after the collapse: the touching pairs are a subset of data().pairs; whenever the lists were
+// rebuilt in the step, data().pairs is exactly brute_force_pairs (same pairs, same (a, b) order);
+// every sphere touching a wall has a wall slot. No tolerance: these are set relations.
+TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) {
+  DemEngine engine(moving_packing(), packing_numerics(0.5));
+  const DemModel& model = engine.model();
+  const DemData& data = engine.data();
+  engine.step(kCollapseSteps);
+  std::int64_t builds = data.neighbour_builds;
+  std::int64_t rebuild_checks = 0;
+  std::size_t most_touching = 0;
+  std::size_t most_wall_touching = 0;
+  for (int step = 0; step < 600; ++step) {
+    engine.step(1);
+    std::set<std::pair<int, int>> listed;
+    for (const auto& slot : data.pairs) listed.emplace(slot.a, slot.b);
+    const auto touching = touching_pairs(engine);
+    most_touching = std::max(most_touching, touching.size());
+    for (const auto& pair : touching)
+      ASSERT_TRUE(listed.count(pair)) << "step " << step << ": touching pair (" << pair.first << ", " << pair.second
+                                      << ") missing from the Verlet list";
+    if (data.neighbour_builds != builds) {
+      builds = data.neighbour_builds;
+      ++rebuild_checks;
+      const auto brute = brute_force_pairs(model, data);
+      ASSERT_EQ(brute.size(), data.pairs.size()) << "step " << step;
+      for (std::size_t p = 0; p < brute.size(); ++p)
+        ASSERT_EQ(brute[p], std::make_pair(data.pairs[p].a, data.pairs[p].b)) << "step " << step << ", slot " << p;
+    }
+    std::set<std::pair<int, int>> wall_listed;
+    for (const auto& slot : data.wall_contacts) wall_listed.emplace(slot.a, slot.b);
+    std::size_t wall_touching = 0;
+    for (int s = 0; s < static_cast<int>(model.sphere_count()); ++s)
+      for (int w = 0; w < static_cast<int>(model.wall_count()); ++w) {
+        WallProximity proximity;
+        if (!wall_proximity(model.wall_geometry[w], data.sphere_position[s] - data.wall_point[w],
+                            model.sphere_radius[s], proximity))
+          continue;
+        ++wall_touching;
+        ASSERT_TRUE(wall_listed.count({w, s})) << "step " << step << ": sphere " << s << " touches wall " << w
+                                               << " but has no wall slot";
+      }
+    most_wall_touching = std::max(most_wall_touching, wall_touching);
+  }
+  std::printf("[neighbours] time step %.3e s; %lld spheres, %lld rebuilds in 2100 steps (%lld compared with brute force); "
+              "up to %zu touching pairs and %zu sphere-wall contacts at a step\n",
+              engine.time_step(), static_cast<long long>(model.sphere_count()),
+              static_cast<long long>(data.neighbour_builds),
+              static_cast<long long>(rebuild_checks), most_touching, most_wall_touching);
+  EXPECT_GE(rebuild_checks, 5) << "the packing must move enough for several rebuilds";
+  EXPECT_GT(most_touching, 50u) << "the packing must be dense enough to have contacts";
+}
+
+// Over the collapse and 500 steps more (2000), every step: the skin only decides which pairs are candidates; the touching ones, their order in each
+// sphere's gather and their springs are the same, so a run with a skin of 4 radii must give the
+// same forces as the default 0.5: required bitwise or within 1e-12 of the largest force; the
+// measured difference is printed (0 means bitwise).
+TEST(DemNeighbourList, ForcesDoNotDependOnTheSkin) {
+  DemEngine normal(moving_packing(), packing_numerics(0.5));
+  DemEngine wide(moving_packing(), packing_numerics(4.0));
+  ASSERT_EQ(normal.time_step(), wide.time_step());
+  double worst = 0.0;
+  double largest = 0.0;
+  for (int step = 0; step < kCollapseSteps + 500; ++step) {
+    normal.step(1);
+    wide.step(1);
+    for (std::size_t b = 0; b < normal.data().force.size(); ++b) {
+      largest = std::max(largest, normal.data().force[b].norm());
+      worst = std::max(worst, (normal.data().force[b] - wide.data().force[b]).norm());
+      worst = std::max(worst, (normal.data().torque[b] - wide.data().torque[b]).norm() / kSize);
+    }
+  }
+  std::printf("[neighbours] skin 0.5 vs 4.0: %lld vs %lld rebuilds, largest force %.3e N, worst difference %.3e "
+              "(%s); state hashes %016llx vs %016llx\n",
+              static_cast<long long>(normal.info().neighbour_rebuilds),
+              static_cast<long long>(wide.info().neighbour_rebuilds), largest, worst, worst == 0.0 ? "bitwise" : "not bitwise",
+              static_cast<unsigned long long>(testing::state_hash(normal)),
+              static_cast<unsigned long long>(testing::state_hash(wide)));
+  EXPECT_LT(normal.info().neighbour_rebuilds, (kCollapseSteps + 500) / 2) << "the default skin must not rebuild every step";
+  EXPECT_GT(normal.contact_statistics().contact_count, 100);
+  EXPECT_LE(worst, 1e-12 * largest);
+}
+
+}  // namespace
+}  // namespace shearbox::dem

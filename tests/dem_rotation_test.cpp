@@ -1,0 +1,84 @@
+// Free rotation of a rigid clump in the DEM engine: a torque-free asymmetric body must keep its
+// rotational energy and its space-frame angular momentum, with both rotation schemes
+// (numerics.dem.rotation_scheme), and the splitting scheme must do better than paper_euler.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "dem_test_worlds.h"
+
+namespace shearbox::dem {
+namespace {
+
+struct RotationDrift {
+  double energy = 0.0;    // max |E - E0| / E0 over the run
+  double momentum = 0.0;  // max |L - L0| / |L0| over the run
+  Eigen::Vector3d moments = Eigen::Vector3d::Zero();
+};
+
+// Three unequal spheres (distinct principal moments, by voxels), turned by a generic orientation,
+// spinning at |w| = 10 rad/s about a generic axis, no gravity, no contacts: 1e5 steps with
+// |w| dt = 0.01.
+RotationDrift free_rotation_drift(scene::RotationScheme scheme) {
+  protocol::WorldDefinition world;
+  world.gravity = Eigen::Vector3d::Zero();
+  world.materials = {testing::elastic_material()};
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, -2.0, 0.5).normalized()));
+  protocol::BodyDefinition body =
+      testing::clump(testing::asymmetric_triplet_template(), 0.02, 2500.0, 0, Eigen::Vector3d::Zero(), turn);
+  const double spin = 10.0;  // rad/s
+  body.angular_velocity = spin * Eigen::Vector3d(0.3, 1.0, -0.6).normalized();
+  world.bodies = {body};
+  scene::DemNumerics numerics = testing::numerics(0.01 / spin);
+  numerics.rotation_scheme = scheme;
+  DemEngine engine(world, numerics);
+
+  const Eigen::Vector3d inertia = engine.model().body_inertia[0];
+  auto energy_and_momentum = [&] {
+    const Eigen::Quaterniond& q = engine.bodies().orientation[0];
+    const Eigen::Vector3d body_w = q.conjugate() * engine.bodies().angular_velocity[0];
+    return std::pair{rotational_energy(body_w, inertia), space_angular_momentum(q, body_w, inertia)};
+  };
+  const auto [energy0, momentum0] = energy_and_momentum();
+  RotationDrift drift;
+  drift.moments = inertia;
+  for (int i = 0; i < 100'000; ++i) {
+    engine.step(1);
+    const auto [energy, momentum] = energy_and_momentum();
+    drift.energy = std::max(drift.energy, std::abs(energy - energy0) / energy0);
+    drift.momentum = std::max(drift.momentum, (momentum - momentum0).norm() / momentum0.norm());
+  }
+  return drift;
+}
+
+// Bounds, from the measured drifts (printed), with margins of ~30 and ~100:
+//   splitting: symplectic, so the energy error stays bounded at O((w dt)^2) (measured 3.6e-8):
+//     bound 1e-6. Each sub-rotation keeps the space L exactly up to rounding (measured 1.2e-13
+//     over 1e5 steps; 1.9e-11 with the earlier sin/cos sub-rotations, whose rounded pairs biased
+//     |L|): bound 1e-11.
+//   paper_euler: explicit Euler, first order, its errors grow with the run (measured 0.13 in
+//     energy, 0.06 in L): bound 0.5 on both, to catch a change of behaviour; and it must be worse
+//     than splitting on both figures.
+TEST(DemRotation, TorqueFreeAsymmetricClumpConservesEnergyAndMomentum) {
+  const RotationDrift splitting = free_rotation_drift(scene::RotationScheme::splitting);
+  const RotationDrift euler = free_rotation_drift(scene::RotationScheme::paper_euler);
+  std::printf("[rotation] principal moments (%.4e, %.4e, %.4e) kg m^2, 1e5 steps at w dt = 0.01\n",
+              splitting.moments.x(), splitting.moments.y(), splitting.moments.z());
+  std::printf("[rotation] splitting:   max energy drift %.3e, max angular momentum drift %.3e\n", splitting.energy,
+              splitting.momentum);
+  std::printf("[rotation] paper_euler: max energy drift %.3e, max angular momentum drift %.3e\n", euler.energy,
+              euler.momentum);
+  // Distinct principal moments, so the motion is a real tumbling.
+  EXPECT_GT(splitting.moments.y() - splitting.moments.x(), 0.05 * splitting.moments.y());
+  EXPECT_GT(splitting.moments.z() - splitting.moments.y(), 0.05 * splitting.moments.z());
+  EXPECT_LT(splitting.energy, 1e-6);
+  EXPECT_LT(splitting.momentum, 1e-11);
+  EXPECT_LT(euler.energy, 0.5);
+  EXPECT_LT(euler.momentum, 0.5);
+  EXPECT_LT(splitting.energy, euler.energy);
+  EXPECT_LT(splitting.momentum, euler.momentum);
+}
+
+}  // namespace
+}  // namespace shearbox::dem
