@@ -54,6 +54,7 @@ void report(benchmark::State& state, const DemEngine& engine, std::int64_t steps
       static_cast<double>(engine.sphere_count() * steps_per_iteration), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["spheres"] = static_cast<double>(engine.sphere_count());
   state.counters["contacts"] = static_cast<double>(engine.contact_statistics().contact_count);
+  state.counters["candidates"] = static_cast<double>(engine.data().pairs.size() + engine.data().wall_contacts.size());
 }
 
 void SettledPour(benchmark::State& state) {

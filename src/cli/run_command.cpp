@@ -4,8 +4,8 @@
 #include <iostream>
 #include <optional>
 
+#include "cli/backends.h"
 #include "cli/commands.h"
-#include "dem/dem_engine.h"
 #include "protocol/direct_shear.h"
 #include "protocol/free_protocol.h"
 #include "protocol/shear_box.h"
@@ -26,14 +26,6 @@ struct RunOptions {
   std::string from_state_path;
   std::vector<std::string> overrides;
 };
-
-std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const protocol::WorldDefinition& world,
-                                              const scene::SceneSpec& scene, int threads) {
-  scene::DemNumerics numerics = scene.numerics.dem;
-  if (threads > 0) numerics.threads = threads;
-  if (backend == "dem") return std::make_unique<dem::DemEngine>(world, numerics);
-  throw std::invalid_argument("--backend: unknown backend '" + backend + "' (available: dem)");
-}
 
 std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& region) {
   return {Eigen::Vector3d(region[0][0], region[0][1], region[0][2]),
@@ -124,7 +116,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command = app.add_subcommand("run", "Run a scene's protocol and write its results");
   command->add_option("scene", options->scene_path, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
-  command->add_option("--backend", options->backend, "Engine: dem")->check(CLI::IsMember({"dem"}));
+  command->add_option("--backend", options->backend, "Engine")->check(CLI::IsMember(backend_names()));
   command->add_option("--out", options->out_directory, "Output folder")->required();
   command->add_option("--threads", options->threads, "OpenMP threads (default: numerics.dem.threads)")
       ->check(CLI::NonNegativeNumber);

@@ -112,7 +112,8 @@ void wall_forces(const DemModel& model, DemData& data) {
     k.smaller_radius = radius;
     const std::int32_t body = model.sphere_body[sphere];
     k.effective_mass = model.body_mass[body];
-    const Eigen::Vector3d arm = data.sphere_position[sphere] - (radius - 0.5 * k.overlap) * k.normal - data.position[body];
+    const Eigen::Vector3d point = data.sphere_position[sphere] - (radius - 0.5 * k.overlap) * k.normal;
+    const Eigen::Vector3d arm = point - data.position[body];
     k.relative_velocity = data.velocity[body] + data.angular_velocity[body].cross(arm) - data.wall_velocity[wall];
     const ContactParameters& parameters = model.contacts(model.wall_material[wall], model.sphere_material[sphere]);
     const Eigen::Vector3d force =
@@ -141,6 +142,7 @@ void gather_body_forces(const DemModel& model, DemData& data) {
 #pragma omp for schedule(static)
   for (std::int64_t b = 0; b < body_count; ++b) {
     Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
+    // A slot out of contact holds zeros: it adds exact zeros, with no branch.
     Eigen::Vector3d torque = Eigen::Vector3d::Zero();
     const std::int32_t first = model.body_first_sphere[b];
     for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
@@ -256,6 +258,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   threads_ = numerics.threads > 0 ? numerics.threads : omp_get_max_threads();
 
   const auto body_count = world.bodies.size();
+  if (model_.features.clumps) set_body_frames();
   data_.force.assign(body_count, Eigen::Vector3d::Zero());
   data_.torque.assign(body_count, Eigen::Vector3d::Zero());
   data_.external_force.assign(body_count, Eigen::Vector3d::Zero());
@@ -264,6 +267,15 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   update_sphere_positions();
   build_neighbour_lists(model_, data_);
   compute_forces();
+}
+
+void DemEngine::set_body_frames() {
+  data_.rotation.resize(data_.orientation.size());
+  data_.body_angular_velocity.resize(data_.orientation.size());
+  for (std::size_t b = 0; b < data_.orientation.size(); ++b) {
+    data_.rotation[b] = data_.orientation[b].toRotationMatrix();
+    data_.body_angular_velocity[b] = data_.rotation[b].transpose() * data_.angular_velocity[b];
+  }
 }
 
 void DemEngine::set_size_scale(double factor) {
@@ -286,7 +298,7 @@ void DemEngine::update_sphere_positions() {
 #pragma omp for schedule(static)
   for (std::int64_t s = 0; s < sphere_count; ++s) {
     const std::int32_t b = model_.sphere_body[s];
-    data_.sphere_position[s] = data_.position[b] + data_.orientation[b] * model_.sphere_offset[s];
+    data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * model_.sphere_offset[s];
   }
 }
 
@@ -308,15 +320,18 @@ void DemEngine::kick_drift() {
       const double angle = data_.angular_velocity[b].norm() * dt;
       if (angle > 0.0)
         q = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, data_.angular_velocity[b].normalized())) * q).normalized();
-    } else if (splitting) {
-      Eigen::Vector3d momentum = inertia.cwiseProduct(q.conjugate() * data_.angular_velocity[b]) +
-                                 0.5 * dt * (q.conjugate() * data_.torque[b]);
-      rotate_free_body(q, momentum, inertia, dt);
-      data_.angular_velocity[b] = q * model_.body_inverse_inertia[b].cwiseProduct(momentum);
     } else {
-      Eigen::Vector3d body_angular_velocity = q.conjugate() * data_.angular_velocity[b];
-      paper_euler_rotation(q, body_angular_velocity, inertia, data_.torque[b], dt);
-      data_.angular_velocity[b] = q * body_angular_velocity;  // Eq. 12
+      Eigen::Vector3d& body_angular_velocity = data_.body_angular_velocity[b];
+      if (splitting) {
+        Eigen::Vector3d momentum = inertia.cwiseProduct(body_angular_velocity) +
+                                   0.5 * dt * (data_.rotation[b].transpose() * data_.torque[b]);
+        rotate_free_body(q, momentum, inertia, dt);
+        body_angular_velocity = model_.body_inverse_inertia[b].cwiseProduct(momentum);
+      } else {
+        paper_euler_rotation(q, body_angular_velocity, inertia, data_.torque[b], dt);
+      }
+      data_.rotation[b] = q.toRotationMatrix();
+      data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;  // Eq. 12
     }
   }
 #pragma omp single nowait
@@ -337,10 +352,11 @@ void DemEngine::kick() {
     if (!clumps) {
       data_.angular_velocity[b] += 0.5 * dt * model_.body_inverse_inertia[b].x() * data_.torque[b];
     } else if (splitting) {
-      const Eigen::Quaterniond& q = data_.orientation[b];
-      const Eigen::Vector3d momentum = model_.body_inertia[b].cwiseProduct(q.conjugate() * data_.angular_velocity[b]) +
-                                       0.5 * dt * (q.conjugate() * data_.torque[b]);
-      data_.angular_velocity[b] = q * model_.body_inverse_inertia[b].cwiseProduct(momentum);
+      // L_b += dt/2 R^T T, i.e. w_b += dt/2 I^-1 R^T T.
+      Eigen::Vector3d& body_angular_velocity = data_.body_angular_velocity[b];
+      body_angular_velocity += 0.5 * dt * model_.body_inverse_inertia[b].cwiseProduct(
+                                              data_.rotation[b].transpose() * data_.torque[b]);
+      data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;
     }
     // A body that crosses its smallest sphere's radius in one step has run away.
     const double travel = data_.velocity[b].norm() * dt;
@@ -424,7 +440,9 @@ scene::ExactEngineState DemEngine::exact_state() const {
     const Eigen::Quaterniond& q = data_.orientation[b];
     state.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
     state.velocity.push_back(to_array(data_.velocity[b]));
-    state.angular_velocity.push_back(to_array(data_.angular_velocity[b]));
+    // The integrated angular velocity: body frame for clumps, space frame for spheres.
+    state.angular_velocity.push_back(
+        to_array(model_.features.clumps ? data_.body_angular_velocity[b] : data_.angular_velocity[b]));
     state.force.push_back(to_array(data_.force[b]));
     state.torque.push_back(to_array(data_.torque[b]));
   }
@@ -449,6 +467,11 @@ void DemEngine::restore_exact_state(const scene::ExactEngineState& state) {
     data_.orientation[b] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
     data_.velocity[b] = to_vector(state.velocity[b]);
     data_.angular_velocity[b] = to_vector(state.angular_velocity[b]);
+    if (model_.features.clumps) {
+      data_.body_angular_velocity[b] = data_.angular_velocity[b];
+      data_.rotation[b] = data_.orientation[b].toRotationMatrix();
+      data_.angular_velocity[b] = data_.rotation[b] * data_.body_angular_velocity[b];
+    }
     data_.force[b] = to_vector(state.force[b]);
     data_.torque[b] = to_vector(state.torque[b]);
   }

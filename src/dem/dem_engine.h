@@ -62,6 +62,7 @@ class DemEngine final : public protocol::Engine {
   void kick();
   std::string fault() const;
   void update_sphere_positions();
+  void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
 
   DemModel model_;
   // The sizes as defined; model_.sphere_radius and sphere_offset are these times the size scale.

@@ -74,6 +74,9 @@ struct DemData {
   std::vector<Eigen::Quaterniond> orientation;    // body -> space
   std::vector<Eigen::Vector3d> velocity;          // m/s
   std::vector<Eigen::Vector3d> angular_velocity;  // rad/s, space frame
+  // clumps only [body_count]: the state the rotation schemes integrate, and R(q) of this step
+  std::vector<Eigen::Vector3d> body_angular_velocity;  // rad/s, body frame
+  std::vector<Eigen::Matrix3d> rotation;               // body -> space, R(orientation)
   std::vector<Eigen::Vector3d> force;             // N, total, space frame
   std::vector<Eigen::Vector3d> torque;            // N m, about the centre of mass, space frame
   std::vector<Eigen::Vector3d> external_force;    // N

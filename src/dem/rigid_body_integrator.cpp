@@ -14,13 +14,16 @@ namespace {
 // of a slightly modified H_k(L_k), so each sub-step stays symplectic and keeps L_k, |L| and the
 // spatial L exactly (to rounding); the error is O(theta^3), below the splitting's own.
 template <int kAxis>
-inline void rotate_about_axis(Eigen::Quaterniond& q, Eigen::Vector3d& momentum, const Eigen::Vector3d& inertia,
-                              double h) {
+inline void rotate_about_axis(Eigen::Quaterniond& q, Eigen::Vector3d& momentum,
+                              const Eigen::Vector3d& inverse_inertia, double h) {
   constexpr int i = (kAxis + 1) % 3;
   constexpr int j = (kAxis + 2) % 3;
-  const double half_angle = 0.5 * h * momentum[kAxis] / inertia[kAxis];  // tan(phi / 2)
-  const double denominator = 1.0 / (1.0 + half_angle * half_angle);
-  const double c = (1.0 - half_angle * half_angle) * denominator;  // cos(phi)
+  const double half_angle = 0.5 * h * momentum[kAxis] * inverse_inertia[kAxis];  // tan(phi / 2)
+  // 1 / (1 + t^2): the division sits on the body's dependency chain, five times a step; for the
+  // small turns of a DEM step the series is exact to rounding (its error t^8 < 1e-24).
+  const double t2 = half_angle * half_angle;
+  const double denominator = t2 < 1e-6 ? 1.0 - t2 * (1.0 - t2 * (1.0 - t2)) : 1.0 / (1.0 + t2);
+  const double c = (1.0 - t2) * denominator;  // cos(phi)
   const double s = 2.0 * half_angle * denominator;                  // sin(phi)
   const double li = momentum[i];
   const double lj = momentum[j];
@@ -41,11 +44,12 @@ inline void rotate_about_axis(Eigen::Quaterniond& q, Eigen::Vector3d& momentum, 
 
 void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
                       double time_step) {
-  rotate_about_axis<0>(q, body_momentum, inertia, 0.5 * time_step);
-  rotate_about_axis<1>(q, body_momentum, inertia, 0.5 * time_step);
-  rotate_about_axis<2>(q, body_momentum, inertia, time_step);
-  rotate_about_axis<1>(q, body_momentum, inertia, 0.5 * time_step);
-  rotate_about_axis<0>(q, body_momentum, inertia, 0.5 * time_step);
+  const Eigen::Vector3d inverse_inertia = inertia.cwiseInverse();
+  rotate_about_axis<0>(q, body_momentum, inverse_inertia, 0.5 * time_step);
+  rotate_about_axis<1>(q, body_momentum, inverse_inertia, 0.5 * time_step);
+  rotate_about_axis<2>(q, body_momentum, inverse_inertia, time_step);
+  rotate_about_axis<1>(q, body_momentum, inverse_inertia, 0.5 * time_step);
+  rotate_about_axis<0>(q, body_momentum, inverse_inertia, 0.5 * time_step);
   q.normalize();
 }
 

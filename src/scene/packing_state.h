@@ -22,7 +22,7 @@ struct ExactEngineState {
   std::vector<Vec3> position;          // m, centres of mass
   std::vector<Quat> orientation;       // body -> space (w, x, y, z)
   std::vector<Vec3> velocity;          // m/s
-  std::vector<Vec3> angular_velocity;  // rad/s
+  std::vector<Vec3> angular_velocity;  // rad/s, as the engine integrates it (DEM: body frame for clumps)
   std::vector<Vec3> force;             // N
   std::vector<Vec3> torque;            // N m
   struct Spring {

@@ -1,0 +1,21 @@
+#include "cli/backends.h"
+
+#include <stdexcept>
+
+#include "dem/dem_engine.h"
+
+namespace shearbox::cli {
+
+std::vector<std::string> backend_names() { return {"dem"}; }
+
+std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const protocol::WorldDefinition& world,
+                                              const scene::SceneSpec& scene, int threads) {
+  if (backend == "dem") {
+    scene::DemNumerics numerics = scene.numerics.dem;
+    if (threads > 0) numerics.threads = threads;
+    return std::make_unique<dem::DemEngine>(world, numerics);
+  }
+  throw std::invalid_argument("--backend: unknown backend '" + backend + "'");
+}
+
+}  // namespace shearbox::cli
