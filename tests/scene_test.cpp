@@ -108,7 +108,10 @@ TEST(SceneRoundTrip, BodiesWallsAndExplicitSphereTemplates) {
                    "total_mass": 0.01, "insertion_region": {"min": [-0.05, -0.05, 0.01], "max": [0.05, 0.05, 0.1]}}],
     "protocol": {"type": "free", "duration": 0.3},
     "numerics": {"dem": {"time_step": 1.3e-6, "force_time_step": true, "contact_law": "linear",
-                         "rotation_scheme": "paper_euler", "mass_properties": "exact", "threads": 2}},
+                         "rotation_scheme": "paper_euler", "mass_properties": "exact", "threads": 2},
+                 "bullet": {"time_step": 2.5e-5, "solver_iterations": 35, "split_impulse": false,
+                            "warm_start_factor": 0, "friction_directions": 1, "contact": "soft", "erp": 0.4,
+                            "velocity_dependent_friction_direction": false, "reference_overlap": 0.05}},
     "output": {"interval": 0.01, "bodies": true, "walls": true}
   })";
   const SceneSpec scene = parse_scene(json);
@@ -122,6 +125,16 @@ TEST(SceneRoundTrip, BodiesWallsAndExplicitSphereTemplates) {
   ASSERT_EQ(scene.clump_templates.size(), 1u);
   EXPECT_EQ(scene.clump_templates[0].spheres.size(), 3u);
   EXPECT_FALSE(scene.clump_templates[0].pair_overlap.has_value());
+  const BulletNumerics& bullet = scene.numerics.bullet;
+  EXPECT_EQ(bullet.time_step, 2.5e-5);
+  EXPECT_EQ(bullet.solver_iterations, 35);
+  EXPECT_FALSE(bullet.split_impulse);
+  EXPECT_EQ(bullet.warm_start_factor, 0.0);
+  EXPECT_EQ(bullet.friction_directions, 1);
+  EXPECT_EQ(bullet.contact, BulletContact::soft);
+  EXPECT_EQ(bullet.erp, 0.4);
+  EXPECT_FALSE(bullet.velocity_dependent_friction_direction);
+  EXPECT_EQ(bullet.reference_overlap, 0.05);
 }
 
 TEST(SceneDefaults, FilledIn) {
@@ -248,7 +261,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnknownChoice", {{"/numerics/dem/contact_law", "hooke"}}, "/numerics/dem/contact_law",
                  "must be one of \"hertz_mindlin\", \"linear\" (got \"hooke\")"},
         BadInput{"MissingRequiredKey", {{"/shear_box/plate_mass", "null"}}, "/shear_box/plate_mass",
-                 "must be a number (got null)"}),
+                 "must be a number (got null)"},
+        BadInput{"BulletFrictionDirections", {{"/numerics/bullet/friction_directions", "3"}},
+                 "/numerics/bullet/friction_directions", "must be 1 or 2 (got 3)"},
+        BadInput{"BulletContactChoice", {{"/numerics/bullet/contact", "spongy"}}, "/numerics/bullet/contact",
+                 "must be one of \"rigid\", \"soft\" (got \"spongy\")"},
+        BadInput{"BulletUnknownKey", {{"/numerics/bullet/iterations", "10"}}, "/numerics/bullet/iterations",
+                 "unknown key (accepted keys: time_step, solver_iterations, split_impulse"}),
     [](const testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
 
 TEST(SceneBadInputs, RequiredKeyMissing) {
@@ -321,7 +340,8 @@ constexpr const char* kDirectShearEveryField = R"({
                "growth": {"initial_size_factor": 0.6, "duration": 0.3, "settle_time": 0.05},
                "loading": {"kinetic_energy_fraction": 2e-4, "plate_speed_fraction": 3e-3,
                            "ramp_duration": 0.03, "min_duration": 0.07, "max_duration": 0.9}},
-  "numerics": {"dem": {"time_step": 1e-6, "reference_overlap": 0.2, "neighbour_skin": 0.4, "voxel_resolution": 10}},
+  "numerics": {"dem": {"time_step": 1e-6, "reference_overlap": 0.2, "neighbour_skin": 0.4, "voxel_resolution": 10},
+               "bullet": {"time_step": 3e-5, "erp": 0.3, "reference_overlap": 0.2, "warm_start_factor": 0.5}},
   "output": {"interval": 0.001}
 })";
 
@@ -401,6 +421,11 @@ TEST(SceneScale, AlphaFourScalesEveryFieldByItsFactor) {
   EXPECT_EQ(b.numerics.dem.neighbour_skin, a.numerics.dem.neighbour_skin);
   EXPECT_EQ(b.numerics.dem.voxel_resolution, a.numerics.dem.voxel_resolution);
   EXPECT_EQ(b.output.interval, a.output.interval * time);
+  EXPECT_EQ(b.numerics.bullet.time_step, a.numerics.bullet.time_step * time);
+  EXPECT_EQ(b.numerics.bullet.erp, a.numerics.bullet.erp);
+  EXPECT_EQ(b.numerics.bullet.reference_overlap, a.numerics.bullet.reference_overlap);
+  EXPECT_EQ(b.numerics.bullet.warm_start_factor, a.numerics.bullet.warm_start_factor);
+  EXPECT_EQ(b.numerics.bullet.solver_iterations, a.numerics.bullet.solver_iterations);
 
   const SceneSpec free_a = parse_scene(kFreeEveryField);
   const SceneSpec free_b = parse_scene(kFreeEveryField, alpha4);
@@ -409,6 +434,9 @@ TEST(SceneScale, AlphaFourScalesEveryFieldByItsFactor) {
     expect_vec3_scaled((*free_b.particles[0].insertion_region)[corner], (*free_a.particles[0].insertion_region)[corner],
                        length);
   EXPECT_EQ(free_b.numerics.dem.time_step_fraction, free_a.numerics.dem.time_step_fraction);
+  // The Bullet step's default is scaled too (the file describes the scene at alpha = 1).
+  EXPECT_EQ(free_a.numerics.bullet.time_step, 1.0e-4);
+  EXPECT_EQ(free_b.numerics.bullet.time_step, free_a.numerics.bullet.time_step * time);
   // The scaled scene prints with alpha 1 and reads back unchanged.
   EXPECT_EQ(parse_scene(print_scene(b)), b);
   EXPECT_EQ(parse_scene(print_scene(free_b)), free_b);

@@ -6,9 +6,8 @@
 
 #include "cli/backends.h"
 #include "cli/commands.h"
-#include "protocol/direct_shear.h"
+#include "protocol/direct_shear_setup.h"
 #include "protocol/free_protocol.h"
-#include "protocol/shear_box.h"
 #include "protocol/world_builder.h"
 #include "report/atomic_file.h"
 #include "report/output_writer.h"
@@ -45,55 +44,19 @@ void run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene)
 }
 
 void run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
-  protocol::BuiltWorld built = protocol::build_world(scene);
-  const scene::ShearBox& box = *scene.shear_box;
-  // Flanges as wide as the shear displacement plus two of the largest particles.
-  double largest_diameter = 0.0;
-  for (const auto& population : scene.particles)
-    largest_diameter = std::max(largest_diameter, population.diameter.mean * population.diameter.max_factor);
-  const protocol::ShearBoxWalls walls = protocol::add_shear_box_walls(
-      box, protocol::material_index(scene, box.side_wall_material), protocol::material_index(scene, box.cover_material),
-      scene.protocol.shear_displacement + 2.0 * largest_diameter, built.world);
-
-  protocol::DirectShearOptions shear_options;
   std::optional<scene::PackingState> state;
-  const double initial_size = scene.protocol.growth.initial_size_factor;
-  if (!options.from_state_path.empty()) {
-    state = scene::load_packing_state(options.from_state_path);
-    protocol::add_bodies(scene, state->bodies, built);
-    shear_options.from_state = true;
-    shear_options.plate_velocity = state->plate_velocity;
-  } else {
-    const protocol::ShearBoxLevels levels = protocol::shear_box_levels(box);
-    const std::array<Eigen::Vector3d, 2> interior{
-        Eigen::Vector3d(-0.5 * box.length, -0.5 * box.width, levels.bottom),
-        Eigen::Vector3d(0.5 * box.length, 0.5 * box.width, levels.plate_start)};
-    clump::Random random(scene.seed);
-    for (std::size_t p = 0; p < scene.particles.size(); ++p)
-      protocol::insert_population(scene, p, interior, initial_size, random, built);
-  }
-
-  const auto engine = make_engine(options.backend, built.world, scene, options.threads);
-  if (state) {
-    engine->move_wall(walls.plate, Eigen::Vector3d(0.0, 0.0, state->plate_z));
-    // The same engine continues exactly; another one starts from the bodies alone.
-    if (state->engine && state->engine->backend == engine->backend_name()) engine->restore_exact_state(*state->engine);
-  } else {
-    engine->set_size_scale(initial_size);
-  }
+  if (!options.from_state_path.empty()) state = scene::load_packing_state(options.from_state_path);
+  const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, state ? &*state : nullptr);
+  const auto engine = make_engine(options.backend, world.built.world, scene, options.threads);
+  protocol::DirectShearOptions shear_options = protocol::prepare_engine(*engine, world, scene);
   if (!options.save_state_path.empty())
     shear_options.after_loading = [&](const protocol::Engine& loaded, double plate_velocity) {
-      scene::PackingState saved;
-      saved.scene_hash = scene::scene_hash(scene);
-      saved.bodies = protocol::scene_bodies(loaded, built);
-      saved.plate_z = loaded.wall_point(walls.plate).z();
-      saved.plate_velocity = plate_velocity;
-      saved.engine = loaded.exact_state();
-      report::write_file_atomically(options.save_state_path, scene::print_packing_state(saved));
+      report::write_file_atomically(options.save_state_path,
+                                    scene::print_packing_state(protocol::packing_state(loaded, world, scene, plate_velocity)));
     };
-  report::OutputWriter writer(options.out_directory, scene, built);
+  report::OutputWriter writer(options.out_directory, scene, world.built);
   const protocol::DirectShearResult result =
-      protocol::run_direct_shear(*engine, built, walls, scene, shear_options, writer);
+      protocol::run_direct_shear(*engine, world.built, world.walls, scene, shear_options, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::direct_shear_summary(result, *engine, scene));
 }

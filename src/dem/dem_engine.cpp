@@ -283,7 +283,12 @@ void DemEngine::set_size_scale(double factor) {
     model_.sphere_radius[s] = defined_radius_[s] * factor;
     model_.sphere_offset[s] = defined_offset_[s] * factor;
   }
+  if (in_step_) return;  // the next drift places the spheres
+  // Between steps the forces of the last step must be those of the new sizes, as the first half
+  // kick of the next step uses them.
   update_sphere_positions();
+  build_neighbour_lists(model_, data_);
+  compute_forces();
 }
 
 void DemEngine::compute_forces() { force_stage(model_)(model_, data_); }
@@ -400,9 +405,11 @@ std::string DemEngine::fault() const {
 
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
 // parts (neighbour rebuilds, wall sums, checks) run in `omp single` blocks.
-void DemEngine::step(std::int64_t count) {
+void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
   std::string failure;
+  bool stop = false;
+  in_step_ = true;
 #pragma omp parallel num_threads(team)
   for (std::int64_t i = 0; i < count; ++i) {
     kick_drift();
@@ -419,9 +426,11 @@ void DemEngine::step(std::int64_t count) {
       failure = fault();
       ++data_.steps;
       data_.time = static_cast<double>(data_.steps) * model_.time_step;
+      stop = !failure.empty() || (hook && !hook->after_step(*this));
     }
-    if (!failure.empty()) break;
+    if (stop) break;
   }
+  in_step_ = false;
   if (!failure.empty()) throw protocol::NumericalFailure(failure);
 }
 

@@ -28,7 +28,7 @@ class DemEngine final : public protocol::Engine {
   double time_step() const override { return model_.time_step; }
   double time() const override { return data_.time; }
   std::int64_t steps_taken() const override { return data_.steps; }
-  void step(std::int64_t count) override;
+  void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
   protocol::EngineInfo info() const override {
     return {threads_, critical_step_.limit, critical_step_.rayleigh, data_.neighbour_builds};
   }
@@ -71,6 +71,7 @@ class DemEngine final : public protocol::Engine {
   DemData data_;
   CriticalTimeStep critical_step_;
   int threads_ = 1;
+  bool in_step_ = false;  // inside step(): size changes wait for the next drift
   std::int64_t failed_body_ = 0;  // first runaway body of the step, body_count if none
 };
 

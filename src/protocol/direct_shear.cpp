@@ -35,8 +35,9 @@ struct ForceSums {
   double max_overlap_ratio = 0.0;
 };
 
-// The run's fixed quantities and the running state shared by the stages.
-class DirectShearRun {
+// The run's fixed quantities and the running state shared by the stages. As the engine's step
+// hook it applies the plate's law and takes the measurements after every step.
+class DirectShearRun final : private StepHook {
  public:
   DirectShearRun(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls, const scene::SceneSpec& scene,
                  RunObserver& observer)
@@ -82,11 +83,14 @@ class DirectShearRun {
   }
 
  private:
-  // One step of the engine with the plate's law and the measurements.
-  void step(bool plate_free) {
-    engine_.step(1);
-    if (plate_free) plate_.advance(engine_, load_, engine_.time_step());
+  // After each step: the plate's law, the measurements, and the stage's setting for the next step.
+  bool after_step(Engine&) override {
+    ++stage_step_;
+    if (stage_ == ShearStage::shear) shear_steps_ = stage_step_;
+    if (plate_free_) plate_.advance(engine_, load_, engine_.time_step());
     accumulate();
+    if (next_step_) next_step_(stage_step_ + 1);
+    return true;
   }
 
   void accumulate() {
@@ -167,8 +171,11 @@ class DirectShearRun {
     sums_ = ForceSums{};
   }
 
-  void begin_stage(ShearStage stage) {
+  void begin_stage(ShearStage stage, bool plate_free) {
     stage_ = stage;
+    stage_step_ = 0;
+    plate_free_ = plate_free;
+    next_step_ = nullptr;
     stage_start_ = std::chrono::steady_clock::now();
     stage_start_steps_ = engine_.steps_taken();
     stage_max_overlap_ = 0.0;
@@ -186,39 +193,48 @@ class DirectShearRun {
     figures.overlap_ratio_p99 = overlaps_.percentile(0.99);
   }
 
-  // Steps `count` times, recording every record_every_ steps and reporting progress.
-  template <class BeforeStep>
-  void run_steps(std::int64_t count, bool plate_free, BeforeStep before_step) {
-    for (std::int64_t n = 1; n <= count; ++n) {
-      before_step(n);
-      step(plate_free);
-      if (n % record_every_ == 0) {
-        record_series();
-        observer_.progress(stage_name(stage_), static_cast<double>(n) / static_cast<double>(count), engine_);
-      }
+  // Steps `count` times in chunks that end at the records; `at_record` may end the stage early.
+  template <class AtRecord>
+  void run_steps(std::int64_t count, AtRecord at_record) {
+    const std::int64_t first = stage_step_;
+    while (stage_step_ - first < count) {
+      const std::int64_t to_record = record_every_ - stage_step_ % record_every_;
+      engine_.step(std::min(to_record, count - (stage_step_ - first)), this);
+      if (stage_step_ % record_every_ != 0) continue;
+      record_series();
+      observer_.progress(stage_name(stage_), static_cast<double>(stage_step_ - first) / static_cast<double>(count),
+                         engine_);
+      if (at_record(stage_step_ - first)) return;
     }
+  }
+  void run_steps(std::int64_t count) {
+    run_steps(count, [](std::int64_t) { return false; });
   }
 
   std::int64_t steps_for(double duration) const { return std::llround(duration / engine_.time_step()); }
 
   void growth() {
-    begin_stage(ShearStage::growth);
+    begin_stage(ShearStage::growth, false);
     plate_.hold(engine_);
     const auto& growth = scene_.protocol.growth;
     const std::int64_t growth_steps = std::max<std::int64_t>(1, steps_for(growth.duration));
     const double initial = growth.initial_size_factor;
-    run_steps(growth_steps, false, [&](std::int64_t n) {
-      // The last step is exactly full size (initial + (1 - initial) need not round to 1).
-      engine_.set_size_scale(n == growth_steps ? 1.0
-                                               : initial + (1.0 - initial) * static_cast<double>(n) /
-                                                               static_cast<double>(growth_steps));
-    });
-    run_steps(steps_for(growth.settle_time), false, [](std::int64_t) {});
+    // Step n runs at the size of n / growth_steps; the last exactly at full size (initial +
+    // (1 - initial) need not round to 1).
+    auto size_at = [=](std::int64_t n) {
+      return n >= growth_steps ? 1.0
+                               : initial + (1.0 - initial) * static_cast<double>(n) / static_cast<double>(growth_steps);
+    };
+    engine_.set_size_scale(size_at(1));
+    next_step_ = [&, size_at, growth_steps](std::int64_t n) {
+      if (n <= growth_steps) engine_.set_size_scale(size_at(n));
+    };
+    run_steps(growth_steps + steps_for(growth.settle_time));
     end_stage();
   }
 
   void loading() {
-    begin_stage(ShearStage::loading);
+    begin_stage(ShearStage::loading, true);
     // Lower the plate onto the highest particle, so the load does not drop it from the box top.
     const BodyStateView view = engine_.bodies();
     double top = -std::numeric_limits<double>::infinity();
@@ -234,19 +250,18 @@ class DirectShearRun {
     const double energy_bound = loading.kinetic_energy_fraction * mean_mass_ * gravity_ * mean_diameter_ *
                                 static_cast<double>(view.position.size());
     const double speed_bound = loading.plate_speed_fraction * std::sqrt(gravity_ * mean_diameter_);
-    for (std::int64_t n = 1; n <= max_steps; ++n) {
-      load_ = ramp_steps > 0 ? load * std::min(1.0, static_cast<double>(n) / static_cast<double>(ramp_steps)) : load;
-      step(true);
-      if (n % record_every_ == 0) {
-        record_series();
-        observer_.progress("loading", static_cast<double>(n) / static_cast<double>(max_steps), engine_);
-        if (n >= min_steps && mechanical_energy(engine_, built_.world).kinetic() < energy_bound &&
-            std::abs(plate_.velocity()) < speed_bound) {
-          result_.loading_converged = true;
-          break;
-        }
-      }
-    }
+    // Step n presses with the load of n / ramp_steps.
+    auto load_at = [=](std::int64_t n) {
+      return ramp_steps > 0 ? load * std::min(1.0, static_cast<double>(n) / static_cast<double>(ramp_steps)) : load;
+    };
+    load_ = load_at(1);
+    next_step_ = [&, load_at](std::int64_t n) { load_ = load_at(n); };
+    run_steps(max_steps, [&](std::int64_t n) {
+      result_.loading_converged = n >= min_steps &&
+                                  mechanical_energy(engine_, built_.world).kinetic() < energy_bound &&
+                                  std::abs(plate_.velocity()) < speed_bound;
+      return result_.loading_converged;
+    });
     load_ = load;
     end_stage();
   }
@@ -262,13 +277,13 @@ class DirectShearRun {
   }
 
   void shear() {
-    begin_stage(ShearStage::shear);
+    begin_stage(ShearStage::shear, true);
     plate_z_at_shear_start_ = plate_.height(engine_);
     const Eigen::Vector3d velocity(scene_.protocol.shear_velocity, 0.0, 0.0);
     for (const int wall : walls_.lower_box()) engine_.set_wall_velocity(wall, velocity);
     const std::int64_t steps =
         std::llround(scene_.protocol.shear_displacement / (scene_.protocol.shear_velocity * engine_.time_step()));
-    run_steps(steps, true, [&](std::int64_t n) { shear_steps_ = n; });
+    run_steps(steps);
     for (const int wall : walls_.lower_box()) engine_.set_wall_velocity(wall, Eigen::Vector3d::Zero());
     end_stage();
 
@@ -326,6 +341,9 @@ class DirectShearRun {
   ForceSums sums_;
   double load_ = 0.0;  // N, applied now
   std::int64_t shear_steps_ = 0;
+  std::int64_t stage_step_ = 0;  // steps taken in the current stage
+  bool plate_free_ = false;      // the plate follows its law (loading, shear) or is held
+  std::function<void(std::int64_t)> next_step_;  // the stage's setting for step n, or empty
   double plate_z_at_shear_start_ = 0.0;
   double window_mu_sum_ = 0.0;
   double window_plate_force_sum_ = 0.0;

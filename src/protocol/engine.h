@@ -97,6 +97,17 @@ class NumericalFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+class Engine;
+
+// Called after every step of Engine::step, on one thread, with the step's forces in place. It
+// may read the engine and set wall velocities, wall points, external forces and the size scale
+// (they act from the next step), but not step. Returning false ends the call to step early.
+class StepHook {
+ public:
+  virtual ~StepHook() = default;
+  virtual bool after_step(Engine& engine) = 0;
+};
+
 class Engine {
  public:
   virtual ~Engine() = default;
@@ -107,8 +118,8 @@ class Engine {
   virtual std::int64_t steps_taken() const = 0;
   virtual EngineInfo info() const = 0;
 
-  // Advances `count` steps. Throws NumericalFailure.
-  virtual void step(std::int64_t count) = 0;
+  // Advances `count` steps (fewer if the hook says stop). Throws NumericalFailure.
+  virtual void step(std::int64_t count, StepHook* hook = nullptr) = 0;
 
   virtual BodyStateView bodies() const = 0;
   virtual std::int64_t sphere_count() const = 0;

@@ -11,24 +11,39 @@ std::int64_t steps_between_records(double interval, double time_step) {
   return std::max<std::int64_t>(1, std::llround(interval / time_step));
 }
 
+namespace {
+
+// Keeps the largest overlap of any step.
+class LargestOverlap final : public StepHook {
+ public:
+  bool after_step(Engine& engine) override {
+    largest = std::max(largest, engine.contact_statistics().max_overlap_ratio);
+    return true;
+  }
+  double largest = 0.0;
+};
+
+}  // namespace
+
 FreeRunResult run_free(Engine& engine, const WorldDefinition& world, const scene::SceneSpec& scene,
                        RunObserver& observer) {
   FreeRunResult result;
-  const auto total_steps = std::llround(scene.protocol.duration / engine.time_step());
+  const std::int64_t total_steps = std::llround(scene.protocol.duration / engine.time_step());
   const std::int64_t record_every = steps_between_records(scene.output.interval, engine.time_step());
   OverlapStatistics overlaps;
   result.energy_initial = mechanical_energy(engine, world);
   observer.record(engine);
   const auto start = std::chrono::steady_clock::now();
-  for (std::int64_t n = 1; n <= total_steps; ++n) {
-    engine.step(1);
-    result.max_overlap_ratio = std::max(result.max_overlap_ratio, engine.contact_statistics().max_overlap_ratio);
-    if (n % record_every == 0 || n == total_steps) {
-      overlaps.sample(engine);
-      observer.record(engine);
-      observer.progress("free", static_cast<double>(n) / static_cast<double>(total_steps), engine);
-    }
+  LargestOverlap largest;
+  for (std::int64_t n = 0; n < total_steps;) {
+    const std::int64_t chunk = std::min(record_every, total_steps - n);
+    engine.step(chunk, &largest);
+    n += chunk;
+    overlaps.sample(engine);
+    observer.record(engine);
+    observer.progress("free", static_cast<double>(n) / static_cast<double>(total_steps), engine);
   }
+  result.max_overlap_ratio = largest.largest;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.steps = total_steps;
   result.overlap_ratio_p99 = overlaps.percentile(0.99);

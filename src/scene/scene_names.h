@@ -20,6 +20,8 @@ inline constexpr NameTable<ContactLaw, 2> kContactLawNames{
     {{"hertz_mindlin", ContactLaw::hertz_mindlin}, {"linear", ContactLaw::linear}}};
 inline constexpr NameTable<RotationScheme, 2> kRotationSchemeNames{
     {{"splitting", RotationScheme::splitting}, {"paper_euler", RotationScheme::paper_euler}}};
+inline constexpr NameTable<BulletContact, 2> kBulletContactNames{
+    {{"rigid", BulletContact::rigid}, {"soft", BulletContact::soft}}};
 inline constexpr NameTable<MassPropertiesMethod, 2> kMassPropertiesNames{
     {{"voxel", MassPropertiesMethod::voxel}, {"exact", MassPropertiesMethod::exact}}};
 

@@ -327,9 +327,41 @@ DemNumerics read_dem(const ValueReader& value) {
   return dem;
 }
 
+BulletNumerics read_bullet(const ValueReader& value) {
+  ObjectReader reader(value);
+  BulletNumerics bullet;
+  set_if(reader.optional("time_step").number(greater_than(0.0)), bullet.time_step);
+  const ValueReader iterations = reader.optional("solver_iterations");
+  if (const auto count = iterations.integer(1)) {
+    if (*count <= 10000)
+      bullet.solver_iterations = static_cast<int>(*count);
+    else
+      iterations.fail("must be <= 10000 (got " + std::to_string(*count) + ")");
+  }
+  set_if(reader.optional("split_impulse").boolean(), bullet.split_impulse);
+  set_if(reader.optional("warm_start_factor").number(interval(0.0, End::closed, 1.0, End::closed)),
+         bullet.warm_start_factor);
+  const ValueReader directions = reader.optional("friction_directions");
+  if (const auto count = directions.integer(1)) {
+    if (*count <= 2)
+      bullet.friction_directions = static_cast<int>(*count);
+    else
+      directions.fail("must be 1 or 2 (got " + std::to_string(*count) + ")");
+  }
+  set_if(reader.optional("contact").choice<BulletContact>(kBulletContactNames), bullet.contact);
+  set_if(reader.optional("erp").number(interval(0.0, End::closed, 1.0, End::closed)), bullet.erp);
+  set_if(reader.optional("velocity_dependent_friction_direction").boolean(),
+         bullet.velocity_dependent_friction_direction);
+  set_if(reader.optional("reference_overlap").number(interval(0.0, End::open, 1.0, End::open)),
+         bullet.reference_overlap);
+  return bullet;
+}
+
 Numerics read_numerics(const ValueReader& value) {
   ObjectReader reader(value);
-  return Numerics{.dem = read_dem(reader.optional("dem"))};
+  Numerics numerics{.dem = read_dem(reader.optional("dem"))};
+  numerics.bullet = read_bullet(reader.optional("bullet"));
+  return numerics;
 }
 
 Output read_output(const ValueReader& value) {

@@ -184,8 +184,31 @@ struct DemNumerics {
   bool operator==(const DemNumerics&) const = default;
 };
 
+// Bullet's contact model: rigid velocity constraints, or Bullet's implicit linear spring-dashpot
+// on the normal (btCollisionObject::setContactStiffnessAndDamping) mapped from E and e as the DEM's
+// linear law (docs/bullet.md).
+enum class BulletContact { rigid, soft };
+
+// The Bullet backend's solver settings (docs/bullet.md). Bullet runs in units of the median
+// sphere diameter D, sqrt(D/g) and rho D^3; every value here is given in SI or dimensionless.
+struct BulletNumerics {
+  double time_step = 1.0e-4;  // s, > 0; default 1e-4 (sqrt(D/g) / 240 for the paper's D = 5.5 mm)
+  int solver_iterations = 20;        // sequential-impulse sweeps per step, >= 1; default 20
+  bool split_impulse = true;         // positional recovery apart from the velocities; default true
+  double warm_start_factor = 0.85;   // in [0, 1]; 0 = no warm starting; default 0.85 (Bullet's)
+  int friction_directions = 2;       // 1 or 2; default 2
+  BulletContact contact = BulletContact::rigid;
+  double erp = 0.2;                  // error reduction parameter, in [0, 1]; default 0.2 (Bullet's)
+  // Friction direction along the sliding velocity (else a fixed tangent basis); default true.
+  bool velocity_dependent_friction_direction = true;
+  // Soft contacts: overlap (fraction of the smaller radius) where k = 2 E* sqrt(R* d_ref) is taken.
+  double reference_overlap = 0.1;  // in (0, 1); default 0.1
+  bool operator==(const BulletNumerics&) const = default;
+};
+
 struct Numerics {
   DemNumerics dem;
+  BulletNumerics bullet;
   bool operator==(const Numerics&) const = default;
 };
 

@@ -109,6 +109,20 @@ Json dem_json(const DemNumerics& dem) {
   return json;
 }
 
+Json bullet_json(const BulletNumerics& bullet) {
+  Json json;
+  json["time_step"] = bullet.time_step;
+  json["solver_iterations"] = bullet.solver_iterations;
+  json["split_impulse"] = bullet.split_impulse;
+  json["warm_start_factor"] = bullet.warm_start_factor;
+  json["friction_directions"] = bullet.friction_directions;
+  json["contact"] = name_json(kBulletContactNames, bullet.contact);
+  json["erp"] = bullet.erp;
+  json["velocity_dependent_friction_direction"] = bullet.velocity_dependent_friction_direction;
+  json["reference_overlap"] = bullet.reference_overlap;
+  return json;
+}
+
 // Each element of `items` converted by `to_json`, as a JSON array.
 template <typename T, typename Convert>
 Json array_json(const std::vector<T>& items, Convert to_json) {
@@ -158,7 +172,7 @@ std::string print_scene(const SceneSpec& scene) {
   json["particles"] = array_json(scene.particles, population_json);
   if (scene.shear_box) json["shear_box"] = shear_box_json(*scene.shear_box);
   json["protocol"] = protocol_json(scene.protocol);
-  json["numerics"] = Json{{"dem", dem_json(scene.numerics.dem)}};
+  json["numerics"] = Json{{"dem", dem_json(scene.numerics.dem)}, {"bullet", bullet_json(scene.numerics.bullet)}};
   json["output"] = Json{{"interval", scene.output.interval},
                         {"bodies", scene.output.bodies},
                         {"walls", scene.output.walls}};

@@ -68,6 +68,8 @@ void for_each_dimensional_field(SceneSpec& scene, const std::function<void(doubl
   if (protocol.type == ProtocolType::free) visit(protocol.duration, Dimension::time);
   if (protocol.type == ProtocolType::direct_shear) visit_direct_shear_fields(protocol, visit);
   if (scene.numerics.dem.time_step) visit(*scene.numerics.dem.time_step, Dimension::time);
+  // Always (its default too): the file describes the scene at alpha = 1.
+  visit(scene.numerics.bullet.time_step, Dimension::time);
   visit(scene.output.interval, Dimension::time);
 }
 

@@ -1,0 +1,75 @@
+// The Bullet backend behind the protocol's Engine interface (docs/bullet.md).
+//
+// Bullet (btDiscreteDynamicsWorld, btSequentialImpulseConstraintSolver, double precision) runs
+// the same WorldDefinition as the DEM engine, in the scaled units of bullet_units.h. One step:
+//   1. walls      every moving wall's pose advances by dt x (the velocity the protocol set); the
+//                 wall is a kinematic body, so Bullet derives its velocity from the two poses
+//   2. forces     external forces (applyCentralForce)
+//   3. bullet     stepSimulation(dt, 1, dt): exactly one internal step of dt
+//   4. read back  poses and velocities (SI), wall forces from the manifolds' impulses, contact
+//                 statistics; NaN and runaway bodies throw NumericalFailure
+// This header includes no Bullet header (pimpl): only adapters/bullet/*.cpp see Bullet.
+#pragma once
+
+#include <memory>
+
+#include "protocol/engine.h"
+#include "scene/scene_spec.h"
+
+namespace shearbox::bullet {
+
+// Sizes of Bullet's own types as the library was built and as this adapter was compiled; a
+// mismatch of BT_USE_DOUBLE_PRECISION between the two breaks the ABI silently.
+struct BulletAbiCheck {
+  std::size_t adapter_scalar_size = 0;  // sizeof(btScalar) here
+  double inverse_mass_of_mass_2 = 0.0;  // btRigidBody(mass 2).getInvMass(), from the library
+  double gravity_z_read_back = 0.0;     // a world's gravity (0, 0, -9.81) read back, from the library
+};
+BulletAbiCheck bullet_abi_check();
+// sizeof(btScalar) the adapter was compiled with: 8 (double) unless SHEARBOX_BULLET_SINGLE.
+std::size_t bullet_scalar_size();
+
+class BulletEngine final : public protocol::Engine {
+ public:
+  // Throws std::invalid_argument (naming /numerics/bullet/...) for unusable settings.
+  BulletEngine(const protocol::WorldDefinition& world, const scene::BulletNumerics& numerics);
+  ~BulletEngine() override;
+  BulletEngine(const BulletEngine&) = delete;
+  BulletEngine& operator=(const BulletEngine&) = delete;
+
+  std::string backend_name() const override { return "bullet"; }
+  double time_step() const override;
+  double time() const override;
+  std::int64_t steps_taken() const override;
+  protocol::EngineInfo info() const override { return {1, 0.0, 0.0, 0}; }
+
+  void step(std::int64_t count) override;
+
+  protocol::BodyStateView bodies() const override;
+  std::int64_t sphere_count() const override;
+
+  Eigen::Vector3d wall_force(int wall) const override;
+  Eigen::Vector3d wall_point(int wall) const override;
+  void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) override;
+  void move_wall(int wall, const Eigen::Vector3d& point) override;
+  void set_size_scale(double factor) override;
+  void set_external_force(int body, const Eigen::Vector3d& force) override;
+
+  scene::ExactEngineState exact_state() const override;
+  void restore_exact_state(const scene::ExactEngineState& state) override;
+
+  protocol::ContactStatistics contact_statistics() const override;
+  void collect_overlap_ratios(std::vector<double>& ratios) const override;
+  double elastic_energy() const override { return 0.0; }  // rigid (or Bullet-internal soft) contacts
+
+  // The scaled units Bullet runs in (bullet_units.h): D, sqrt(D/g), rho D^3.
+  double length_unit() const;  // m
+  double time_unit() const;    // s
+  double mass_unit() const;    // kg
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace shearbox::bullet
