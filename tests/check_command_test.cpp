@@ -10,54 +10,17 @@
 #include <sstream>
 #include <string>
 
+#include "cli_test_support.h"
 #include "scene/scene_parser.h"
 
 namespace shearbox {
 namespace {
 
+using testing_support::CommandResult;
+using testing_support::read_text;
+using testing_support::run_shearbox;
+using testing_support::TempDirectory;
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-// A fresh directory for one test's files, removed at the end.
-class TempDirectory {
- public:
-  explicit TempDirectory(const std::string& name)
-      : path_(fs::temp_directory_path() / ("shearbox_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDirectory() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-// Runs `shearbox ARGUMENTS` with stdout and stderr captured in files of `directory`.
-CommandResult run_shearbox(const std::string& arguments, const fs::path& directory) {
-  const fs::path out = directory / "stdout.txt";
-  const fs::path err = directory / "stderr.txt";
-  const std::string command = std::string("'") + SHEARBOX_EXECUTABLE + "' " + arguments + " >'" + out.string() +
-                              "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CommandResult result;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_text(out);
-  result.err = read_text(err);
-  return result;
-}
 
 TEST(CheckCommand, BadSceneExitsTwoNamingThePointer) {
   const TempDirectory directory("check_bad");

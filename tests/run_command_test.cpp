@@ -1,0 +1,70 @@
+// `shearbox run` as a process: its files, its exit codes.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+
+namespace shearbox {
+namespace {
+
+using testing_support::read_text;
+using testing_support::run_shearbox;
+using testing_support::TempDirectory;
+
+const std::string kTiny = std::string("'") + SHEARBOX_SOURCE_DIR + "/scenes/tiny.json'";
+
+TEST(RunCommand, WritesSummaryAndSeriesAndRerunsIntoTheSameFolder) {
+  const TempDirectory directory("run_tiny");
+  const std::string out = "'" + (directory.path() / "out").string() + "'";
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const auto result = run_shearbox("run " + kTiny + " --out " + out, directory.path());
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+  }
+  const auto summary = nlohmann::json::parse(read_text(directory.path() / "out" / "summary.json"));
+  for (const char* key : {"backend", "steps", "time_step", "wall_time_s", "sphere_steps_per_s", "body_steps_per_s",
+                          "max_overlap_ratio", "mu_b_mean", "mu_b_peak", "x_star_at_peak", "dilation_final",
+                          "packing_fraction", "escaped_particles", "max_overlap_ratio_per_stage", "provenance"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["escaped_particles"], 0);
+  const std::string series = read_text(directory.path() / "out" / "series.csv");
+  EXPECT_EQ(series.rfind("t,stage,shear_displacement,x_star,plate_z,z_star,F_N,F_S,mu_b,contacts,"
+                         "max_overlap_ratio,kinetic_energy,",
+                         0),
+            0u);
+  EXPECT_NE(series.find(",shear,"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(directory.path() / "out" / "summary.json.tmp"));
+}
+
+TEST(RunCommand, NumericalFailureExitsThreeNamingTheStep) {
+  const TempDirectory directory("run_blowup");
+  // Twenty times the stability limit, forced: the run must stop, not write NaN.
+  const auto result = run_shearbox("run " + kTiny + " --out '" + directory.path().string() +
+                                       "/out' --set '/numerics/dem={\"time_step\": 1e-3, \"force_time_step\": true}'",
+                                   directory.path());
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("numerical failure at step"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("body"), std::string::npos) << result.err;
+}
+
+TEST(RunCommand, StepAboveTheLimitIsBadInput) {
+  const TempDirectory directory("run_step");
+  const auto result =
+      run_shearbox("run " + kTiny + " --out '" + directory.path().string() + "/out' --set '/numerics/dem={\"time_step\": 1e-3}'",
+                   directory.path());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("/numerics/dem/time_step: 0.001 s is above the stability limit"), std::string::npos)
+      << result.err;
+}
+
+TEST(RunCommand, UnknownTemplateIsBadInput) {
+  const TempDirectory directory("run_bad");
+  const auto result = run_shearbox("run " + kTiny + " --out '" + directory.path().string() +
+                                       "/out' --set /particles/template=nothing",
+                                   directory.path());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("/particles/template"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace shearbox
