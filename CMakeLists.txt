@@ -39,15 +39,33 @@ target_compile_definitions(shearbox_core PUBLIC
 target_link_libraries(shearbox_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
                       OpenMP::OpenMP_CXX)
 
+# ---- The Bullet backend (adapters/bullet, docs/bullet.md): the only code that includes Bullet. ----
+# Double precision by default: bullet-float64's cflags carry BT_USE_DOUBLE_PRECISION, which must
+# match the library (a mismatch breaks the ABI silently; tests/bullet_abi_test.cpp catches it).
+# SHEARBOX_BULLET_SINGLE=ON links Debian's single-precision `bullet` instead (use a second build dir).
+option(SHEARBOX_BULLET_SINGLE "Use single-precision Bullet (pkg-config bullet) instead of bullet-float64" OFF)
+if(SHEARBOX_BULLET_SINGLE)
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+else()
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+endif()
+file(GLOB SHEARBOX_BULLET_SOURCES CONFIGURE_DEPENDS adapters/bullet/*.cpp)
+add_library(shearbox_bullet STATIC ${SHEARBOX_BULLET_SOURCES})
+target_include_directories(shearbox_bullet PUBLIC adapters)
+target_link_libraries(shearbox_bullet PUBLIC shearbox_core PRIVATE PkgConfig::BULLET)
+if(SHEARBOX_BULLET_SINGLE)
+  target_compile_definitions(shearbox_bullet PUBLIC SHEARBOX_BULLET_SINGLE=1)
+endif()
+
 file(GLOB SHEARBOX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(shearbox ${SHEARBOX_CLI_SOURCES})
-target_link_libraries(shearbox PRIVATE shearbox_core CLI11::CLI11)
+target_link_libraries(shearbox PRIVATE shearbox_core shearbox_bullet CLI11::CLI11)
 
 enable_testing()
 include(GoogleTest)
 file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
-target_link_libraries(shearbox_tests PRIVATE shearbox_core GTest::gtest GTest::gtest_main)
+target_link_libraries(shearbox_tests PRIVATE shearbox_core shearbox_bullet GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_tests shearbox)

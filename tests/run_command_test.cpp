@@ -66,5 +66,19 @@ TEST(RunCommand, UnknownTemplateIsBadInput) {
   EXPECT_NE(result.err.find("/particles/template"), std::string::npos) << result.err;
 }
 
+TEST(RunCommand, TerminationWritesTheSummaryAndExits143) {
+  const TempDirectory directory("run_term");
+  const std::string out = (directory.path() / "out").string();
+  // Table 1 runs for a minute or more: SIGTERM after two seconds.
+  const std::string command = std::string("timeout --preserve-status -s TERM 2 '") + SHEARBOX_EXECUTABLE + "' run '" +
+                              SHEARBOX_SOURCE_DIR + "/scenes/table1.json' --out '" + out + "' 2>/dev/null";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  const auto summary = nlohmann::json::parse(read_text(directory.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary["interrupted"], true);
+  EXPECT_NE(read_text(directory.path() / "out" / "series.csv").find(",growth,"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace shearbox

@@ -8,6 +8,7 @@
 //   3. bullet     stepSimulation(dt, 1, dt): exactly one internal step of dt
 //   4. read back  poses and velocities (SI), wall forces from the manifolds' impulses, contact
 //                 statistics; NaN and runaway bodies throw NumericalFailure
+//   5. hook       the protocol's StepHook (plate law, measurements); false ends the call
 // This header includes no Bullet header (pimpl): only adapters/bullet/*.cpp see Bullet.
 #pragma once
 
@@ -43,7 +44,7 @@ class BulletEngine final : public protocol::Engine {
   std::int64_t steps_taken() const override;
   protocol::EngineInfo info() const override { return {1, 0.0, 0.0, 0}; }
 
-  void step(std::int64_t count) override;
+  void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
 
   protocol::BodyStateView bodies() const override;
   std::int64_t sphere_count() const override;

@@ -2,11 +2,12 @@
 
 #include <stdexcept>
 
+#include "bullet/bullet_engine.h"
 #include "dem/dem_engine.h"
 
 namespace shearbox::cli {
 
-std::vector<std::string> backend_names() { return {"dem"}; }
+std::vector<std::string> backend_names() { return {"dem", "bullet"}; }
 
 std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const protocol::WorldDefinition& world,
                                               const scene::SceneSpec& scene, int threads) {
@@ -15,6 +16,8 @@ std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const 
     if (threads > 0) numerics.threads = threads;
     return std::make_unique<dem::DemEngine>(world, numerics);
   }
+  // Bullet runs one thread: `threads` does not apply.
+  if (backend == "bullet") return std::make_unique<bullet::BulletEngine>(world, scene.numerics.bullet);
   throw std::invalid_argument("--backend: unknown backend '" + backend + "'");
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli/backends.h"
 #include "cli/commands.h"
+#include "cli/interrupts.h"
 #include "protocol/direct_shear_setup.h"
 #include "protocol/free_protocol.h"
 #include "protocol/world_builder.h"
@@ -31,19 +32,22 @@ std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& regio
           Eigen::Vector3d(region[1][0], region[1][1], region[1][2])};
 }
 
-void run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
+// Each returns true when an interrupt stopped the run.
+bool run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
   protocol::BuiltWorld built = protocol::build_world(scene);
   clump::Random random(scene.seed);
   for (std::size_t p = 0; p < scene.particles.size(); ++p)
     protocol::insert_population(scene, p, to_region(*scene.particles[p].insertion_region), 1.0, random, built);
   const auto engine = make_engine(options.backend, built.world, scene, options.threads);
   report::OutputWriter writer(options.out_directory, scene, built);
+  writer.set_stop_flag(&install_interrupt_handlers());
   const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
+  return result.interrupted;
 }
 
-void run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
+bool run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
   std::optional<scene::PackingState> state;
   if (!options.from_state_path.empty()) state = scene::load_packing_state(options.from_state_path);
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, state ? &*state : nullptr);
@@ -55,22 +59,24 @@ void run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec
                                     scene::print_packing_state(protocol::packing_state(loaded, world, scene, plate_velocity)));
     };
   report::OutputWriter writer(options.out_directory, scene, world.built);
+  writer.set_stop_flag(&install_interrupt_handlers());
   const protocol::DirectShearResult result =
       protocol::run_direct_shear(*engine, world.built, world.walls, scene, shear_options, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::direct_shear_summary(result, *engine, scene));
+  return result.interrupted;
 }
 
-void run(const RunOptions& options) {
+// The exit code.
+int run(const RunOptions& options) {
   const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
   const bool state_options = !options.save_state_path.empty() || !options.from_state_path.empty();
   if (state_options && scene.protocol.type != scene::ProtocolType::direct_shear)
     throw std::invalid_argument("--save-state/--from-state: only the direct_shear protocol has a loaded packing");
   std::filesystem::create_directories(options.out_directory);
-  if (scene.protocol.type == scene::ProtocolType::free)
-    run_free_protocol(options, scene);
-  else
-    run_direct_shear_protocol(options, scene);
+  const bool interrupted = scene.protocol.type == scene::ProtocolType::free ? run_free_protocol(options, scene)
+                                                                            : run_direct_shear_protocol(options, scene);
+  return interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
 }
 
 }  // namespace
@@ -88,10 +94,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
                       "Shear the packing in FILE (from --save-state) instead of growing and loading one")
       ->check(CLI::ExistingFile);
   add_override_option(*command, options->overrides);
-  command->callback([options, &exit_code] {
-    run(*options);
-    exit_code = kExitOk;
-  });
+  command->callback([options, &exit_code] { exit_code = run(*options); });
 }
 
 }  // namespace shearbox::cli

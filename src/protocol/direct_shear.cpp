@@ -74,7 +74,9 @@ class DirectShearRun final : private StepHook {
       load_ = scene_.protocol.normal_load;
     } else {
       growth();
+      if (result_.interrupted) return result_;
       loading();
+      if (result_.interrupted) return result_;
       if (options.after_loading) options.after_loading(engine_, plate_.velocity());
     }
     after_loading_figures();
@@ -90,7 +92,8 @@ class DirectShearRun final : private StepHook {
     if (plate_free_) plate_.advance(engine_, load_, engine_.time_step());
     accumulate();
     if (next_step_) next_step_(stage_step_ + 1);
-    return true;
+    if (observer_.stop_requested()) result_.interrupted = true;
+    return !result_.interrupted;
   }
 
   void accumulate() {
@@ -200,6 +203,7 @@ class DirectShearRun final : private StepHook {
     while (stage_step_ - first < count) {
       const std::int64_t to_record = record_every_ - stage_step_ % record_every_;
       engine_.step(std::min(to_record, count - (stage_step_ - first)), this);
+      if (result_.interrupted) return;
       if (stage_step_ % record_every_ != 0) continue;
       record_series();
       observer_.progress(stage_name(stage_), static_cast<double>(stage_step_ - first) / static_cast<double>(count),

@@ -53,6 +53,7 @@ struct DirectShearResult {
   double x_star_at_peak = 0.0;
   double dilation_final = 0.0;          // z* at the end
   std::int64_t escaped_particles = 0;
+  bool interrupted = false;             // stopped by RunObserver::stop_requested
   // Checks over the averaging window: the plate's particle force against the load P, and F_S
   // against the x-force on the lower box (Newton's third law through the sample), relative.
   double plate_force_mean = 0.0;        // N

@@ -13,14 +13,20 @@ std::int64_t steps_between_records(double interval, double time_step) {
 
 namespace {
 
-// Keeps the largest overlap of any step.
+// Keeps the largest overlap of any step; stops on request.
 class LargestOverlap final : public StepHook {
  public:
+  explicit LargestOverlap(const RunObserver& observer) : observer_(observer) {}
   bool after_step(Engine& engine) override {
     largest = std::max(largest, engine.contact_statistics().max_overlap_ratio);
-    return true;
+    interrupted = observer_.stop_requested();
+    return !interrupted;
   }
   double largest = 0.0;
+  bool interrupted = false;
+
+ private:
+  const RunObserver& observer_;
 };
 
 }  // namespace
@@ -34,18 +40,19 @@ FreeRunResult run_free(Engine& engine, const WorldDefinition& world, const scene
   result.energy_initial = mechanical_energy(engine, world);
   observer.record(engine);
   const auto start = std::chrono::steady_clock::now();
-  LargestOverlap largest;
-  for (std::int64_t n = 0; n < total_steps;) {
-    const std::int64_t chunk = std::min(record_every, total_steps - n);
-    engine.step(chunk, &largest);
-    n += chunk;
+  LargestOverlap largest(observer);
+  for (std::int64_t n = 0; n < total_steps && !largest.interrupted;) {
+    const std::int64_t before = engine.steps_taken();
+    engine.step(std::min(record_every, total_steps - n), &largest);
+    n += engine.steps_taken() - before;
     overlaps.sample(engine);
     observer.record(engine);
     observer.progress("free", static_cast<double>(n) / static_cast<double>(total_steps), engine);
   }
   result.max_overlap_ratio = largest.largest;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.steps = total_steps;
+  result.steps = engine.steps_taken();
+  result.interrupted = largest.interrupted;
   result.overlap_ratio_p99 = overlaps.percentile(0.99);
   result.energy_final = mechanical_energy(engine, world);
   return result;

@@ -18,6 +18,7 @@ struct FreeRunResult {
   double overlap_ratio_p99 = 0.0;       // 99th percentile over the contacts at the records
   MechanicalEnergy energy_initial;
   MechanicalEnergy energy_final;
+  bool interrupted = false;  // stopped by RunObserver::stop_requested
 };
 
 // Steps between records: output.interval / dt rounded (at least 1), or 100 when interval is 0.

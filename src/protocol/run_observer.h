@@ -34,6 +34,8 @@ struct ShearSeriesRecord {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  // Polled after every step: true stops the run cleanly (an interrupt), with what was measured.
+  virtual bool stop_requested() const { return false; }
   // The engine's state at an output time (also at the start and at the end).
   virtual void record(const Engine& engine) = 0;
   // Progress of the current stage: fraction done in [0, 1].

@@ -2,6 +2,7 @@
 // walls.csv (output.walls), and one progress line on stderr when stderr is a terminal.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -21,6 +22,9 @@ class OutputWriter final : public protocol::RunObserver {
   void record(const protocol::Engine& engine) override;
   void progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) override;
   void series(const protocol::ShearSeriesRecord& record) override;
+  bool stop_requested() const override { return stop_flag_ && stop_flag_->load() != 0; }
+  // The flag an interrupt sets (non-zero: stop).
+  void set_stop_flag(const std::atomic<int>* flag) { stop_flag_ = flag; }
   // Ends the progress line.
   void finish();
 
@@ -30,6 +34,7 @@ class OutputWriter final : public protocol::RunObserver {
   std::unique_ptr<CsvWriter> bodies_;
   std::unique_ptr<CsvWriter> walls_;
   bool terminal_ = false;
+  const std::atomic<int>* stop_flag_ = nullptr;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_progress_{};
   std::int64_t start_steps_ = -1;

@@ -44,6 +44,7 @@ nlohmann::json run_summary(const char* protocol, std::int64_t steps_taken, doubl
 nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const protocol::Engine& engine,
                                 const scene::SceneSpec& scene) {
   nlohmann::json summary = run_summary("free", result.steps, result.wall_time_s, engine, scene);
+  summary["interrupted"] = result.interrupted;
   summary["max_overlap_ratio"] = result.max_overlap_ratio;
   summary["max_overlap_ratio_p99"] = result.overlap_ratio_p99;
   // Without moving walls or external forces the loss is what damping and friction dissipated.
@@ -72,6 +73,7 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
         {"max_overlap_ratio_p99", stage.overlap_ratio_p99}};
   }
   nlohmann::json summary = run_summary("direct_shear", steps, wall_time, engine, scene);
+  summary["interrupted"] = result.interrupted;
   summary["mu_b_mean"] = result.mu_b_mean;
   summary["mu_b_peak"] = result.mu_b_peak;
   summary["x_star_at_peak"] = result.x_star_at_peak;

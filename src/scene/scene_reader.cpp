@@ -359,7 +359,8 @@ BulletNumerics read_bullet(const ValueReader& value) {
 
 Numerics read_numerics(const ValueReader& value) {
   ObjectReader reader(value);
-  Numerics numerics{.dem = read_dem(reader.optional("dem"))};
+  Numerics numerics;
+  numerics.dem = read_dem(reader.optional("dem"));
   numerics.bullet = read_bullet(reader.optional("bullet"));
   return numerics;
 }

@@ -1,0 +1,608 @@
+#include "bullet/bullet_engine.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "bullet/bullet_units.h"
+#include "dem/restitution_damping.h"
+
+namespace shearbox::bullet {
+namespace {
+
+btScalar bt(double value) { return static_cast<btScalar>(value); }
+btVector3 to_bt(const Eigen::Vector3d& v, double unit) { return {bt(v.x() / unit), bt(v.y() / unit), bt(v.z() / unit)}; }
+Eigen::Vector3d from_bt(const btVector3& v, double unit) {
+  return {static_cast<double>(v.x()) * unit, static_cast<double>(v.y()) * unit, static_cast<double>(v.z()) * unit};
+}
+
+// Half the thickness of a panel's box, in units of D. Only its front face touches particles;
+// half a diameter keeps a fast particle from crossing it in one step.
+constexpr double kPanelHalfThickness = 0.25;
+// Collision margin of the panel boxes, units of D (Bullet's 0.04 is 4 % of a grain here). The
+// sphere-box algorithm uses the exact box (half extents with margin), so this only rounds the
+// box's edges for the GJK fallback; 1 % of D.
+constexpr double kPanelMargin = 0.01;
+// Below this normal approach speed a contact is inelastic (Bullet's m_restitutionVelocityThreshold,
+// 0.2 m/s for metre bodies), in units of sqrt(g D): about 12 g dt at the default step, so a
+// resting grain does not bounce on the speed gravity gives it in a step, while any impact from
+// more than 0.002 D of free fall keeps its restitution.
+constexpr double kRestitutionVelocityThreshold = 0.05;
+// Bullet's cap on the Baumgarte correction velocity (m_maxErrorReduction, 20 m/s), units of sqrt(g D).
+constexpr double kMaxErrorReduction = 20.0;
+
+// Contact processing threshold of every object, units of D: the solver takes only points at
+// most this far apart. The sphere-box and sphere-plane algorithms add (speculative) points as
+// soon as the gap is below the manifold's breaking threshold (Bullet's 0.02 x the bounding
+// radius, 0.01 D for a grain) and the solver lets such a gap close at gap/dt only: a sphere
+// approaching at v with v dt below 0.01 D is slowed before it touches and loses its rebound
+// (measured: e = 0 for every e at dt = 1e-5 s). With 0, a contact acts from touch on, as
+// sphere-sphere contacts do; the breaking threshold keeps its default, so the points persist
+// (warm starting) while they touch.
+constexpr double kContactProcessingThreshold = 0.0;
+
+// A collision object's tags: user pointer = the engine's Impl, user index = material,
+// user index 2 = body index (>= 0) or ~wall (< 0).
+constexpr int wall_tag(int wall) { return ~wall; }
+
+}  // namespace
+
+struct BulletEngine::Impl {
+  struct PairConstants {
+    double friction = 0.0;
+    double restitution = 0.0;
+    double effective_modulus = 0.0;  // E*, scaled stress units
+    double damping = 0.0;            // eta of the DEM's linear law (restitution_damping.h)
+  };
+
+  BulletUnits units;
+  scene::BulletNumerics numerics;
+  double time_step_si = 0.0;  // s
+  double time_step = 0.0;     // units of sqrt(D/g)
+  bool soft = false;
+
+  std::unique_ptr<btDefaultCollisionConfiguration> configuration;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;  // every shape, owned here
+
+  // Particles (cold: built once).
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<btCompoundShape*> compounds;           // [body], nullptr for a single sphere
+  std::vector<std::vector<btSphereShape*>> spheres;  // [body][child]
+  std::vector<std::vector<double>> defined_radius;   // [body][child], units of D, full size
+  std::vector<std::vector<btVector3>> defined_offset;
+  std::vector<double> body_mass;        // scaled
+  std::vector<double> smallest_radius;  // m, full size (for the runaway check)
+  std::int64_t sphere_total = 0;
+  double size_scale = 1.0;
+
+  // Particle state in SI, refreshed after every step (the view of bodies()).
+  std::vector<Eigen::Vector3d> position, velocity, angular_velocity;
+  std::vector<Eigen::Quaterniond> orientation;
+  std::vector<Eigen::Vector3d> external_force;  // N
+
+  // Walls.
+  std::vector<std::unique_ptr<btRigidBody>> walls;
+  std::vector<btQuaternion> wall_rotation;      // shape frame -> space
+  std::vector<btVector3> wall_shape_offset;     // shape origin - wall point, units of D
+  std::vector<Eigen::Vector3d> wall_point;      // m
+  std::vector<Eigen::Vector3d> wall_velocity;   // m/s
+  std::vector<Eigen::Vector3d> wall_force;      // N, of the particles on the wall, last step
+
+  int material_count = 0;
+  std::vector<PairConstants> pairs;  // [a * material_count + b]
+
+  std::int64_t steps = 0;
+  protocol::ContactStatistics statistics;
+  std::vector<double> overlap_ratios;  // of the contacts in force after the last step
+
+  const PairConstants& pair(int a, int b) const { return pairs[static_cast<std::size_t>(a * material_count + b)]; }
+
+  // Radius (units of D) of the sphere of a body that a manifold point names, or +inf for a wall.
+  double point_radius(int tag, int child) const {
+    if (tag < 0) return std::numeric_limits<double>::infinity();
+    const auto& list = spheres[static_cast<std::size_t>(tag)];
+    if (child >= 0 && child < static_cast<int>(list.size())) return static_cast<double>(list[static_cast<std::size_t>(child)]->getRadius());
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const btSphereShape* s : list) smallest = std::min(smallest, static_cast<double>(s->getRadius()));
+    return smallest;
+  }
+
+  // Per-pair friction and restitution (and the soft contact's spring and dashpot) on every
+  // contact point Bullet adds or refreshes: gContactAddedCallback with CF_CUSTOM_MATERIAL_CALLBACK
+  // on every object, so Bullet's product rule never applies.
+  void combine(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1) const {
+    const btCollisionObject* o0 = w0->getCollisionObject();
+    const btCollisionObject* o1 = w1->getCollisionObject();
+    const PairConstants& c = pair(o0->getUserIndex(), o1->getUserIndex());
+    cp.m_combinedFriction = bt(c.friction);
+    cp.m_combinedRollingFriction = 0;
+    cp.m_combinedSpinningFriction = 0;
+    if (!soft) {
+      cp.m_combinedRestitution = bt(c.restitution);
+      return;
+    }
+    // Soft: the restitution comes from the dashpot, not from Bullet's velocity target.
+    cp.m_combinedRestitution = 0;
+    auto radius = [](const btCollisionObjectWrapper* w) {
+      const btCollisionShape* shape = w->getCollisionShape();
+      return shape->getShapeType() == SPHERE_SHAPE_PROXYTYPE
+                 ? static_cast<double>(static_cast<const btSphereShape*>(shape)->getRadius())
+                 : 0.0;
+    };
+    auto mass = [this](const btCollisionObject* o) {
+      return o->getUserIndex2() >= 0 ? body_mass[static_cast<std::size_t>(o->getUserIndex2())] : 0.0;
+    };
+    const double r0 = radius(w0), r1 = radius(w1);
+    const double m0 = mass(o0), m1 = mass(o1);
+    const bool two_spheres = r0 > 0.0 && r1 > 0.0;
+    const double effective_radius = two_spheres ? r0 * r1 / (r0 + r1) : std::max(r0, r1);
+    const double smaller_radius = two_spheres ? std::min(r0, r1) : std::max(r0, r1);
+    const double effective_mass = m0 > 0.0 && m1 > 0.0 ? m0 * m1 / (m0 + m1) : std::max(m0, m1);
+    // The DEM's linear law (contact_law.h): k = 2 E* sqrt(R* d_ref), d_ref = reference_overlap * r,
+    // and the dashpot eta sqrt(m* k) with eta from the restitution.
+    const double stiffness =
+        2.0 * c.effective_modulus * std::sqrt(effective_radius * numerics.reference_overlap * smaller_radius);
+    cp.m_combinedContactStiffness1 = bt(stiffness);
+    cp.m_combinedContactDamping1 = bt(c.damping * std::sqrt(effective_mass * stiffness));
+    cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+  }
+
+  static bool contact_added(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                            const btCollisionObjectWrapper* w1, int, int) {
+    const auto* impl = static_cast<const Impl*>(w0->getCollisionObject()->getUserPointer());
+    if (impl == nullptr || impl != w1->getCollisionObject()->getUserPointer()) return false;
+    impl->combine(cp, w0, w1);
+    return true;
+  }
+
+  btTransform wall_transform(std::size_t w) const {
+    return btTransform(wall_rotation[w], to_bt(wall_point[w], units.length) + wall_shape_offset[w]);
+  }
+
+  // A wall that moves must be kinematic so that Bullet gives it a velocity (friction sees the
+  // motion); until then it is static.
+  void make_kinematic(std::size_t w) {
+    btRigidBody& body = *walls[w];
+    if (body.isKinematicObject()) return;
+    body.setCollisionFlags((body.getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT) |
+                           btCollisionObject::CF_KINEMATIC_OBJECT);
+    body.setActivationState(DISABLE_DEACTIVATION);
+  }
+
+  void read_state() {
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const btRigidBody& body = *bodies[b];
+      const btTransform& t = body.getCenterOfMassTransform();
+      position[b] = from_bt(t.getOrigin(), units.length);
+      const btQuaternion q = t.getRotation();
+      orientation[b] = Eigen::Quaterniond(static_cast<double>(q.w()), static_cast<double>(q.x()),
+                                          static_cast<double>(q.y()), static_cast<double>(q.z()));
+      velocity[b] = from_bt(body.getLinearVelocity(), units.velocity());
+      angular_velocity[b] = from_bt(body.getAngularVelocity(), units.angular_velocity());
+    }
+  }
+
+  // Wall forces and contact statistics from the manifolds of the step just taken. The solver
+  // took the points that touch (distance <= kContactProcessingThreshold = 0); the others hold a
+  // stale impulse and are skipped.
+  void read_contacts() {
+    for (auto& f : wall_force) f.setZero();
+    statistics = {};
+    overlap_ratios.clear();
+    const double to_force = units.impulse() / time_step_si;
+    const int manifold_count = dispatcher->getNumManifolds();
+    for (int m = 0; m < manifold_count; ++m) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+      const int tag0 = manifold->getBody0()->getUserIndex2();
+      const int tag1 = manifold->getBody1()->getUserIndex2();
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const btManifoldPoint& cp = manifold->getContactPoint(p);
+        const double depth = -static_cast<double>(cp.getDistance());
+        if (!(cp.getDistance() <= bt(kContactProcessingThreshold))) continue;
+        const double smaller = std::min(point_radius(tag0, cp.m_index0), point_radius(tag1, cp.m_index1));
+        const double ratio = std::max(depth, 0.0) / smaller;
+        ++statistics.contact_count;
+        if (tag0 >= 0 && tag1 >= 0) ++statistics.particle_contact_count;
+        statistics.max_overlap_ratio = std::max(statistics.max_overlap_ratio, ratio);
+        overlap_ratios.push_back(ratio);
+        if (tag0 >= 0 && tag1 >= 0) continue;
+        // The impulse on body 0: normal (normalWorldOnB points from B to A) and the two
+        // friction rows, as the solver applied them (contactNormal1 = direction for body A).
+        const btVector3 impulse = cp.m_normalWorldOnB * cp.getAppliedImpulse() +
+                                  cp.m_lateralFrictionDir1 * cp.m_appliedImpulseLateral1 +
+                                  cp.m_lateralFrictionDir2 * cp.m_appliedImpulseLateral2;
+        const Eigen::Vector3d force = from_bt(impulse, to_force);
+        if (tag0 < 0) wall_force[static_cast<std::size_t>(~tag0)] += force;
+        if (tag1 < 0) wall_force[static_cast<std::size_t>(~tag1)] -= force;
+      }
+    }
+  }
+
+  std::string fault() const {
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const double travel = velocity[b].norm() * time_step_si;
+      if (travel < smallest_radius[b] * size_scale && std::isfinite(angular_velocity[b].squaredNorm()) &&
+          std::isfinite(position[b].squaredNorm()))
+        continue;
+      std::ostringstream what;
+      what << "numerical failure at step " << steps << ": body " << b << " has velocity ("
+           << velocity[b].transpose() << ") m/s, angular velocity (" << angular_velocity[b].transpose()
+           << ") rad/s: NaN or runaway (moves more than its smallest radius in one step of " << time_step_si
+           << " s)";
+      return what.str();
+    }
+    if (statistics.max_overlap_ratio >= 1.0) {
+      std::ostringstream what;
+      what << "numerical failure at step " << steps << ": a contact overlaps by " << statistics.max_overlap_ratio
+           << " of the smaller radius (bound 1)";
+      return what.str();
+    }
+    return {};
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+
+BulletAbiCheck bullet_abi_check() {
+  BulletAbiCheck check;
+  check.adapter_scalar_size = sizeof(btScalar);
+  btSphereShape shape(1);
+  btRigidBody body(2, nullptr, &shape, btVector3(1, 1, 1));
+  check.inverse_mass_of_mass_2 = static_cast<double>(body.getInvMass());
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher(&configuration);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &configuration);
+  world.setGravity(btVector3(0, 0, bt(-9.81)));
+  check.gravity_z_read_back = static_cast<double>(world.getGravity().z());
+  return check;
+}
+
+std::size_t bullet_scalar_size() { return sizeof(btScalar); }
+
+BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::BulletNumerics& numerics)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (world.bodies.empty()) throw std::invalid_argument("the Bullet engine needs at least one body");
+  if (!(numerics.time_step > 0.0)) throw std::invalid_argument("/numerics/bullet/time_step: must be > 0");
+  if (numerics.friction_directions != 1 && numerics.friction_directions != 2)
+    throw std::invalid_argument("/numerics/bullet/friction_directions: must be 1 or 2");
+  m.numerics = numerics;
+  m.soft = numerics.contact == scene::BulletContact::soft;
+
+  // ---- units: D = median sphere diameter, sqrt(D/g), rho D^3 ----
+  std::vector<double> diameters;
+  for (const auto& body : world.bodies)
+    for (const double r : body.sphere_radii) diameters.push_back(2.0 * r);
+  std::sort(diameters.begin(), diameters.end());
+  const std::size_t n = diameters.size();
+  const double median = n % 2 == 1 ? diameters[n / 2] : 0.5 * (diameters[n / 2 - 1] + diameters[n / 2]);
+  const auto& first_material = world.materials.at(static_cast<std::size_t>(world.bodies.front().material));
+  const double density = first_material.density > 0.0 ? first_material.density : 1.0;
+  m.units = BulletUnits::make(median, world.gravity.norm(), density);
+  m.time_step_si = numerics.time_step;
+  m.time_step = numerics.time_step / m.units.time;
+
+  // ---- materials: the pair table ----
+  m.material_count = static_cast<int>(world.materials.size());
+  m.pairs.assign(world.materials.size() * world.materials.size(), {});
+  auto compliance = [&](int i) {
+    const auto& mat = world.materials[static_cast<std::size_t>(i)];
+    return mat.rigid || mat.youngs_modulus <= 0.0 ? 0.0 : (1.0 - mat.poisson_ratio * mat.poisson_ratio) / mat.youngs_modulus;
+  };
+  for (const auto& in : world.interactions) {
+    Impl::PairConstants c;
+    c.friction = in.friction;
+    c.restitution = in.restitution;
+    const double sum = compliance(in.material_a) + compliance(in.material_b);
+    c.effective_modulus = sum > 0.0 ? 1.0 / sum / m.units.stress() : 0.0;
+    if (m.soft) c.damping = dem::damping_for_restitution(scene::ContactLaw::linear, in.restitution);
+    m.pairs[static_cast<std::size_t>(in.material_a * m.material_count + in.material_b)] = c;
+    m.pairs[static_cast<std::size_t>(in.material_b * m.material_count + in.material_a)] = c;
+  }
+
+  // ---- the world ----
+  m.configuration = std::make_unique<btDefaultCollisionConfiguration>();
+  m.dispatcher = std::make_unique<btCollisionDispatcher>(m.configuration.get());
+  m.broadphase = std::make_unique<btDbvtBroadphase>();
+  m.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+  m.world = std::make_unique<btDiscreteDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(), m.solver.get(),
+                                                      m.configuration.get());
+  m.world->setGravity(to_bt(world.gravity, m.units.acceleration()));
+  gContactAddedCallback = &Impl::contact_added;
+
+  btContactSolverInfo& info = m.world->getSolverInfo();
+  info.m_numIterations = numerics.solver_iterations;
+  // Warm starting stays on: Bullet writes the applied impulses back to the manifold points only
+  // then (the wall forces read them). "No warm starting" is a factor of 0.
+  info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD;  // never SOLVER_RANDMIZE_ORDER
+  if (numerics.friction_directions == 2) info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  if (!numerics.velocity_dependent_friction_direction)
+    info.m_solverMode |= SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
+  info.m_warmstartingFactor = bt(numerics.warm_start_factor);
+  info.m_erp = bt(numerics.erp);   // Baumgarte (positional error in the velocities)
+  info.m_erp2 = bt(numerics.erp);  // split impulse (positional error apart)
+  // Soft contacts need the spring in the velocities: the split impulse would move it into
+  // pseudo-velocities that carry no force.
+  info.m_splitImpulse = numerics.split_impulse && !m.soft ? 1 : 0;
+  // Bullet splits only penetrations deeper than |threshold| (-0.04 m by default) and corrects the
+  // shallower ones by Baumgarte, which adds energy. Every penetration is split: threshold 0.
+  info.m_splitImpulsePenetrationThreshold = 0;
+  info.m_restitutionVelocityThreshold = bt(kRestitutionVelocityThreshold);
+  info.m_maxErrorReduction = bt(kMaxErrorReduction);
+  info.m_linearSlop = 0;
+  info.m_globalCfm = 0;
+  info.m_leastSquaresResidualThreshold = 0;  // every iteration runs: a fixed amount of work
+
+  // ---- particles ----
+  const std::size_t body_count = world.bodies.size();
+  m.position.resize(body_count);
+  m.velocity.resize(body_count);
+  m.angular_velocity.resize(body_count);
+  m.orientation.resize(body_count);
+  m.external_force.assign(body_count, Eigen::Vector3d::Zero());
+  for (std::size_t b = 0; b < body_count; ++b) {
+    const protocol::BodyDefinition& def = world.bodies[b];
+    if (def.sphere_radii.empty() || def.sphere_radii.size() != def.sphere_offsets.size())
+      throw std::invalid_argument("body " + std::to_string(b) + ": needs as many sphere offsets as radii (at least one)");
+    if (!(def.mass > 0.0)) throw std::invalid_argument("body " + std::to_string(b) + ": mass must be > 0");
+    std::vector<btSphereShape*> children;
+    std::vector<double> radii;
+    std::vector<btVector3> offsets;
+    btCollisionShape* shape = nullptr;
+    btCompoundShape* compound = nullptr;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < def.sphere_radii.size(); ++s) {
+      const double r = def.sphere_radii[s] / m.units.length;
+      auto sphere = std::make_unique<btSphereShape>(bt(r));
+      children.push_back(sphere.get());
+      radii.push_back(r);
+      offsets.push_back(to_bt(def.sphere_offsets[s], m.units.length));
+      smallest = std::min(smallest, def.sphere_radii[s]);
+      m.shapes.push_back(std::move(sphere));
+    }
+    if (children.size() == 1 && def.sphere_offsets[0].isZero()) {
+      shape = children[0];
+    } else {
+      // Children at the body-frame offsets: the compound's frame is the principal frame.
+      auto owned = std::make_unique<btCompoundShape>(false, static_cast<int>(children.size()));
+      for (std::size_t s = 0; s < children.size(); ++s)
+        owned->addChildShape(btTransform(btQuaternion::getIdentity(), offsets[s]), children[s]);
+      compound = owned.get();
+      shape = compound;
+      m.shapes.push_back(std::move(owned));
+    }
+    const double mass = def.mass / m.units.mass;
+    // The definition's principal moments, never calculateLocalInertia (a compound's is a box's).
+    btRigidBody::btRigidBodyConstructionInfo construction(bt(mass), nullptr, shape,
+                                                          to_bt(def.principal_moments, m.units.inertia()));
+    const Eigen::Quaterniond q = def.orientation.normalized();
+    construction.m_startWorldTransform =
+        btTransform(btQuaternion(bt(q.x()), bt(q.y()), bt(q.z()), bt(q.w())), to_bt(def.position, m.units.length));
+    construction.m_friction = 0;
+    construction.m_restitution = 0;
+    construction.m_linearDamping = 0;
+    construction.m_angularDamping = 0;
+    construction.m_linearSleepingThreshold = 0;
+    construction.m_angularSleepingThreshold = 0;
+    auto body = std::make_unique<btRigidBody>(construction);
+    body->setLinearVelocity(to_bt(def.velocity, m.units.velocity()));
+    body->setAngularVelocity(to_bt(def.angular_velocity, m.units.angular_velocity()));
+    body->setActivationState(DISABLE_DEACTIVATION);
+    body->setContactProcessingThreshold(bt(kContactProcessingThreshold));
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    body->setUserPointer(impl_.get());
+    body->setUserIndex(def.material);
+    body->setUserIndex2(static_cast<int>(b));
+    m.world->addRigidBody(body.get());
+    m.bodies.push_back(std::move(body));
+    m.compounds.push_back(compound);
+    m.spheres.push_back(std::move(children));
+    m.defined_radius.push_back(std::move(radii));
+    m.defined_offset.push_back(std::move(offsets));
+    m.body_mass.push_back(mass);
+    m.smallest_radius.push_back(smallest);
+    m.sphere_total += static_cast<std::int64_t>(def.sphere_radii.size());
+  }
+
+  // ---- walls: planes as btStaticPlaneShape, panels as thin boxes behind their face ----
+  for (std::size_t w = 0; w < world.walls.size(); ++w) {
+    const protocol::WallDefinition& def = world.walls[w];
+    const Eigen::Vector3d normal = def.normal.normalized();
+    Eigen::Vector3d axis_u = def.axis_u - def.axis_u.dot(normal) * normal;
+    axis_u = axis_u.squaredNorm() > 0.0 ? axis_u.normalized() : normal.unitOrthogonal();
+    Eigen::Matrix3d frame;  // shape frame -> space: x = u, y = v = n x u, z = n
+    frame.col(0) = axis_u;
+    frame.col(1) = normal.cross(axis_u);
+    frame.col(2) = normal;
+    const Eigen::Quaterniond q(frame);
+    std::unique_ptr<btCollisionShape> shape;
+    btVector3 offset(0, 0, 0);
+    if (def.shape == protocol::WallShape::plane) {
+      shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+    } else {
+      auto box = std::make_unique<btBoxShape>(btVector3(bt(def.half_length_u / m.units.length),
+                                                        bt(def.half_length_v / m.units.length),
+                                                        bt(kPanelHalfThickness)));
+      box->setMargin(bt(kPanelMargin));
+      shape = std::move(box);
+      offset = to_bt(-kPanelHalfThickness * m.units.length * normal, m.units.length);
+    }
+    m.wall_rotation.emplace_back(bt(q.x()), bt(q.y()), bt(q.z()), bt(q.w()));
+    m.wall_shape_offset.push_back(offset);
+    m.wall_point.push_back(def.point);
+    m.wall_velocity.push_back(def.velocity);
+    m.wall_force.push_back(Eigen::Vector3d::Zero());
+    btRigidBody::btRigidBodyConstructionInfo construction(0, nullptr, shape.get(), btVector3(0, 0, 0));
+    construction.m_startWorldTransform = m.wall_transform(w);
+    construction.m_friction = 0;
+    construction.m_restitution = 0;
+    auto body = std::make_unique<btRigidBody>(construction);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    body->setContactProcessingThreshold(bt(kContactProcessingThreshold));
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    body->setUserPointer(impl_.get());
+    body->setUserIndex(def.material);
+    body->setUserIndex2(wall_tag(static_cast<int>(w)));
+    m.walls.push_back(std::move(body));
+    if (!def.velocity.isZero()) m.make_kinematic(w);
+    m.world->addRigidBody(m.walls.back().get());
+    m.shapes.push_back(std::move(shape));
+  }
+  m.read_state();
+}
+
+BulletEngine::~BulletEngine() {
+  if (!impl_) return;
+  for (auto& body : impl_->bodies) impl_->world->removeRigidBody(body.get());
+  for (auto& wall : impl_->walls) impl_->world->removeRigidBody(wall.get());
+}
+
+double BulletEngine::time_step() const { return impl_->time_step_si; }
+double BulletEngine::time() const { return static_cast<double>(impl_->steps) * impl_->time_step_si; }
+std::int64_t BulletEngine::steps_taken() const { return impl_->steps; }
+std::int64_t BulletEngine::sphere_count() const { return impl_->sphere_total; }
+double BulletEngine::length_unit() const { return impl_->units.length; }
+double BulletEngine::time_unit() const { return impl_->units.time; }
+double BulletEngine::mass_unit() const { return impl_->units.mass; }
+
+void BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
+  Impl& m = *impl_;
+  for (std::int64_t i = 0; i < count; ++i) {
+    // 1. walls: the pose after this step; Bullet takes the kinematic velocity from the two poses.
+    for (std::size_t w = 0; w < m.walls.size(); ++w) {
+      if (m.wall_velocity[w].isZero()) {
+        if (m.walls[w]->isKinematicObject()) m.walls[w]->setWorldTransform(m.wall_transform(w));
+        continue;
+      }
+      m.wall_point[w] += m.time_step_si * m.wall_velocity[w];
+      m.walls[w]->setWorldTransform(m.wall_transform(w));
+    }
+    // 2. external forces (cleared by Bullet after every step).
+    for (std::size_t b = 0; b < m.bodies.size(); ++b)
+      if (!m.external_force[b].isZero()) m.bodies[b]->applyCentralForce(to_bt(m.external_force[b], m.units.force()));
+    // 3. exactly one internal step of dt (the default fixed step of 1/60 would skip steps).
+    m.world->stepSimulation(bt(m.time_step), 1, bt(m.time_step));
+    ++m.steps;
+    // 4. read back.
+    m.read_state();
+    m.read_contacts();
+    const std::string failure = m.fault();
+    if (!failure.empty()) throw protocol::NumericalFailure(failure);
+    // 5. the protocol's hook: what it sets acts from the next step.
+    if (hook && !hook->after_step(*this)) break;
+  }
+}
+
+protocol::BodyStateView BulletEngine::bodies() const {
+  return {impl_->position, impl_->orientation, impl_->velocity, impl_->angular_velocity};
+}
+
+Eigen::Vector3d BulletEngine::wall_force(int wall) const { return impl_->wall_force[static_cast<std::size_t>(wall)]; }
+Eigen::Vector3d BulletEngine::wall_point(int wall) const { return impl_->wall_point[static_cast<std::size_t>(wall)]; }
+
+void BulletEngine::set_wall_velocity(int wall, const Eigen::Vector3d& velocity) {
+  const auto w = static_cast<std::size_t>(wall);
+  impl_->wall_velocity[w] = velocity;
+  if (!velocity.isZero()) impl_->make_kinematic(w);
+}
+
+void BulletEngine::move_wall(int wall, const Eigen::Vector3d& point) {
+  Impl& m = *impl_;
+  const auto w = static_cast<std::size_t>(wall);
+  m.wall_point[w] = point;
+  // A teleport: both poses, so the kinematic velocity of the next step does not see the jump.
+  const btTransform t = m.wall_transform(w);
+  m.walls[w]->setWorldTransform(t);
+  m.walls[w]->setInterpolationWorldTransform(t);
+  m.world->updateSingleAabb(m.walls[w].get());
+}
+
+void BulletEngine::set_size_scale(double factor) {
+  Impl& m = *impl_;
+  m.size_scale = factor;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    auto& children = m.spheres[b];
+    for (std::size_t s = 0; s < children.size(); ++s) children[s]->setUnscaledRadius(bt(m.defined_radius[b][s] * factor));
+    if (btCompoundShape* compound = m.compounds[b]) {
+      for (std::size_t s = 0; s < children.size(); ++s)
+        compound->updateChildTransform(static_cast<int>(s),
+                                       btTransform(btQuaternion::getIdentity(), m.defined_offset[b][s] * bt(factor)),
+                                       false);
+      compound->recalculateLocalAabb();
+    }
+    // Masses and inertias keep their full-size values (engine.h).
+    m.world->updateSingleAabb(m.bodies[b].get());
+  }
+}
+
+void BulletEngine::set_external_force(int body, const Eigen::Vector3d& force) {
+  impl_->external_force[static_cast<std::size_t>(body)] = force;
+}
+
+scene::ExactEngineState BulletEngine::exact_state() const {
+  const Impl& m = *impl_;
+  scene::ExactEngineState state;
+  state.backend = backend_name();
+  state.time = time();
+  state.steps = m.steps;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    const Eigen::Vector3d& x = m.position[b];
+    const Eigen::Quaterniond& q = m.orientation[b];
+    const Eigen::Vector3d& v = m.velocity[b];
+    const Eigen::Vector3d& w = m.angular_velocity[b];  // space frame
+    state.position.push_back({x.x(), x.y(), x.z()});
+    state.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
+    state.velocity.push_back({v.x(), v.y(), v.z()});
+    state.angular_velocity.push_back({w.x(), w.y(), w.z()});
+    state.force.push_back({0.0, 0.0, 0.0});  // Bullet keeps no force between steps
+    state.torque.push_back({0.0, 0.0, 0.0});
+  }
+  return state;  // no springs: rigid contacts keep none (the warm-start impulses are not saved)
+}
+
+void BulletEngine::restore_exact_state(const scene::ExactEngineState& state) {
+  Impl& m = *impl_;
+  if (state.backend != backend_name() || state.position.size() != m.bodies.size() ||
+      state.orientation.size() != m.bodies.size() || state.velocity.size() != m.bodies.size() ||
+      state.angular_velocity.size() != m.bodies.size())
+    throw std::invalid_argument("state file: the exact state is of backend '" + state.backend + "' with " +
+                                std::to_string(state.position.size()) + " bodies, not of this engine ('" +
+                                backend_name() + "', " + std::to_string(m.bodies.size()) + " bodies)");
+  if (!state.springs.empty()) throw std::invalid_argument("state file: the Bullet backend keeps no contact springs");
+  m.steps = state.steps;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    const auto& x = state.position[b];
+    const auto& q = state.orientation[b];
+    const btTransform t(btQuaternion(bt(q[1]), bt(q[2]), bt(q[3]), bt(q[0])),
+                        to_bt(Eigen::Vector3d(x[0], x[1], x[2]), m.units.length));
+    btRigidBody& body = *m.bodies[b];
+    body.setCenterOfMassTransform(t);
+    body.setInterpolationWorldTransform(t);
+    const auto& v = state.velocity[b];
+    const auto& w = state.angular_velocity[b];
+    body.setLinearVelocity(to_bt(Eigen::Vector3d(v[0], v[1], v[2]), m.units.velocity()));
+    body.setAngularVelocity(to_bt(Eigen::Vector3d(w[0], w[1], w[2]), m.units.angular_velocity()));
+    body.setInterpolationLinearVelocity(body.getLinearVelocity());
+    body.setInterpolationAngularVelocity(body.getAngularVelocity());
+    m.world->updateSingleAabb(&body);
+  }
+  m.read_state();
+}
+
+protocol::ContactStatistics BulletEngine::contact_statistics() const { return impl_->statistics; }
+
+void BulletEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
+  ratios.insert(ratios.end(), impl_->overlap_ratios.begin(), impl_->overlap_ratios.end());
+}
+
+}  // namespace shearbox::bullet

@@ -1,0 +1,21 @@
+#include "cli/interrupts.h"
+
+#include <csignal>
+
+namespace shearbox::cli {
+namespace {
+
+std::atomic<int> g_signal{0};  // lock-free, so the handler may write it
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void record_signal(int signal_number) { g_signal.store(signal_number); }
+
+}  // namespace
+
+const std::atomic<int>& install_interrupt_handlers() {
+  std::signal(SIGINT, record_signal);
+  std::signal(SIGTERM, record_signal);
+  return g_signal;
+}
+
+}  // namespace shearbox::cli

@@ -1,0 +1,42 @@
+// The Bullet backend end to end: `shearbox run scenes/tiny.json --backend bullet` runs the shared
+// direct-shear protocol and writes a summary whose figures are finite and whose checks hold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+
+namespace shearbox {
+namespace {
+
+using testing_support::read_text;
+using testing_support::run_shearbox;
+using testing_support::TempDirectory;
+
+TEST(BulletCli, TinySceneEndToEnd) {
+  TempDirectory directory("bullet_tiny");
+  const auto out = directory.path() / "run";
+  const auto result = run_shearbox(std::string("run '") + SHEARBOX_SOURCE_DIR + "/scenes/tiny.json' --backend bullet --out '" +
+                                       out.string() + "'",
+                                   directory.path());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_EQ(summary.at("backend"), "bullet");
+  const double mu = summary.at("mu_b_mean").get<double>();
+  EXPECT_TRUE(std::isfinite(mu));
+  EXPECT_GT(mu, 0.0);
+  EXPECT_EQ(summary.at("escaped_particles").get<std::int64_t>(), 0);
+  const auto& checks = summary.at("checks");
+  const double plate_error = checks.at("plate_force_error").get<double>();
+  std::printf("[ measured ] tiny/bullet: mu_b_mean %.4f, plate_force_error %.3g, shear_balance_error %.3g, "
+              "max overlap %.3g, %lld steps in %.2f s\n",
+              mu, plate_error, checks.value("shear_balance_error", -1.0), summary.value("max_overlap_ratio", -1.0),
+              static_cast<long long>(summary.at("steps").get<std::int64_t>()), summary.value("wall_time_s", -1.0));
+  // The plate's particle force averages to the load (the plate's own law makes it so on average).
+  EXPECT_LT(plate_error, 0.05);
+}
+
+}  // namespace
+}  // namespace shearbox
