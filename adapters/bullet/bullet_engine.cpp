@@ -605,4 +605,20 @@ void BulletEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
   ratios.insert(ratios.end(), impl_->overlap_ratios.begin(), impl_->overlap_ratios.end());
 }
 
+void BulletEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
+  const Impl& m = *impl_;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    const btTransform& pose = m.bodies[b]->getCenterOfMassTransform();
+    for (std::size_t c = 0; c < m.spheres[b].size(); ++c) {
+      const btVector3 local = m.compounds[b] ? m.compounds[b]->getChildTransform(static_cast<int>(c)).getOrigin()
+                                             : btVector3(0, 0, 0);
+      const btVector3 centre = pose * local;  // units of D
+      spheres.push_back({Eigen::Vector3d(static_cast<double>(centre.x()), static_cast<double>(centre.y()),
+                                         static_cast<double>(centre.z())) *
+                             m.units.length,
+                         static_cast<double>(m.spheres[b][c]->getRadius()) * m.units.length, static_cast<int>(b)});
+    }
+  }
+}
+
 }  // namespace shearbox::bullet

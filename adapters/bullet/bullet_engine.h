@@ -62,6 +62,9 @@ class BulletEngine final : public protocol::Engine {
   protocol::ContactStatistics contact_statistics() const override;
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
   double elastic_energy() const override { return 0.0; }  // rigid (or Bullet-internal soft) contacts
+  void collect_spheres(std::vector<protocol::SphereView>& spheres) const override;
+  // Not drawn for Bullet yet: its manifolds hold the contacts, but no view of them is written.
+  void collect_contacts(std::vector<protocol::ContactView>&) const override {}
 
   // The scaled units Bullet runs in (bullet_units.h): D, sqrt(D/g), rho D^3.
   double length_unit() const;  // m

@@ -22,6 +22,9 @@ struct RunOptions {
   std::string backend = "dem";
   std::string out_directory;
   int threads = 0;
+  bool vtk = false;
+  bool vtk_contacts = false;
+  int vtk_every = 20;
   std::string save_state_path;
   std::string from_state_path;
   std::vector<std::string> overrides;
@@ -41,6 +44,7 @@ bool run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene)
   const auto engine = make_engine(options.backend, built.world, scene, options.threads);
   report::OutputWriter writer(options.out_directory, scene, built);
   writer.set_stop_flag(&install_interrupt_handlers());
+  if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
   const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
@@ -60,6 +64,7 @@ bool run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec
     };
   report::OutputWriter writer(options.out_directory, scene, world.built);
   writer.set_stop_flag(&install_interrupt_handlers());
+  if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
   const protocol::DirectShearResult result =
       protocol::run_direct_shear(*engine, world.built, world.walls, scene, shear_options, writer);
   writer.finish();
@@ -89,6 +94,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_option("--out", options->out_directory, "Output folder")->required();
   command->add_option("--threads", options->threads, "OpenMP threads (default: numerics.dem.threads)")
       ->check(CLI::NonNegativeNumber);
+  command->add_flag("--vtk", options->vtk, "Write VTK files for ParaView into DIR/vtk (particles, box panels)");
+  command->add_flag("--vtk-contacts", options->vtk_contacts, "Also write the contacts with their normal force");
+  command->add_option("--vtk-every", options->vtk_every, "Records between VTK files (default 20)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--save-state", options->save_state_path, "Write the packing after loading to FILE (JSON)");
   command->add_option("--from-state", options->from_state_path,
                       "Shear the packing in FILE (from --save-state) instead of growing and loading one")

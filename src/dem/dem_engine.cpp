@@ -521,6 +521,32 @@ void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
     if (slot.touching) ratios.push_back(slot.overlap_ratio);
 }
 
+void DemEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
+  for (std::int64_t s = 0; s < model_.sphere_count(); ++s)
+    spheres.push_back({data_.sphere_position[s], model_.sphere_radius[s], model_.sphere_body[s]});
+}
+
+void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) const {
+  for (std::size_t p = 0; p < data_.pairs.size(); ++p) {
+    const ContactSlot& slot = data_.pairs[p];
+    if (!slot.touching) continue;
+    const Eigen::Vector3d normal = (data_.sphere_position[slot.b] - data_.sphere_position[slot.a]).normalized();
+    contacts.push_back({data_.sphere_position[slot.a], data_.sphere_position[slot.b], data_.pair_force[p].dot(normal),
+                        false});
+  }
+  for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c) {
+    const ContactSlot& slot = data_.wall_contacts[c];
+    if (!slot.touching) continue;
+    const Eigen::Vector3d& force = data_.wall_contact_force[c];
+    const double radius = model_.sphere_radius[slot.b];
+    const Eigen::Vector3d& centre = data_.sphere_position[slot.b];
+    // The wall's normal at the contact: along the force's normal part, from the geometry.
+    WallProximity proximity;
+    wall_proximity(model_.wall_geometry[slot.a], centre - data_.wall_point[slot.a], 2.0 * radius, proximity);
+    contacts.push_back({centre, centre - proximity.distance * proximity.normal, force.dot(proximity.normal), true});
+  }
+}
+
 double DemEngine::elastic_energy() const {
   double energy = 0.0;
   auto add = [&](const ContactParameters& parameters, double radius_a, double radius_b, double overlap_ratio,

@@ -49,6 +49,8 @@ class DemEngine final : public protocol::Engine {
   protocol::ContactStatistics contact_statistics() const override;
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
   double elastic_energy() const override;
+  void collect_spheres(std::vector<protocol::SphereView>& spheres) const override;
+  void collect_contacts(std::vector<protocol::ContactView>& contacts) const override;
 
   const DemModel& model() const { return model_; }
   const DemData& data() const { return data_; }

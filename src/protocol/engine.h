@@ -83,6 +83,21 @@ struct ContactStatistics {
   double max_overlap_ratio = 0.0;    // largest overlap / smaller radius, this step
 };
 
+// One sphere as the engine has it now (for pictures).
+struct SphereView {
+  Eigen::Vector3d centre;  // m
+  double radius;           // m, at the current size scale
+  int body;
+};
+
+// One contact in force now (for force chains): between two spheres, or a sphere and a wall.
+struct ContactView {
+  Eigen::Vector3d from;  // m, centre of the first sphere
+  Eigen::Vector3d to;    // m, centre of the second sphere, or the contact point on the wall
+  double normal_force;   // N
+  bool with_wall;
+};
+
 // Figures an engine reports about itself (0 where they do not apply).
 struct EngineInfo {
   int threads = 1;
@@ -150,6 +165,9 @@ class Engine {
   virtual void collect_overlap_ratios(std::vector<double>& ratios) const = 0;
   // Elastic energy stored in the contacts now, J.
   virtual double elastic_energy() const = 0;
+  // Every sphere, and every contact in force, now; appended.
+  virtual void collect_spheres(std::vector<SphereView>& spheres) const = 0;
+  virtual void collect_contacts(std::vector<ContactView>& contacts) const = 0;
 };
 
 }  // namespace shearbox::protocol

@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace shearbox::report {
 
 OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec& scene,
                            const protocol::BuiltWorld& built)
-    : built_(built), terminal_(isatty(STDERR_FILENO) != 0) {
+    : directory_(directory), built_(built), terminal_(isatty(STDERR_FILENO) != 0) {
   const scene::Output& output = scene.output;
   if (scene.protocol.type == scene::ProtocolType::direct_shear)
     series_ = std::make_unique<CsvWriter>(
@@ -27,8 +28,15 @@ OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec&
                                          std::vector<std::string>{"t", "wall", "fx", "fy", "fz"});
 }
 
+void OutputWriter::enable_vtk(bool contacts, int every) {
+  vtk_ = std::make_unique<VtkWriter>(directory_, built_, contacts);
+  vtk_every_ = std::max(1, every);
+}
+
 void OutputWriter::record(const protocol::Engine& engine) {
   const double t = engine.time();
+  if (vtk_ && records_ % vtk_every_ == 0) vtk_->write(engine);
+  ++records_;
   if (bodies_) {
     // Positions and orientations in the scene's terms: the template origin and frame.
     const protocol::BodyStateView view = engine.bodies();

@@ -11,6 +11,7 @@
 #include "protocol/run_observer.h"
 #include "protocol/world_builder.h"
 #include "report/csv_writer.h"
+#include "report/vtk_writer.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::report {
@@ -23,16 +24,22 @@ class OutputWriter final : public protocol::RunObserver {
   void progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) override;
   void series(const protocol::ShearSeriesRecord& record) override;
   bool stop_requested() const override { return stop_flag_ && stop_flag_->load() != 0; }
+  // VTK files every `every` records (the first and last records included).
+  void enable_vtk(bool contacts, int every);
   // The flag an interrupt sets (non-zero: stop).
   void set_stop_flag(const std::atomic<int>* flag) { stop_flag_ = flag; }
   // Ends the progress line.
   void finish();
 
  private:
+  std::string directory_;
   const protocol::BuiltWorld& built_;
   std::unique_ptr<CsvWriter> series_;
   std::unique_ptr<CsvWriter> bodies_;
   std::unique_ptr<CsvWriter> walls_;
+  std::unique_ptr<VtkWriter> vtk_;
+  int vtk_every_ = 1;
+  std::int64_t records_ = 0;
   bool terminal_ = false;
   const std::atomic<int>* stop_flag_ = nullptr;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
