@@ -20,6 +20,14 @@ struct CommandResult {
   std::string err;
 };
 
+// 'text', for a shell command line (built by appending: g++ 12 warns, -Wrestrict, on "'" + s).
+inline std::string quoted(const std::string& text) {
+  std::string result(1, '\'');
+  result += text;
+  result += '\'';
+  return result;
+}
+
 inline std::string read_text(const fs::path& path) {
   std::ifstream file(path);
   std::ostringstream text;

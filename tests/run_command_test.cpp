@@ -8,15 +8,16 @@
 namespace shearbox {
 namespace {
 
+using testing_support::quoted;
 using testing_support::read_text;
 using testing_support::run_shearbox;
 using testing_support::TempDirectory;
 
-const std::string kTiny = std::string("'") + SHEARBOX_SOURCE_DIR + "/scenes/tiny.json'";
+const std::string kTiny = quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
 
 TEST(RunCommand, WritesSummaryAndSeriesAndRerunsIntoTheSameFolder) {
   const TempDirectory directory("run_tiny");
-  const std::string out = "'" + (directory.path() / "out").string() + "'";
+  const std::string out = quoted((directory.path() / "out").string());
   for (int attempt = 0; attempt < 2; ++attempt) {
     const auto result = run_shearbox("run " + kTiny + " --out " + out, directory.path());
     ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -39,8 +40,8 @@ TEST(RunCommand, WritesSummaryAndSeriesAndRerunsIntoTheSameFolder) {
 TEST(RunCommand, NumericalFailureExitsThreeNamingTheStep) {
   const TempDirectory directory("run_blowup");
   // Twenty times the stability limit, forced: the run must stop, not write NaN.
-  const auto result = run_shearbox("run " + kTiny + " --out '" + directory.path().string() +
-                                       "/out' --set '/numerics/dem={\"time_step\": 1e-3, \"force_time_step\": true}'",
+  const auto result = run_shearbox("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) +
+                                       " --set '/numerics/dem={\"time_step\": 1e-3, \"force_time_step\": true}'",
                                    directory.path());
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find("numerical failure at step"), std::string::npos) << result.err;
@@ -50,7 +51,8 @@ TEST(RunCommand, NumericalFailureExitsThreeNamingTheStep) {
 TEST(RunCommand, StepAboveTheLimitIsBadInput) {
   const TempDirectory directory("run_step");
   const auto result =
-      run_shearbox("run " + kTiny + " --out '" + directory.path().string() + "/out' --set '/numerics/dem={\"time_step\": 1e-3}'",
+      run_shearbox("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) +
+                       " --set '/numerics/dem={\"time_step\": 1e-3}'",
                    directory.path());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("/numerics/dem/time_step: 0.001 s is above the stability limit"), std::string::npos)
@@ -59,9 +61,9 @@ TEST(RunCommand, StepAboveTheLimitIsBadInput) {
 
 TEST(RunCommand, UnknownTemplateIsBadInput) {
   const TempDirectory directory("run_bad");
-  const auto result = run_shearbox("run " + kTiny + " --out '" + directory.path().string() +
-                                       "/out' --set /particles/template=nothing",
-                                   directory.path());
+  const auto result = run_shearbox(
+      "run " + kTiny + " --out " + quoted((directory.path() / "out").string()) + " --set /particles/template=nothing",
+      directory.path());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("/particles/template"), std::string::npos) << result.err;
 }
@@ -70,8 +72,13 @@ TEST(RunCommand, TerminationWritesTheSummaryAndExits143) {
   const TempDirectory directory("run_term");
   const std::string out = (directory.path() / "out").string();
   // Table 1 runs for a minute or more: SIGTERM after two seconds.
-  const std::string command = std::string("timeout --preserve-status -s TERM 2 '") + SHEARBOX_EXECUTABLE + "' run '" +
-                              SHEARBOX_SOURCE_DIR + "/scenes/table1.json' --out '" + out + "' 2>/dev/null";
+  std::string command = "timeout --preserve-status -s TERM 2 ";
+  command += quoted(SHEARBOX_EXECUTABLE);
+  command += " run ";
+  command += quoted(SHEARBOX_SOURCE_DIR "/scenes/table1.json");
+  command += " --out ";
+  command += quoted(out);
+  command += " 2>/dev/null";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 143);
