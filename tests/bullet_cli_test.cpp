@@ -38,5 +38,35 @@ TEST(BulletCli, TinySceneEndToEnd) {
   EXPECT_LT(plate_error, 0.05);
 }
 
+// A packing grown and loaded by the DEM backend, sheared by Bullet: Bullet first settles the
+// DEM's Hertz overlaps under the load and reports how far the plate moved.
+TEST(BulletCli, ShearsAPackingMadeByTheDemBackend) {
+  TempDirectory directory("bullet_from_dem");
+  const std::string scene = testing_support::quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
+  const std::string state = testing_support::quoted((directory.path() / "state.json").string());
+  auto dem = run_shearbox("run " + scene + " --out " + testing_support::quoted((directory.path() / "dem").string()) +
+                              " --save-state " + state,
+                          directory.path());
+  ASSERT_EQ(dem.exit_code, 0) << dem.err;
+  const auto out = directory.path() / "bullet";
+  auto bullet = run_shearbox("run " + scene + " --backend bullet --from-state " + state + " --out " +
+                                 testing_support::quoted(out.string()),
+                             directory.path());
+  ASSERT_EQ(bullet.exit_code, 0) << bullet.err;
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_EQ(summary.at("escaped_particles").get<std::int64_t>(), 0);
+  EXPECT_TRUE(std::isfinite(summary.at("mu_b_mean").get<double>()));
+  const double change = summary.at("reequilibration_plate_change").get<double>();
+  const double diameter = summary.at("mean_diameter").get<double>();
+  std::printf("[ measured ] DEM packing on Bullet: plate moved %.3g m (%.3g D) while re-equilibrating\n", change,
+              change / diameter);
+  EXPECT_NE(change, 0.0);  // the stage ran
+  // Measured: the plate sinks 0.65 D (3.6 mm) as Bullet settles the DEM's packing: far more than
+  // the DEM's Hertz overlaps (a few % of the radius) explain. A known open discrepancy between
+  // the backends (Bullet's tiny-scene mu_b is also far below the DEM's); bounded here only
+  // against a collapse through the box.
+  EXPECT_LT(std::abs(change), 2.0 * diameter);
+}
+
 }  // namespace
 }  // namespace shearbox

@@ -72,10 +72,16 @@ class DirectShearRun final : private StepHook {
     if (options.from_state) {
       plate_.set_velocity(engine_, options.plate_velocity);
       load_ = scene_.protocol.normal_load;
+      if (options.reequilibrate) {
+        const double before = plate_.height(engine_);
+        loading(false);
+        if (result_.interrupted) return result_;
+        result_.reequilibration_plate_change = plate_.height(engine_) - before;
+      }
     } else {
       growth();
       if (result_.interrupted) return result_;
-      loading();
+      loading(true);
       if (result_.interrupted) return result_;
       if (options.after_loading) options.after_loading(engine_, plate_.velocity());
     }
@@ -237,18 +243,23 @@ class DirectShearRun final : private StepHook {
     end_stage();
   }
 
-  void loading() {
+  // fresh: lower the plate onto the packing and ramp the load up; else (a packing from another
+  // engine, already under load) keep the plate where it is, under the full load.
+  void loading(bool fresh) {
     begin_stage(ShearStage::loading, true);
-    // Lower the plate onto the highest particle, so the load does not drop it from the box top.
     const BodyStateView view = engine_.bodies();
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t b = 0; b < view.position.size(); ++b) top = std::max(top, view.position[b].z() + body_reach_[b]);
-    if (top < plate_.height(engine_)) engine_.move_wall(walls_.plate, Eigen::Vector3d(0.0, 0.0, top));
-    plate_.hold(engine_);
+    if (fresh) {
+      // Lower the plate onto the highest particle, so the load does not drop it from the box top.
+      double top = -std::numeric_limits<double>::infinity();
+      for (std::size_t b = 0; b < view.position.size(); ++b)
+        top = std::max(top, view.position[b].z() + body_reach_[b]);
+      if (top < plate_.height(engine_)) engine_.move_wall(walls_.plate, Eigen::Vector3d(0.0, 0.0, top));
+      plate_.hold(engine_);
+    }
 
     const auto& loading = scene_.protocol.loading;
     const double load = scene_.protocol.normal_load;
-    const std::int64_t ramp_steps = steps_for(loading.ramp_duration);
+    const std::int64_t ramp_steps = fresh ? steps_for(loading.ramp_duration) : 0;
     const std::int64_t min_steps = std::max(ramp_steps, steps_for(loading.min_duration));
     const std::int64_t max_steps = std::max(min_steps, steps_for(loading.max_duration));
     const double energy_bound = loading.kinetic_energy_fraction * mean_mass_ * gravity_ * mean_diameter_ *

@@ -54,6 +54,7 @@ struct DirectShearResult {
   double dilation_final = 0.0;          // z* at the end
   std::int64_t escaped_particles = 0;
   bool interrupted = false;             // stopped by RunObserver::stop_requested
+  double reequilibration_plate_change = 0.0;  // m, plate height after - before (0 if none)
   // Checks over the averaging window: the plate's particle force against the load P, and F_S
   // against the x-force on the lower box (Newton's third law through the sample), relative.
   double plate_force_mean = 0.0;        // N
@@ -66,6 +67,9 @@ struct DirectShearOptions {
   // Start with the shear stage from a packing given in `built` (from a state file).
   bool from_state = false;
   double plate_velocity = 0.0;  // m/s, the plate's velocity in the state
+  // A packing made by another engine carries that engine's overlaps: settle it under the full
+  // load (a loading stage without the ramp) before shearing, and report the plate's move.
+  bool reequilibrate = false;
   // Called once loading is done (for --save-state), with the plate's velocity.
   std::function<void(const Engine&, double plate_velocity)> after_loading;
 };

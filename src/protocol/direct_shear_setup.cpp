@@ -38,9 +38,12 @@ DirectShearOptions prepare_engine(Engine& engine, const DirectShearWorld& world,
     return options;
   }
   engine.move_wall(world.walls.plate, Eigen::Vector3d(0.0, 0.0, world.state->plate_z));
-  // The same engine continues exactly; another one starts from the bodies alone.
+  // The same engine continues exactly; another one starts from the bodies alone and first
+  // settles them under the load.
   if (world.state->engine && world.state->engine->backend == engine.backend_name())
     engine.restore_exact_state(*world.state->engine);
+  else
+    options.reequilibrate = true;
   options.from_state = true;
   options.plate_velocity = world.state->plate_velocity;
   return options;

@@ -84,6 +84,7 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
   summary["loading_converged"] = result.loading_converged;
   summary["mean_diameter"] = result.mean_diameter;
   summary["plate_z_after_loading"] = result.plate_z_after_loading;
+  summary["reequilibration_plate_change"] = result.reequilibration_plate_change;
   summary["max_overlap_ratio"] = max_overlap;
   summary["max_overlap_ratio_per_stage"] = {{"growth", result.stages[0].max_overlap_ratio},
                                             {"loading", result.stages[1].max_overlap_ratio},
