@@ -60,12 +60,15 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
   double wall_time = 0.0;
   double max_overlap = 0.0;
   nlohmann::json stages;
+  nlohmann::json overlap_per_stage;
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
     const auto& stage = result.stages[i];
+    const char* name = protocol::stage_name(static_cast<protocol::ShearStage>(i));
     steps += stage.steps;
     wall_time += stage.wall_time_s;
     max_overlap = std::max(max_overlap, stage.max_overlap_ratio);
-    stages[protocol::stage_name(static_cast<protocol::ShearStage>(i))] = {
+    overlap_per_stage[name] = stage.max_overlap_ratio;
+    stages[name] = {
         {"steps", stage.steps},
         {"wall_time_s", stage.wall_time_s},
         {"end_time", stage.end_time},
@@ -86,9 +89,7 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
   summary["plate_z_after_loading"] = result.plate_z_after_loading;
   summary["reequilibration_plate_change"] = result.reequilibration_plate_change;
   summary["max_overlap_ratio"] = max_overlap;
-  summary["max_overlap_ratio_per_stage"] = {{"growth", result.stages[0].max_overlap_ratio},
-                                            {"loading", result.stages[1].max_overlap_ratio},
-                                            {"shear", result.stages[2].max_overlap_ratio}};
+  summary["max_overlap_ratio_per_stage"] = overlap_per_stage;
   summary["stages"] = stages;
   summary["checks"] = {{"plate_force_mean", result.plate_force_mean},
                        {"plate_force_error", result.plate_force_error},
