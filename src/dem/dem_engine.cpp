@@ -126,8 +126,7 @@ void wall_forces(const DemModel& model, DemData& data) {
     max_ratio = std::max(max_ratio, slot.overlap_ratio);
   }
   add_statistics(data, contacts, 0, max_ratio);
-  // Serial, in slot order: the same sum for any thread count.
-#pragma omp barrier
+  // Serial, in slot order: the same sum for any thread count (the loop's barrier has passed).
 #pragma omp single
   {
     for (auto& f : data.wall_force) f.setZero();
@@ -174,16 +173,15 @@ void all_forces(const DemModel& model, DemData& data) {
     data.particle_contact_count = 0;
     data.max_overlap_ratio = 0.0;
   }
+  // Each loop ends with a barrier, so the gather sees every slot; the statistics are read only
+  // after the kick's barrier.
   pair_forces<kLaw, kFriction>(model, data);
   if (model.features.walls) wall_forces<kLaw, kFriction>(model, data);
-#pragma omp barrier
   gather_body_forces(model, data);
 }
 
-using ForceStage = void (*)(const DemModel&, DemData&);
-
 // Without friction no tangential spring is kept; clumps differ from spheres only in stages 1 and 4.
-ForceStage force_stage(const DemModel& model) {
+DemEngine::ForceStage force_stage(const DemModel& model) {
   const bool friction = model.features.friction;
   if (model.contact_law == scene::ContactLaw::hertz_mindlin)
     return friction ? all_forces<scene::ContactLaw::hertz_mindlin, true> : all_forces<scene::ContactLaw::hertz_mindlin, false>;
@@ -214,6 +212,9 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
     model_.body_inverse_mass.push_back(1.0 / body.mass);
     model_.body_inertia.push_back(body.principal_moments);
     model_.body_inverse_inertia.push_back(body.principal_moments.cwiseInverse());
+    const auto smallest = std::min_element(body.sphere_radii.begin(), body.sphere_radii.end());
+    model_.body_smallest_sphere.push_back(model_.body_first_sphere.back() +
+                                          static_cast<std::int32_t>(smallest - body.sphere_radii.begin()));
     for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
       model_.sphere_body.push_back(body_index);
       model_.sphere_offset.push_back(body.sphere_offsets[s]);
@@ -239,6 +240,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   model_.skin = numerics.neighbour_skin *
                 *std::min_element(model_.sphere_radius.begin(), model_.sphere_radius.end());
 
+  force_stage_ = force_stage(model_);
   defined_radius_ = model_.sphere_radius;
   defined_offset_ = model_.sphere_offset;
   critical_step_ = critical_time_step(model_, world.materials);
@@ -253,7 +255,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
       throw std::invalid_argument(message.str());
     }
   } else {
-    model_.time_step = numerics.time_step_fraction.value_or(0.1) * critical_step_.limit;
+    model_.time_step = numerics.time_step_fraction.value_or(scene::kDefaultTimeStepFraction) * critical_step_.limit;
   }
   threads_ = numerics.threads > 0 ? numerics.threads : omp_get_max_threads();
 
@@ -291,7 +293,7 @@ void DemEngine::set_size_scale(double factor) {
   compute_forces();
 }
 
-void DemEngine::compute_forces() { force_stage(model_)(model_, data_); }
+void DemEngine::compute_forces() { force_stage_(model_, data_); }
 
 void DemEngine::update_sphere_positions() {
   const std::int64_t sphere_count = model_.sphere_count();
@@ -365,7 +367,7 @@ void DemEngine::kick() {
     }
     // A body that crosses its smallest sphere's radius in one step has run away.
     const double travel = data_.velocity[b].norm() * dt;
-    if (!(travel < model_.sphere_radius[model_.body_first_sphere[b]]) ||
+    if (!(travel < model_.sphere_radius[model_.body_smallest_sphere[b]]) ||
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
       failed_body = std::min(failed_body, b);
   }

@@ -58,6 +58,10 @@ class DemEngine final : public protocol::Engine {
   int thread_count() const { return threads_; }
   void set_threads(int threads) { threads_ = threads; }
 
+ public:
+  // Stage 3 specialised on the scene's contact law and friction (dem_engine.cpp).
+  using ForceStage = void (*)(const DemModel&, DemData&);
+
  private:
   void compute_forces();
   void kick_drift();
@@ -72,6 +76,7 @@ class DemEngine final : public protocol::Engine {
   std::vector<Eigen::Vector3d> defined_offset_;
   DemData data_;
   CriticalTimeStep critical_step_;
+  ForceStage force_stage_ = nullptr;  // chosen once from the features
   int threads_ = 1;
   bool in_step_ = false;  // inside step(): size changes wait for the next drift
   std::int64_t failed_body_ = 0;  // first runaway body of the step, body_count if none

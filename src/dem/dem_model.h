@@ -44,6 +44,7 @@ struct DemModel {
   std::vector<Eigen::Vector3d> body_inverse_inertia;  // 1/(kg m^2)
   std::vector<std::int32_t> body_first_sphere;
   std::vector<std::int32_t> body_sphere_count;
+  std::vector<std::int32_t> body_smallest_sphere;  // sizes scale together: fixed during growth
 
   // walls [wall_count]
   std::vector<WallGeometry> wall_geometry;

@@ -166,6 +166,7 @@ class DirectShearRun final : private StepHook {
     r.contacts = engine_.contact_statistics().contact_count;
     r.max_overlap_ratio = sums_.max_overlap_ratio;
     r.kinetic_energy = mechanical_energy(engine_, built_.world).kinetic();
+    last_kinetic_energy_ = r.kinetic_energy;
     for (std::size_t i = 0; i < r.shear_force_parts.size(); ++i) r.shear_force_parts[i] = sums_.shear_force_parts[i] / n;
     r.plate_force_z = sums_.plate_force_z / n;
     r.bottom_force_z = sums_.bottom_force_z / n;
@@ -273,7 +274,7 @@ class DirectShearRun final : private StepHook {
     next_step_ = [&, load_at](std::int64_t n) { load_ = load_at(n); };
     run_steps(max_steps, [&](std::int64_t n) {
       result_.loading_converged = n >= min_steps &&
-                                  mechanical_energy(engine_, built_.world).kinetic() < energy_bound &&
+                                  last_kinetic_energy_ < energy_bound &&
                                   std::abs(plate_.velocity()) < speed_bound;
       return result_.loading_converged;
     });
@@ -357,6 +358,7 @@ class DirectShearRun final : private StepHook {
   double load_ = 0.0;  // N, applied now
   std::int64_t shear_steps_ = 0;
   std::int64_t stage_step_ = 0;  // steps taken in the current stage
+  double last_kinetic_energy_ = 0.0;  // J, of the last record
   bool plate_free_ = false;      // the plate follows its law (loading, shear) or is held
   std::function<void(std::int64_t)> next_step_;  // the stage's setting for step n, or empty
   double plate_z_at_shear_start_ = 0.0;

@@ -307,7 +307,7 @@ DemNumerics read_dem(const ValueReader& value) {
   const ValueReader fraction = reader.optional("time_step_fraction");
   dem.time_step_fraction = fraction.number(interval(0.0, End::open, 1.0, End::closed));
   if (reader.has("time_step") && fraction.present()) fraction.fail("give time_step or time_step_fraction, not both");
-  if (!reader.has("time_step") && !fraction.present()) dem.time_step_fraction = 0.1;
+  if (!reader.has("time_step") && !fraction.present()) dem.time_step_fraction = kDefaultTimeStepFraction;
   set_if(reader.optional("force_time_step").boolean(), dem.force_time_step);
   set_if(reader.optional("reference_overlap").number(interval(0.0, End::open, 1.0, End::open)),
          dem.reference_overlap);

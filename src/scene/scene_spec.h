@@ -166,6 +166,10 @@ enum class ContactLaw { hertz_mindlin, linear };
 enum class RotationScheme { splitting, paper_euler };
 enum class MassPropertiesMethod { voxel, exact };
 
+// The time step as a fraction of the critical one when the scene gives neither time_step nor
+// time_step_fraction.
+inline constexpr double kDefaultTimeStepFraction = 0.1;
+
 struct DemNumerics {
   // Exactly one of time_step and time_step_fraction is used; if neither is given,
   // time_step_fraction takes its default.
