@@ -12,6 +12,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Bit-identical results whatever the compiler fuses: no fused multiply-add contraction.
 add_compile_options(-ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (scripts/sanitize.sh; use its
+# own build dir). Any report aborts the test that triggered it.
+option(SHEARBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SHEARBOX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -40,26 +48,33 @@ target_link_libraries(shearbox_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
                       OpenMP::OpenMP_CXX)
 
 # ---- The Bullet backend (adapters/bullet, docs/bullet.md): the only code that includes Bullet. ----
-# Double precision by default: bullet-float64's cflags carry BT_USE_DOUBLE_PRECISION, which must
-# match the library (a mismatch breaks the ABI silently; tests/bullet_abi_test.cpp catches it).
-# SHEARBOX_BULLET_SINGLE=ON links Debian's single-precision `bullet` instead (use a second build dir).
-option(SHEARBOX_BULLET_SINGLE "Use single-precision Bullet (pkg-config bullet) instead of bullet-float64" OFF)
-if(SHEARBOX_BULLET_SINGLE)
-  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
-else()
-  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-endif()
+# Debian ships Bullet twice behind the same headers: bullet-float64 (its cflags carry
+# BT_USE_DOUBLE_PRECISION) and the single-precision bullet. The define must match the library (a
+# mismatch breaks the ABI silently; BulletEngine checks it at construction). `shearbox` links the
+# double build; `shearbox-float32`, the same command, links the single one (`shearbox tradeoff`
+# runs it). The two cannot share a process, but only adapters/bullet differs between them.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(BULLET_FLOAT32 IMPORTED_TARGET bullet)
 file(GLOB SHEARBOX_BULLET_SOURCES CONFIGURE_DEPENDS adapters/bullet/*.cpp)
 add_library(shearbox_bullet STATIC ${SHEARBOX_BULLET_SOURCES})
 target_include_directories(shearbox_bullet PUBLIC adapters)
 target_link_libraries(shearbox_bullet PUBLIC shearbox_core PRIVATE PkgConfig::BULLET)
-if(SHEARBOX_BULLET_SINGLE)
-  target_compile_definitions(shearbox_bullet PUBLIC SHEARBOX_BULLET_SINGLE=1)
-endif()
 
+# The command's sources, compiled once for both executables (they include no Bullet header).
 file(GLOB SHEARBOX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(shearbox ${SHEARBOX_CLI_SOURCES})
-target_link_libraries(shearbox PRIVATE shearbox_core shearbox_bullet CLI11::CLI11)
+add_library(shearbox_cli OBJECT ${SHEARBOX_CLI_SOURCES})
+target_include_directories(shearbox_cli PUBLIC adapters)
+target_link_libraries(shearbox_cli PUBLIC shearbox_core CLI11::CLI11)
+add_executable(shearbox $<TARGET_OBJECTS:shearbox_cli>)
+target_link_libraries(shearbox PRIVATE shearbox_cli shearbox_bullet)
+
+if(BULLET_FLOAT32_FOUND)
+  add_library(shearbox_bullet_float32 STATIC ${SHEARBOX_BULLET_SOURCES})
+  target_include_directories(shearbox_bullet_float32 PUBLIC adapters)
+  target_link_libraries(shearbox_bullet_float32 PUBLIC shearbox_core PRIVATE PkgConfig::BULLET_FLOAT32)
+  add_executable(shearbox-float32 $<TARGET_OBJECTS:shearbox_cli>)
+  target_link_libraries(shearbox-float32 PRIVATE shearbox_cli shearbox_bullet_float32)
+endif()
 
 enable_testing()
 include(GoogleTest)
@@ -69,6 +84,10 @@ target_link_libraries(shearbox_tests PRIVATE shearbox_core shearbox_bullet GTest
 target_compile_definitions(shearbox_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_tests shearbox)
+if(TARGET shearbox-float32)
+  target_compile_definitions(shearbox_tests PRIVATE SHEARBOX_FLOAT32_EXECUTABLE="$<TARGET_FILE:shearbox-float32>")
+  add_dependencies(shearbox_tests shearbox-float32)
+endif()
 gtest_discover_tests(shearbox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
@@ -76,4 +95,15 @@ if(SHEARBOX_BENCH_SOURCES)
   add_executable(shearbox_bench ${SHEARBOX_BENCH_SOURCES})
   target_link_libraries(shearbox_bench PRIVATE shearbox_core benchmark::benchmark)
   target_compile_definitions(shearbox_bench PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
+
+# ---- MPI for `shearbox sweep` under mpirun (issue 7): optional; without it a sweep runs on one machine. ----
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(shearbox_cli PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(shearbox_cli PRIVATE SHEARBOX_HAVE_MPI=1)
+  if(MPIEXEC_EXECUTABLE)
+    # tests/sweep_test.cpp then also sweeps a tiny study on two ranks.
+    target_compile_definitions(shearbox_tests PRIVATE SHEARBOX_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
 endif()

@@ -24,6 +24,7 @@ TEST(BulletCli, TinySceneEndToEnd) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
   EXPECT_EQ(summary.at("backend"), "bullet");
+  EXPECT_EQ(summary.at("scalar_bytes").get<int>(), 8);
   const double mu = summary.at("mu_b_mean").get<double>();
   EXPECT_TRUE(std::isfinite(mu));
   EXPECT_GT(mu, 0.0);
@@ -61,12 +62,32 @@ TEST(BulletCli, ShearsAPackingMadeByTheDemBackend) {
   std::printf("[ measured ] DEM packing on Bullet: plate moved %.3g m (%.3g D) while re-equilibrating\n", change,
               change / diameter);
   EXPECT_NE(change, 0.0);  // the stage ran
-  // Measured: the plate sinks 0.65 D (3.6 mm) as Bullet settles the DEM's packing: far more than
-  // the DEM's Hertz overlaps (a few % of the radius) explain. A known open discrepancy between
-  // the backends (Bullet's tiny-scene mu_b is also far below the DEM's); bounded here only
-  // against a collapse through the box.
-  EXPECT_LT(std::abs(change), 2.0 * diameter);
+  // Measured with soft contacts (the default): the plate moves 0.06 D (0.3 mm) while Bullet's
+  // linear springs take over the DEM's Hertz overlaps (a few % of the radius). Rigid contacts
+  // sank it 0.65 D (docs/bullet.md, "Rigid contacts under load"): the bound tells them apart.
+  EXPECT_LT(std::abs(change), 0.3 * diameter);
 }
+
+#ifdef SHEARBOX_FLOAT32_EXECUTABLE
+// `shearbox-float32` links Debian's single-precision Bullet: its engine passes the ABI check it
+// makes at construction (a mismatch exits with an error) and runs the protocol to the end.
+TEST(BulletCli, Float32ExecutableRunsTheTinyScene) {
+  TempDirectory directory("bullet_float32");
+  const auto out = directory.path() / "run";
+  const auto result = testing_support::run_executable(
+      SHEARBOX_FLOAT32_EXECUTABLE,
+      "run " + testing_support::quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json") +
+          " --backend bullet --set /protocol/shear_displacement=0.0006 --set /protocol/average_window=[0.0002,0.0006]"
+          " --out " + testing_support::quoted(out.string()),
+      directory.path());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_EQ(summary.at("scalar_bytes").get<int>(), 4);
+  EXPECT_TRUE(std::isfinite(summary.at("mu_b_mean").get<double>()));
+  EXPECT_EQ(summary.at("escaped_particles").get<std::int64_t>(), 0);
+  EXPECT_LT(summary.at("checks").at("plate_force_error").get<double>(), 0.05);
+}
+#endif
 
 }  // namespace
 }  // namespace shearbox

@@ -35,9 +35,11 @@ protocol::WorldDefinition base_world(double friction, double restitution) {
   return world;
 }
 
+// Bullet's own rigid contacts, whose closed forms these tests check (the scene default is soft).
 scene::BulletNumerics numerics(double time_step = 1.0e-4) {
   scene::BulletNumerics n;
   n.time_step = time_step;
+  n.contact = scene::BulletContact::rigid;
   return n;
 }
 
@@ -45,11 +47,7 @@ scene::BulletNumerics numerics(double time_step = 1.0e-4) {
 
 TEST(BulletAbi, ScalarAndLayoutMatchTheLibrary) {
   const BulletAbiCheck check = bullet_abi_check();
-#ifdef SHEARBOX_BULLET_SINGLE
-  EXPECT_EQ(check.adapter_scalar_size, sizeof(float));
-#else
-  EXPECT_EQ(check.adapter_scalar_size, sizeof(double));
-#endif
+  EXPECT_EQ(check.adapter_scalar_size, sizeof(double));  // the tests link bullet-float64
   EXPECT_EQ(bullet_scalar_size(), check.adapter_scalar_size);
   // Computed inside the library (btRigidBody's constructor), read through the adapter's layout.
   EXPECT_EQ(check.inverse_mass_of_mass_2, 0.5);

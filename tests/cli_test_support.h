@@ -50,18 +50,23 @@ class TempDirectory {
   fs::path path_;
 };
 
-// Runs `shearbox ARGUMENTS` with stdout and stderr captured in files of `directory`.
-inline CommandResult run_shearbox(const std::string& arguments, const fs::path& directory) {
+// Runs `EXECUTABLE ARGUMENTS` with stdout and stderr captured in files of `directory`.
+inline CommandResult run_executable(const std::string& executable, const std::string& arguments,
+                                    const fs::path& directory) {
   const fs::path out = directory / "stdout.txt";
   const fs::path err = directory / "stderr.txt";
-  const std::string command = std::string("'") + SHEARBOX_EXECUTABLE + "' " + arguments + " >'" + out.string() +
-                              "' 2>'" + err.string() + "'";
+  const std::string command = quoted(executable) + " " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   result.out = read_text(out);
   result.err = read_text(err);
   return result;
+}
+
+// Runs the built `shearbox`.
+inline CommandResult run_shearbox(const std::string& arguments, const fs::path& directory) {
+  return run_executable(SHEARBOX_EXECUTABLE, arguments, directory);
 }
 
 }  // namespace shearbox::testing_support

@@ -110,7 +110,7 @@ TEST(SceneRoundTrip, BodiesWallsAndExplicitSphereTemplates) {
     "numerics": {"dem": {"time_step": 1.3e-6, "force_time_step": true, "contact_law": "linear",
                          "rotation_scheme": "paper_euler", "mass_properties": "exact", "threads": 2},
                  "bullet": {"time_step": 2.5e-5, "solver_iterations": 35, "split_impulse": false,
-                            "warm_start_factor": 0, "friction_directions": 1, "contact": "soft", "erp": 0.4,
+                            "warm_start_factor": 0, "friction_directions": 1, "contact": "rigid", "erp": 0.4,
                             "velocity_dependent_friction_direction": false, "reference_overlap": 0.05}},
     "output": {"interval": 0.01, "bodies": true, "walls": true}
   })";
@@ -131,7 +131,7 @@ TEST(SceneRoundTrip, BodiesWallsAndExplicitSphereTemplates) {
   EXPECT_FALSE(bullet.split_impulse);
   EXPECT_EQ(bullet.warm_start_factor, 0.0);
   EXPECT_EQ(bullet.friction_directions, 1);
-  EXPECT_EQ(bullet.contact, BulletContact::soft);
+  EXPECT_EQ(bullet.contact, BulletContact::rigid);
   EXPECT_EQ(bullet.erp, 0.4);
   EXPECT_FALSE(bullet.velocity_dependent_friction_direction);
   EXPECT_EQ(bullet.reference_overlap, 0.05);

@@ -105,6 +105,14 @@ struct BulletEngine::Impl {
 
   const PairConstants& pair(int a, int b) const { return pairs[static_cast<std::size_t>(a * material_count + b)]; }
 
+  // Centre (units of D) of the sphere of a body that a manifold point names (child -1: a single sphere).
+  btVector3 sphere_centre(int body, int child) const {
+    const auto b = static_cast<std::size_t>(body);
+    const btTransform& pose = bodies[b]->getCenterOfMassTransform();
+    if (!compounds[b] || child < 0 || child >= compounds[b]->getNumChildShapes()) return pose.getOrigin();
+    return pose * compounds[b]->getChildTransform(child).getOrigin();
+  }
+
   // Radius (units of D) of the sphere of a body that a manifold point names, or +inf for a wall.
   double point_radius(int tag, int child) const {
     if (tag < 0) return std::numeric_limits<double>::infinity();
@@ -272,6 +280,14 @@ std::size_t bullet_scalar_size() { return sizeof(btScalar); }
 BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::BulletNumerics& numerics)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  // A BT_USE_DOUBLE_PRECISION that differs from the library's shifts every member of Bullet's
+  // classes: the library then reads other numbers than the adapter wrote. Checked once per engine.
+  const BulletAbiCheck abi = bullet_abi_check();
+  if (abi.inverse_mass_of_mass_2 != 0.5 || std::abs(abi.gravity_z_read_back + 9.81) > 1e-6)
+    throw std::runtime_error("Bullet ABI mismatch: the adapter was compiled with a " +
+                             std::to_string(8 * abi.adapter_scalar_size) +
+                             "-bit btScalar that the linked Bullet library does not use (a body of mass 2 reports an "
+                             "inverse mass of " + std::to_string(abi.inverse_mass_of_mass_2) + ", not 0.5)");
   if (world.bodies.empty()) throw std::invalid_argument("the Bullet engine needs at least one body");
   if (!(numerics.time_step > 0.0)) throw std::invalid_argument("/numerics/bullet/time_step: must be > 0");
   if (numerics.friction_directions != 1 && numerics.friction_directions != 2)
@@ -605,20 +621,38 @@ void BulletEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
   ratios.insert(ratios.end(), impl_->overlap_ratios.begin(), impl_->overlap_ratios.end());
 }
 
-void BulletEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
+void BulletEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) const {
   const Impl& m = *impl_;
-  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
-    const btTransform& pose = m.bodies[b]->getCenterOfMassTransform();
-    for (std::size_t c = 0; c < m.spheres[b].size(); ++c) {
-      const btVector3 local = m.compounds[b] ? m.compounds[b]->getChildTransform(static_cast<int>(c)).getOrigin()
-                                             : btVector3(0, 0, 0);
-      const btVector3 centre = pose * local;  // units of D
-      spheres.push_back({Eigen::Vector3d(static_cast<double>(centre.x()), static_cast<double>(centre.y()),
-                                         static_cast<double>(centre.z())) *
-                             m.units.length,
-                         static_cast<double>(m.spheres[b][c]->getRadius()) * m.units.length, static_cast<int>(b)});
+  const double to_force = m.units.impulse() / m.time_step_si;
+  for (int i = 0; i < m.dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = m.dispatcher->getManifoldByIndexInternal(i);
+    const int tag0 = manifold->getBody0()->getUserIndex2();
+    const int tag1 = manifold->getBody1()->getUserIndex2();
+    if (tag0 < 0 && tag1 < 0) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& cp = manifold->getContactPoint(p);
+      if (!(cp.getDistance() <= bt(kContactProcessingThreshold))) continue;  // not solved (read_contacts)
+      const double force = static_cast<double>(cp.getAppliedImpulse()) * to_force;
+      if (tag0 >= 0 && tag1 >= 0) {
+        contacts.push_back({from_bt(m.sphere_centre(tag0, cp.m_index0), m.units.length),
+                            from_bt(m.sphere_centre(tag1, cp.m_index1), m.units.length), force, false});
+      } else if (tag0 >= 0) {
+        contacts.push_back({from_bt(m.sphere_centre(tag0, cp.m_index0), m.units.length),
+                            from_bt(cp.getPositionWorldOnB(), m.units.length), force, true});
+      } else {
+        contacts.push_back({from_bt(m.sphere_centre(tag1, cp.m_index1), m.units.length),
+                            from_bt(cp.getPositionWorldOnA(), m.units.length), force, true});
+      }
     }
   }
+}
+
+void BulletEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
+  const Impl& m = *impl_;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b)
+    for (std::size_t c = 0; c < m.spheres[b].size(); ++c)
+      spheres.push_back({from_bt(m.sphere_centre(static_cast<int>(b), static_cast<int>(c)), m.units.length),
+                         static_cast<double>(m.spheres[b][c]->getRadius()) * m.units.length, static_cast<int>(b)});
 }
 
 }  // namespace shearbox::bullet

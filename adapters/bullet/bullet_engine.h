@@ -27,7 +27,7 @@ struct BulletAbiCheck {
   double gravity_z_read_back = 0.0;     // a world's gravity (0, 0, -9.81) read back, from the library
 };
 BulletAbiCheck bullet_abi_check();
-// sizeof(btScalar) the adapter was compiled with: 8 (double) unless SHEARBOX_BULLET_SINGLE.
+// sizeof(btScalar) the adapter was compiled with: 8 (bullet-float64), 4 (shearbox-float32).
 std::size_t bullet_scalar_size();
 
 class BulletEngine final : public protocol::Engine {
@@ -42,7 +42,8 @@ class BulletEngine final : public protocol::Engine {
   double time_step() const override;
   double time() const override;
   std::int64_t steps_taken() const override;
-  protocol::EngineInfo info() const override { return {1, 0.0, 0.0, 0}; }
+  // One thread (Debian's Bullet is not multithreaded); rigid contacts have no stability limit.
+  protocol::EngineInfo info() const override { return {1, 0.0, 0.0, 0, static_cast<int>(bullet_scalar_size())}; }
 
   void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
 
@@ -63,8 +64,8 @@ class BulletEngine final : public protocol::Engine {
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
   double elastic_energy() const override { return 0.0; }  // rigid (or Bullet-internal soft) contacts
   void collect_spheres(std::vector<protocol::SphereView>& spheres) const override;
-  // Not drawn for Bullet yet: its manifolds hold the contacts, but no view of them is written.
-  void collect_contacts(std::vector<protocol::ContactView>&) const override {}
+  // The touching manifold points of the last step, with their normal impulse / dt.
+  void collect_contacts(std::vector<protocol::ContactView>& contacts) const override;
 
   // The scaled units Bullet runs in (bullet_units.h): D, sqrt(D/g), rho D^3.
   double length_unit() const;  // m

@@ -104,6 +104,7 @@ struct EngineInfo {
   double time_step_limit = 0.0;     // s, the stability limit the time step was checked against
   double rayleigh_time_step = 0.0;  // s
   std::int64_t neighbour_rebuilds = 0;
+  int scalar_bytes = 8;  // sizeof the engine's floating-point type (4: shearbox-float32's Bullet)
 };
 
 // NaN, runaway velocity or overlap beyond a bound. The message names the step and the body.

@@ -20,6 +20,7 @@ nlohmann::json run_summary(const char* protocol, std::int64_t steps_taken, doubl
   const double per_second = wall_time_s > 0.0 ? 1.0 / wall_time_s : 0.0;
   nlohmann::json summary;
   summary["backend"] = engine.backend_name();
+  summary["scalar_bytes"] = info.scalar_bytes;
   summary["protocol"] = protocol;
   summary["steps"] = steps_taken;
   summary["time_step"] = engine.time_step();

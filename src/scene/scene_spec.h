@@ -201,7 +201,9 @@ struct BulletNumerics {
   bool split_impulse = true;         // positional recovery apart from the velocities; default true
   double warm_start_factor = 0.85;   // in [0, 1]; 0 = no warm starting; default 0.85 (Bullet's)
   int friction_directions = 2;       // 1 or 2; default 2
-  BulletContact contact = BulletContact::rigid;
+  // Soft by default: rigid contacts cannot hold a loaded frictional packing (docs/bullet.md,
+  // "Rigid contacts under load").
+  BulletContact contact = BulletContact::soft;
   double erp = 0.2;                  // error reduction parameter, in [0, 1]; default 0.2 (Bullet's)
   // Friction direction along the sliding velocity (else a fixed tangent basis); default true.
   bool velocity_dependent_friction_direction = true;
