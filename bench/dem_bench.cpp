@@ -6,11 +6,15 @@
 // from the settled state on 1 or 2 threads.
 // FeatureCost: the same number of single spheres, alone and with one clump added, so the clump
 // path's cost (rotation, sphere placement) shows as the difference per sphere-step.
+// BulletSettledPour: the DEM's settled pour handed to the Bullet backend (same bodies, poses at
+// rest), 200 steps of dt = 1e-4 s per iteration: milliseconds per step for rigid and soft
+// contacts at 20 and 200 solver iterations (one thread: Debian's Bullet is not multithreaded).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <memory>
 
+#include "bullet/bullet_engine.h"
 #include "dem/dem_engine.h"
 #include "protocol/world_builder.h"
 #include "scene/scene_parser.h"
@@ -33,12 +37,17 @@ shearbox::protocol::BuiltWorld pour_world(const shearbox::scene::SceneSpec& scen
   return built;
 }
 
-// The settled pour, made once.
+// The settled pour, made once, and the world it came from.
+const shearbox::protocol::BuiltWorld& pour_built() {
+  static const shearbox::protocol::BuiltWorld built =
+      pour_world(shearbox::scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/pour.json"));
+  return built;
+}
+
 const DemEngine& settled_pour() {
   static const std::unique_ptr<DemEngine> engine = [] {
     const auto scene = shearbox::scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/pour.json");
-    const auto built = pour_world(scene);
-    auto settled = std::make_unique<DemEngine>(built.world, scene.numerics.dem);
+    auto settled = std::make_unique<DemEngine>(pour_built().world, scene.numerics.dem);
     settled->step(std::llround(scene.protocol.duration / settled->time_step()));
     std::fprintf(stderr, "settled pour: %lld spheres, %lld contacts, max overlap %.3f of the radius\n",
                  static_cast<long long>(settled->sphere_count()),
@@ -96,6 +105,39 @@ void FeatureCost(benchmark::State& state) {
   report(state, engine, steps);
 }
 BENCHMARK(FeatureCost)->Arg(0)->Arg(1)->ArgName("with_clump")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void BulletSettledPour(benchmark::State& state) {
+  const DemEngine& settled = settled_pour();
+  shearbox::protocol::WorldDefinition world = pour_built().world;
+  const shearbox::protocol::BodyStateView at_rest = settled.bodies();
+  for (std::size_t b = 0; b < world.bodies.size(); ++b) {
+    world.bodies[b].position = at_rest.position[b];
+    world.bodies[b].orientation = at_rest.orientation[b];
+    world.bodies[b].velocity = at_rest.velocity[b];
+    world.bodies[b].angular_velocity = at_rest.angular_velocity[b];
+  }
+  shearbox::scene::BulletNumerics numerics;
+  numerics.contact = state.range(0) != 0 ? shearbox::scene::BulletContact::soft : shearbox::scene::BulletContact::rigid;
+  numerics.solver_iterations = static_cast<int>(state.range(1));
+  shearbox::bullet::BulletEngine engine(world, numerics);
+  engine.step(50);  // the contact manifolds and warm starting in place
+  constexpr std::int64_t steps = 200;
+  for (auto _ : state) engine.step(steps);
+  state.counters["ms_per_step"] =
+      benchmark::Counter(static_cast<double>(steps) * 1e-3, benchmark::Counter::kIsIterationInvariantRate |
+                                                               benchmark::Counter::kInvert);
+  state.counters["sphere_steps_per_s"] = benchmark::Counter(static_cast<double>(engine.sphere_count() * steps),
+                                                            benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["contacts"] = static_cast<double>(engine.contact_statistics().contact_count);
+}
+BENCHMARK(BulletSettledPour)
+    ->Args({0, 20})
+    ->Args({1, 20})
+    ->Args({1, 200})
+    ->ArgNames({"soft", "iterations"})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 }  // namespace
 
