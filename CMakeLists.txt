@@ -93,7 +93,7 @@ gtest_discover_tests(shearbox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SHEARBOX_BENCH_SOURCES)
   add_executable(shearbox_bench ${SHEARBOX_BENCH_SOURCES})
-  target_link_libraries(shearbox_bench PRIVATE shearbox_core benchmark::benchmark)
+  target_link_libraries(shearbox_bench PRIVATE shearbox_core shearbox_bullet benchmark::benchmark)
   target_compile_definitions(shearbox_bench PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
