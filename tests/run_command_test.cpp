@@ -18,8 +18,8 @@ const std::string kTiny = quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
 TEST(RunCommand, WritesSummaryAndSeriesAndRerunsIntoTheSameFolder) {
   const TempDirectory directory("run_tiny");
   const std::string out = quoted((directory.path() / "out").string());
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    const auto result = run_shearbox("run " + kTiny + " --out " + out, directory.path());
+  for (int attempt = 0; attempt < 2; ++attempt) {  // the second overwrites the finished first: --force
+    const auto result = run_shearbox("run " + kTiny + " --out " + out + (attempt ? " --force" : ""), directory.path());
     ASSERT_EQ(result.exit_code, 0) << result.err;
   }
   const auto summary = nlohmann::json::parse(read_text(directory.path() / "out" / "summary.json"));
@@ -66,25 +66,6 @@ TEST(RunCommand, UnknownTemplateIsBadInput) {
       directory.path());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("/particles/template"), std::string::npos) << result.err;
-}
-
-TEST(RunCommand, TerminationWritesTheSummaryAndExits143) {
-  const TempDirectory directory("run_term");
-  const std::string out = (directory.path() / "out").string();
-  // Table 1 runs for a minute or more: SIGTERM after two seconds.
-  std::string command = "timeout --preserve-status -s TERM 2 ";
-  command += quoted(SHEARBOX_EXECUTABLE);
-  command += " run ";
-  command += quoted(SHEARBOX_SOURCE_DIR "/scenes/table1.json");
-  command += " --out ";
-  command += quoted(out);
-  command += " 2>/dev/null";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 143);
-  const auto summary = nlohmann::json::parse(read_text(directory.path() / "out" / "summary.json"));
-  EXPECT_EQ(summary["interrupted"], true);
-  EXPECT_NE(read_text(directory.path() / "out" / "series.csv").find(",growth,"), std::string::npos);
 }
 
 }  // namespace

@@ -23,5 +23,9 @@ std::vector<scene::Override> to_overrides(const std::vector<std::string>& texts)
 void add_check_command(CLI::App& app, int& exit_code);
 void add_clump_command(CLI::App& app, int& exit_code);
 void add_run_command(CLI::App& app, int& exit_code);
+void add_sweep_command(CLI::App& app, int& exit_code);
+void add_compare_command(CLI::App& app, int& exit_code);
+void add_tradeoff_command(CLI::App& app, int& exit_code);
+void add_stress_command(CLI::App& app, int& exit_code);
 
 }  // namespace shearbox::cli

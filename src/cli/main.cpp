@@ -15,6 +15,10 @@ int main(int argc, char** argv) {
   shearbox::cli::add_check_command(app, exit_code);
   shearbox::cli::add_clump_command(app, exit_code);
   shearbox::cli::add_run_command(app, exit_code);
+  shearbox::cli::add_sweep_command(app, exit_code);
+  shearbox::cli::add_compare_command(app, exit_code);
+  shearbox::cli::add_tradeoff_command(app, exit_code);
+  shearbox::cli::add_stress_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

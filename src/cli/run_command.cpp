@@ -1,5 +1,7 @@
-// shearbox run SCENE [--backend dem] --out DIR: one run of the scene's protocol.
+// shearbox run SCENE [--backend dem] --out DIR: one run of the scene's protocol, with the rules
+// of the output folder (report/run_directory.h) and the checkpoints of a direct-shear run.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -9,10 +11,15 @@
 #include "cli/interrupts.h"
 #include "protocol/direct_shear_setup.h"
 #include "protocol/free_protocol.h"
+#include "protocol/particle_memory.h"
 #include "protocol/world_builder.h"
 #include "report/atomic_file.h"
 #include "report/output_writer.h"
+#include "report/run_checkpoint.h"
+#include "report/run_directory.h"
 #include "report/run_summary.h"
+#include "scene/json_reader.h"
+#include "scene/scene_error.h"
 
 namespace shearbox::cli {
 namespace {
@@ -28,6 +35,9 @@ struct RunOptions {
   std::string save_state_path;
   std::string from_state_path;
   std::vector<std::string> overrides;
+  bool force = false;             // overwrite a finished or unfinished run in the folder
+  bool resume = false;            // continue an unfinished run
+  double checkpoint_every = 0.0;  // s, simulated; 0: only on interrupt
 };
 
 std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& region) {
@@ -37,6 +47,7 @@ std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& regio
 
 // Each returns true when an interrupt stopped the run.
 bool run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
+  protocol::check_particle_memory(scene);
   protocol::BuiltWorld built = protocol::build_world(scene);
   clump::Random random(scene.seed);
   for (std::size_t p = 0; p < scene.particles.size(); ++p)
@@ -51,7 +62,12 @@ bool run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene)
   return result.interrupted;
 }
 
-bool run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
+std::string checkpoint_path(const RunOptions& options) {
+  return options.out_directory + "/" + report::kCheckpointFile;
+}
+
+bool run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene,
+                               const report::RunCheckpoint* resume) {
   std::optional<scene::PackingState> state;
   if (!options.from_state_path.empty()) state = scene::load_packing_state(options.from_state_path);
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, state ? &*state : nullptr);
@@ -62,25 +78,113 @@ bool run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec
       report::write_file_atomically(options.save_state_path,
                                     scene::print_packing_state(protocol::packing_state(loaded, world, scene, plate_velocity)));
     };
-  report::OutputWriter writer(options.out_directory, scene, world.built);
+  report::OutputWriter writer(options.out_directory, scene, world.built, resume ? &resume->outputs : nullptr);
   writer.set_stop_flag(&install_interrupt_handlers());
   if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
+  const std::string hash = scene::scene_hash(scene);
+  shear_options.checkpoint_every = options.checkpoint_every;
+  shear_options.write_checkpoint = [&](const protocol::DirectShearCheckpoint& shear) {
+    const report::RunCheckpoint checkpoint{hash, engine->backend_name(), state.has_value(), writer.mark(), shear};
+    report::write_file_atomically(checkpoint_path(options), report::print_run_checkpoint(checkpoint));
+  };
+  if (resume) shear_options.resume = &resume->shear;
   const protocol::DirectShearResult result =
       protocol::run_direct_shear(*engine, world.built, world.walls, scene, shear_options, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::direct_shear_summary(result, *engine, scene));
+  if (result.interrupted)
+    std::fprintf(stderr, "interrupted: %s written; continue with --resume\n", checkpoint_path(options).c_str());
+  else
+    std::filesystem::remove(checkpoint_path(options));  // a finished run needs none
   return result.interrupted;
+}
+
+// The checkpoint of an unfinished run in the folder, checked against this run; nullopt (the run
+// restarts, as said on stderr) when the run stopped before its first checkpoint.
+std::optional<report::RunCheckpoint> checkpoint_to_resume(const RunOptions& options, const scene::SceneSpec& scene) {
+  const std::string path = checkpoint_path(options);
+  if (!std::filesystem::exists(path)) {
+    std::fprintf(stderr, "--resume: %s holds no checkpoint: the run restarts from the beginning\n",
+                 options.out_directory.c_str());
+    return std::nullopt;
+  }
+  report::RunCheckpoint checkpoint;
+  try {
+    checkpoint = report::parse_run_checkpoint(scene::read_text_file(path, "checkpoint"));
+  } catch (const scene::SceneError& error) {
+    std::string reasons;
+    for (const auto& issue : error.issues()) reasons += "\n  " + issue.text();
+    throw std::invalid_argument("--resume: " + path + " is not a readable checkpoint (pass --force to start afresh):" +
+                                reasons);
+  }
+  const std::string hash = scene::scene_hash(scene);
+  if (checkpoint.scene_hash != hash)
+    throw std::invalid_argument("--resume: " + path + " is of another scene (scene_hash " + checkpoint.scene_hash +
+                                ", this one " + hash + "; the same file and --set options are needed), or pass --force");
+  if (checkpoint.backend != options.backend)
+    throw std::invalid_argument("--resume: " + path + " is of the " + checkpoint.backend + " backend, not " +
+                                options.backend + "; pass --backend " + checkpoint.backend + " or --force");
+  if (checkpoint.from_state != !options.from_state_path.empty())
+    throw std::invalid_argument(std::string("--resume: the run in ") + options.out_directory +
+                                (checkpoint.from_state ? " sheared a packing from --from-state; pass it again"
+                                                       : " grew its own packing; drop --from-state") +
+                                ", or pass --force");
+  if (options.vtk || options.vtk_contacts)
+    throw std::invalid_argument("--resume: the VTK series is not continued by a checkpoint; drop --vtk, or pass --force");
+  if (options.backend != "dem")
+    std::fprintf(stderr, "--resume: the %s backend continues only approximately (its contact impulses are not in the "
+                 "checkpoint)\n", options.backend.c_str());
+  return checkpoint;
+}
+
+// What the folder holds decides whether the run goes ahead, continues, or is refused.
+// Returns false when there is nothing to do (--resume on a finished run).
+bool prepare_out_directory(const RunOptions& options, const scene::SceneSpec& scene,
+                           std::optional<report::RunCheckpoint>& resume) {
+  const std::string& out = options.out_directory;
+  switch (report::run_folder_state(out)) {
+    case report::RunFolderState::finished:
+      if (options.resume) {
+        std::fprintf(stderr, "--resume: %s holds a finished run; nothing to do\n", out.c_str());
+        return false;
+      }
+      if (!options.force)
+        throw std::invalid_argument("--out " + out + ": holds a finished run (summary.json); pass --force to overwrite it");
+      report::clear_run_files(out);
+      break;
+    case report::RunFolderState::unfinished:
+      if (options.resume) {
+        resume = checkpoint_to_resume(options, scene);
+        if (!resume) report::clear_run_files(out);
+      } else if (options.force) {
+        report::clear_run_files(out);
+      } else {
+        throw std::invalid_argument("--out " + out + ": holds an unfinished run (no summary.json, or one of an "
+                                    "interrupted run); pass --resume to continue it or --force to start afresh");
+      }
+      break;
+    case report::RunFolderState::empty:
+      if (options.resume) std::fprintf(stderr, "--resume: %s holds no run: starting one\n", out.c_str());
+      break;
+  }
+  std::filesystem::create_directories(out);
+  return true;
 }
 
 // The exit code.
 int run(const RunOptions& options) {
+  install_interrupt_handlers();  // from the start: a signal during the set-up stops the run at its first step
   const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
   const bool state_options = !options.save_state_path.empty() || !options.from_state_path.empty();
-  if (state_options && scene.protocol.type != scene::ProtocolType::direct_shear)
+  const bool free = scene.protocol.type == scene::ProtocolType::free;
+  if (state_options && free)
     throw std::invalid_argument("--save-state/--from-state: only the direct_shear protocol has a loaded packing");
-  std::filesystem::create_directories(options.out_directory);
-  const bool interrupted = scene.protocol.type == scene::ProtocolType::free ? run_free_protocol(options, scene)
-                                                                            : run_direct_shear_protocol(options, scene);
+  if (options.checkpoint_every > 0.0 && free)
+    throw std::invalid_argument("--checkpoint-every: only the direct_shear protocol writes checkpoints");
+  std::optional<report::RunCheckpoint> resume;
+  if (!prepare_out_directory(options, scene, resume)) return kExitOk;
+  const bool interrupted = free ? run_free_protocol(options, scene)
+                                : run_direct_shear_protocol(options, scene, resume ? &*resume : nullptr);
   return interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
 }
 
@@ -102,6 +206,15 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_option("--from-state", options->from_state_path,
                       "Shear the packing in FILE (from --save-state) instead of growing and loading one")
       ->check(CLI::ExistingFile);
+  auto* force = command->add_flag("--force", options->force,
+                                  "Overwrite the run in --out (finished or not): its files are removed first");
+  command->add_flag("--resume", options->resume,
+                    "Continue the unfinished run in --out from its last checkpoint (same scene and --set options)")
+      ->excludes(force);
+  command->add_option("--checkpoint-every", options->checkpoint_every,
+                      "Write DIR/checkpoint.json every T simulated seconds (direct_shear; one is also written "
+                      "on an interrupt)")
+      ->check(CLI::PositiveNumber);
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] { exit_code = run(*options); });
 }

@@ -267,8 +267,13 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   data_.sphere_position.resize(model_.sphere_radius.size());
   data_.wall_force.assign(world.walls.size(), Eigen::Vector3d::Zero());
   update_sphere_positions();
-  build_neighbour_lists(model_, data_);
+  rebuild_neighbour_lists();
   compute_forces();
+}
+
+void DemEngine::rebuild_neighbour_lists() {
+  build_neighbour_lists(model_, data_);
+  size_scale_at_build_ = size_scale_;
 }
 
 void DemEngine::set_body_frames() {
@@ -281,6 +286,7 @@ void DemEngine::set_body_frames() {
 }
 
 void DemEngine::set_size_scale(double factor) {
+  size_scale_ = factor;
   for (std::size_t s = 0; s < defined_radius_.size(); ++s) {
     model_.sphere_radius[s] = defined_radius_[s] * factor;
     model_.sphere_offset[s] = defined_offset_[s] * factor;
@@ -289,7 +295,7 @@ void DemEngine::set_size_scale(double factor) {
   // Between steps the forces of the last step must be those of the new sizes, as the first half
   // kick of the next step uses them.
   update_sphere_positions();
-  build_neighbour_lists(model_, data_);
+  rebuild_neighbour_lists();
   compute_forces();
 }
 
@@ -417,7 +423,7 @@ void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
     kick_drift();
 #pragma omp single
     {
-      if (neighbour_lists_expired(model_, data_)) build_neighbour_lists(model_, data_);
+      if (neighbour_lists_expired(model_, data_)) rebuild_neighbour_lists();
       failed_body_ = model_.body_count();
     }
     compute_forces();
@@ -461,6 +467,12 @@ scene::ExactEngineState DemEngine::exact_state() const {
     if (slot.touching) state.springs.push_back({slot.a, slot.b, false, to_array(slot.tangential_spring)});
   for (const auto& slot : data_.wall_contacts)
     if (slot.touching) state.springs.push_back({slot.b, slot.a, true, to_array(slot.tangential_spring)});
+  scene::ExactEngineState::NeighbourBuild build;
+  build.size_scale = size_scale_at_build_;
+  for (const auto& x : data_.sphere_position_at_build) build.sphere_position.push_back(to_array(x));
+  for (const auto& x : data_.wall_point_at_build) build.wall_point.push_back(to_array(x));
+  build.builds = data_.neighbour_builds;
+  state.neighbour_build = build;
   return state;
 }
 
@@ -487,7 +499,26 @@ void DemEngine::restore_exact_state(const scene::ExactEngineState& state) {
     data_.torque[b] = to_vector(state.torque[b]);
   }
   update_sphere_positions();
-  build_neighbour_lists(model_, data_);
+  const auto& build = state.neighbour_build;
+  if (build && build->sphere_position.size() == data_.sphere_position.size() &&
+      build->wall_point.size() == data_.wall_point.size()) {
+    // The lists of the last build: built again from its positions, sizes and walls, so that the
+    // same contacts are candidates and the lists expire at the same step as in the run saved.
+    const std::vector<Eigen::Vector3d> sphere_position = data_.sphere_position;
+    const std::vector<Eigen::Vector3d> wall_point = data_.wall_point;
+    const double size_scale = size_scale_;
+    for (std::size_t s = 0; s < sphere_position.size(); ++s) data_.sphere_position[s] = to_vector(build->sphere_position[s]);
+    for (std::size_t w = 0; w < wall_point.size(); ++w) data_.wall_point[w] = to_vector(build->wall_point[w]);
+    for (std::size_t s = 0; s < defined_radius_.size(); ++s) model_.sphere_radius[s] = defined_radius_[s] * build->size_scale;
+    build_neighbour_lists(model_, data_);
+    for (std::size_t s = 0; s < defined_radius_.size(); ++s) model_.sphere_radius[s] = defined_radius_[s] * size_scale;
+    data_.sphere_position = sphere_position;
+    data_.wall_point = wall_point;
+    size_scale_at_build_ = build->size_scale;
+    data_.neighbour_builds = build->builds;
+  } else {
+    rebuild_neighbour_lists();
+  }
   for (auto& slot : data_.pairs) slot.tangential_spring.setZero();
   for (auto& slot : data_.wall_contacts) slot.tangential_spring.setZero();
   // Both lists are sorted: pairs by (a, b), wall contacts by (sphere, wall).

@@ -69,11 +69,14 @@ class DemEngine final : public protocol::Engine {
   std::string fault() const;
   void update_sphere_positions();
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
+  void rebuild_neighbour_lists();  // and notes the size scale they were built at
 
   DemModel model_;
   // The sizes as defined; model_.sphere_radius and sphere_offset are these times the size scale.
   std::vector<double> defined_radius_;
   std::vector<Eigen::Vector3d> defined_offset_;
+  double size_scale_ = 1.0;             // of the sizes now
+  double size_scale_at_build_ = 1.0;    // at the last neighbour-list build (exact state)
   DemData data_;
   CriticalTimeStep critical_step_;
   ForceStage force_stage_ = nullptr;  // chosen once from the features

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "protocol/free_protocol.h"
 #include "protocol/measurements.h"
@@ -23,28 +25,17 @@ const char* stage_name(ShearStage stage) {
 
 namespace {
 
-// Forces of one step, summed over a record interval.
-struct ForceSums {
-  std::int64_t steps = 0;
-  double normal_force = 0.0;
-  double shear_force = 0.0;
-  std::array<double, 5> shear_force_parts{};
-  double plate_force_z = 0.0;
-  double bottom_force_z = 0.0;
-  double lower_box_force_x = 0.0;
-  double max_overlap_ratio = 0.0;
-};
-
-// The run's fixed quantities and the running state shared by the stages. As the engine's step
-// hook it applies the plate's law and takes the measurements after every step.
+// The run's fixed quantities and its progress (direct_shear.h). As the engine's step hook it
+// applies the plate's law and takes the measurements after every step.
 class DirectShearRun final : private StepHook {
  public:
   DirectShearRun(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls, const scene::SceneSpec& scene,
-                 RunObserver& observer)
+                 const DirectShearOptions& options, RunObserver& observer)
       : engine_(engine),
         built_(built),
         walls_(walls),
         scene_(scene),
+        options_(options),
         observer_(observer),
         plate_(walls.plate, scene.shear_box->plate_mass, built.world.gravity.z()),
         gravity_(-built.world.gravity.z()),
@@ -66,40 +57,97 @@ class DirectShearRun final : private StepHook {
     mean_mass_ = mass_sum / count;
   }
 
-  DirectShearResult run(const DirectShearOptions& options) {
-    result_.mean_diameter = mean_diameter_;
-    observer_.record(engine_);
-    if (options.from_state) {
-      plate_.set_velocity(engine_, options.plate_velocity);
-      load_ = scene_.protocol.normal_load;
-      if (options.reequilibrate) {
-        const double before = plate_.height(engine_);
-        loading(false);
-        if (result_.interrupted) return result_;
-        result_.reequilibration_plate_change = plate_.height(engine_) - before;
+  // The stages in order. A resumed run skips the stages before the checkpoint's and continues
+  // that one where it stopped; `enters(s)` says whether stage s starts afresh.
+  DirectShearResult run() {
+    const DirectShearCheckpoint* resume = options_.resume;
+    if (resume) restore(*resume);
+    else observer_.record(engine_);
+    if (options_.checkpoint_every > 0.0) schedule_next_checkpoint();
+    p_.result.mean_diameter = mean_diameter_;
+    const auto skips = [&](ShearStage s) { return resume && s < resume->progress.stage; };
+    const auto enters = [&](ShearStage s) { return !resume || s != resume->progress.stage; };
+    if (options_.from_state) {
+      if (!resume) {
+        plate_.set_velocity(engine_, options_.plate_velocity);
+        p_.plate_velocity = plate_.velocity();
+        p_.load = scene_.protocol.normal_load;
+      }
+      if (options_.reequilibrate && !skips(ShearStage::loading)) {
+        if (enters(ShearStage::loading)) p_.plate_z_before_reequilibration = plate_.height(engine_);
+        loading(false, enters(ShearStage::loading));
+        if (stopped_) return p_.result;
+        p_.result.reequilibration_plate_change = plate_.height(engine_) - p_.plate_z_before_reequilibration;
       }
     } else {
-      growth();
-      if (result_.interrupted) return result_;
-      loading(true);
-      if (result_.interrupted) return result_;
-      if (options.after_loading) options.after_loading(engine_, plate_.velocity());
+      if (!skips(ShearStage::growth)) {
+        growth(enters(ShearStage::growth));
+        if (stopped_) return p_.result;
+      }
+      if (!skips(ShearStage::loading)) {
+        loading(true, enters(ShearStage::loading));
+        if (stopped_) return p_.result;
+        if (options_.after_loading) options_.after_loading(engine_, plate_.velocity());
+      }
     }
-    after_loading_figures();
-    shear();
-    return result_;
+    if (enters(ShearStage::shear)) after_loading_figures();
+    shear(enters(ShearStage::shear));
+    return p_.result;
   }
 
  private:
+  // The walls' points and the particles' size first (the engine's exact state holds neither;
+  // setting the size recomputes the forces, which the exact state then replaces), then the
+  // engine's exact state, then the wall velocities the stage gives.
+  void restore(const DirectShearCheckpoint& checkpoint) {
+    p_ = checkpoint.progress;
+    p_.result.interrupted = false;
+    if (checkpoint.wall_points.size() != built_.world.walls.size())
+      throw std::invalid_argument("checkpoint: it has " + std::to_string(checkpoint.wall_points.size()) +
+                                  " walls, this run " + std::to_string(built_.world.walls.size()));
+    for (std::size_t w = 0; w < checkpoint.wall_points.size(); ++w)
+      engine_.move_wall(static_cast<int>(w), checkpoint.wall_points[w]);
+    engine_.set_size_scale(p_.size_scale);
+    engine_.restore_exact_state(checkpoint.engine);
+    plate_.set_velocity(engine_, p_.plate_velocity);
+    if (p_.stage == ShearStage::shear) set_lower_box_velocity(scene_.protocol.shear_velocity);
+    stage_start_ = std::chrono::steady_clock::now();
+  }
+
+  DirectShearCheckpoint checkpoint() const {
+    DirectShearCheckpoint c;
+    c.progress = p_;
+    c.progress.stage_wall_time_s = stage_wall_time();
+    c.engine = engine_.exact_state();
+    for (std::size_t w = 0; w < built_.world.walls.size(); ++w)
+      c.wall_points.push_back(engine_.wall_point(static_cast<int>(w)));
+    return c;
+  }
+
+  void write_checkpoint() {
+    if (!options_.write_checkpoint) return;
+    options_.write_checkpoint(checkpoint());
+    if (options_.checkpoint_every > 0.0) schedule_next_checkpoint();
+  }
+
+  // The first multiple of checkpoint_every after now.
+  void schedule_next_checkpoint() {
+    const double every = options_.checkpoint_every;
+    next_checkpoint_time_ = (std::floor(engine_.time() / every) + 1.0) * every;
+  }
+
   // After each step: the plate's law, the measurements, and the stage's setting for the next step.
   bool after_step(Engine&) override {
-    ++stage_step_;
-    if (stage_ == ShearStage::shear) shear_steps_ = stage_step_;
-    if (plate_free_) plate_.advance(engine_, load_, engine_.time_step());
+    ++p_.stage_step;
+    if (p_.stage == ShearStage::shear) p_.shear_steps = p_.stage_step;
+    if (p_.plate_free) {
+      plate_.advance(engine_, p_.load, engine_.time_step());
+      p_.plate_velocity = plate_.velocity();
+    }
     accumulate();
-    if (next_step_) next_step_(stage_step_ + 1);
-    if (observer_.stop_requested()) result_.interrupted = true;
-    return !result_.interrupted;
+    if (next_step_) next_step_(p_.stage_step + 1);
+    if (observer_.stop_requested()) p_.result.interrupted = true;
+    return !p_.result.interrupted;
   }
 
   void accumulate() {
@@ -107,32 +155,33 @@ class DirectShearRun final : private StepHook {
     const std::array<double, 5> parts{x_force(walls_.upper_x_minus), x_force(walls_.upper_x_plus),
                                       x_force(walls_.upper_y_minus) + x_force(walls_.upper_y_plus),
                                       x_force(walls_.plate), x_force(walls_.upper_flange)};
+    ForceSums& sums = p_.sums;
     double shear_force = 0.0;
     for (std::size_t i = 0; i < parts.size(); ++i) {
-      sums_.shear_force_parts[i] += parts[i];
+      sums.shear_force_parts[i] += parts[i];
       shear_force += parts[i];
     }
     double lower_x = 0.0;
     for (const int wall : walls_.lower_box()) lower_x += x_force(wall);
-    const double normal_force = load_ + plate_.weight() + upper_particle_weight();  // Eq. 14
-    sums_.shear_force += shear_force;
-    sums_.normal_force += normal_force;
-    sums_.plate_force_z += engine_.wall_force(walls_.plate).z();
-    sums_.bottom_force_z += engine_.wall_force(walls_.bottom).z();
-    sums_.lower_box_force_x += lower_x;
-    ++sums_.steps;
+    const double normal_force = p_.load + plate_.weight() + upper_particle_weight();  // Eq. 14
+    sums.shear_force += shear_force;
+    sums.normal_force += normal_force;
+    sums.plate_force_z += engine_.wall_force(walls_.plate).z();
+    sums.bottom_force_z += engine_.wall_force(walls_.bottom).z();
+    sums.lower_box_force_x += lower_x;
+    ++sums.steps;
     const double overlap = engine_.contact_statistics().max_overlap_ratio;
-    sums_.max_overlap_ratio = std::max(sums_.max_overlap_ratio, overlap);
-    stage_max_overlap_ = std::max(stage_max_overlap_, overlap);
-    if (stage_ == ShearStage::shear) {
+    sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap);
+    p_.stage_max_overlap = std::max(p_.stage_max_overlap, overlap);
+    if (p_.stage == ShearStage::shear) {
       const double x = shear_displacement();
       const auto& window = scene_.protocol.average_window;
       if (x >= window[0] && x <= window[1]) {
-        window_mu_sum_ += shear_force / normal_force;
-        window_plate_force_sum_ += engine_.wall_force(walls_.plate).z();
-        window_shear_sum_ += shear_force;
-        window_lower_sum_ += lower_x;
-        ++window_steps_;
+        p_.window_mu_sum += shear_force / normal_force;
+        p_.window_plate_force_sum += engine_.wall_force(walls_.plate).z();
+        p_.window_shear_sum += shear_force;
+        p_.window_lower_sum += lower_x;
+        ++p_.window_steps;
       }
     }
   }
@@ -147,75 +196,97 @@ class DirectShearRun final : private StepHook {
   }
 
   double shear_displacement() const {
-    return static_cast<double>(shear_steps_) * engine_.time_step() * scene_.protocol.shear_velocity;
+    return static_cast<double>(p_.shear_steps) * engine_.time_step() * scene_.protocol.shear_velocity;
   }
 
   void record_series() {
-    if (sums_.steps == 0) return;
-    const double n = static_cast<double>(sums_.steps);
+    const ForceSums& sums = p_.sums;
+    if (sums.steps == 0) return;
+    const double n = static_cast<double>(sums.steps);
     ShearSeriesRecord r;
     r.time = engine_.time();
-    r.stage = stage_name(stage_);
+    r.stage = stage_name(p_.stage);
     r.shear_displacement = shear_displacement();
     r.x_star = r.shear_displacement / mean_diameter_;
     r.plate_z = plate_.height(engine_);
-    r.z_star = stage_ == ShearStage::shear ? (r.plate_z - plate_z_at_shear_start_) / mean_diameter_ : 0.0;
-    r.normal_force = sums_.normal_force / n;
-    r.shear_force = sums_.shear_force / n;
+    r.z_star = p_.stage == ShearStage::shear ? (r.plate_z - p_.plate_z_at_shear_start) / mean_diameter_ : 0.0;
+    r.normal_force = sums.normal_force / n;
+    r.shear_force = sums.shear_force / n;
     r.mu_b = r.shear_force / r.normal_force;
     r.contacts = engine_.contact_statistics().contact_count;
-    r.max_overlap_ratio = sums_.max_overlap_ratio;
+    r.max_overlap_ratio = sums.max_overlap_ratio;
     r.kinetic_energy = mechanical_energy(engine_, built_.world).kinetic();
-    last_kinetic_energy_ = r.kinetic_energy;
-    for (std::size_t i = 0; i < r.shear_force_parts.size(); ++i) r.shear_force_parts[i] = sums_.shear_force_parts[i] / n;
-    r.plate_force_z = sums_.plate_force_z / n;
-    r.bottom_force_z = sums_.bottom_force_z / n;
-    r.lower_box_force_x = sums_.lower_box_force_x / n;
+    p_.last_kinetic_energy = r.kinetic_energy;
+    for (std::size_t i = 0; i < r.shear_force_parts.size(); ++i) r.shear_force_parts[i] = sums.shear_force_parts[i] / n;
+    r.plate_force_z = sums.plate_force_z / n;
+    r.bottom_force_z = sums.bottom_force_z / n;
+    r.lower_box_force_x = sums.lower_box_force_x / n;
     observer_.series(r);
     observer_.record(engine_);
-    overlaps_.sample(engine_);
-    if (stage_ == ShearStage::shear && r.mu_b > result_.mu_b_peak) {
-      result_.mu_b_peak = r.mu_b;
-      result_.x_star_at_peak = r.x_star;
+    p_.overlaps.sample(engine_);
+    if (p_.stage == ShearStage::shear && r.mu_b > p_.result.mu_b_peak) {
+      p_.result.mu_b_peak = r.mu_b;
+      p_.result.x_star_at_peak = r.x_star;
     }
-    sums_ = ForceSums{};
+    p_.sums = ForceSums{};
   }
 
-  void begin_stage(ShearStage stage, bool plate_free) {
-    stage_ = stage;
-    stage_step_ = 0;
-    plate_free_ = plate_free;
+  // Starts a stage afresh (`enter`), or only sets the clock when it continues from a checkpoint.
+  void begin_stage(ShearStage stage, bool plate_free, bool enter) {
     next_step_ = nullptr;
+    if (!enter) return;
+    p_.stage = stage;
+    p_.stage_step = 0;
+    p_.plate_free = plate_free;
     stage_start_ = std::chrono::steady_clock::now();
-    stage_start_steps_ = engine_.steps_taken();
-    stage_max_overlap_ = 0.0;
-    overlaps_ = OverlapStatistics{};
-    sums_ = ForceSums{};
+    p_.stage_wall_time_s = 0.0;
+    p_.stage_start_steps = engine_.steps_taken();
+    p_.stage_max_overlap = 0.0;
+    p_.overlaps = OverlapStatistics{};
+    p_.sums = ForceSums{};
   }
 
+  double stage_wall_time() const {
+    return p_.stage_wall_time_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - stage_start_).count();
+  }
+
+  // The stage's last (partial) record and its figures. A stage cut short keeps its partial
+  // record interval for a resumed run (the checkpoint has it), so only its figures so far are
+  // set, for the interrupted run's summary.
   void end_stage() {
-    record_series();
-    StageFigures& figures = result_.stages[static_cast<std::size_t>(stage_)];
-    figures.steps = engine_.steps_taken() - stage_start_steps_;
-    figures.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - stage_start_).count();
+    if (!stopped_) record_series();
+    StageFigures& figures = p_.result.stages[static_cast<std::size_t>(p_.stage)];
+    figures.steps = engine_.steps_taken() - p_.stage_start_steps;
+    figures.wall_time_s = stage_wall_time();
     figures.end_time = engine_.time();
-    figures.max_overlap_ratio = stage_max_overlap_;
-    figures.overlap_ratio_p99 = overlaps_.percentile(0.99);
+    figures.max_overlap_ratio = p_.stage_max_overlap;
+    figures.overlap_ratio_p99 = p_.overlaps.percentile(0.99);
   }
 
-  // Steps `count` times in chunks that end at the records; `at_record` may end the stage early.
+  // Steps until the stage has taken `count` steps, in chunks that end at the records;
+  // `at_record(stage_step)` may end the stage early. An interrupt stops the stage after the
+  // step under way and writes a checkpoint, after the record if one fell due at that step (the
+  // record reads the engine's contact statistics of the step, which a restored engine lacks);
+  // if that record ends the stage, the next stage stops after its first step instead.
   template <class AtRecord>
   void run_steps(std::int64_t count, AtRecord at_record) {
-    const std::int64_t first = stage_step_;
-    while (stage_step_ - first < count) {
-      const std::int64_t to_record = record_every_ - stage_step_ % record_every_;
-      engine_.step(std::min(to_record, count - (stage_step_ - first)), this);
-      if (result_.interrupted) return;
-      if (stage_step_ % record_every_ != 0) continue;
-      record_series();
-      observer_.progress(stage_name(stage_), static_cast<double>(stage_step_ - first) / static_cast<double>(count),
-                         engine_);
-      if (at_record(stage_step_ - first)) return;
+    while (p_.stage_step < count) {
+      const std::int64_t to_record = record_every_ - p_.stage_step % record_every_;
+      engine_.step(std::min(to_record, count - p_.stage_step), this);
+      if (p_.stage_step % record_every_ == 0) {
+        record_series();
+        observer_.progress(stage_name(p_.stage), static_cast<double>(p_.stage_step) / static_cast<double>(count),
+                           engine_);
+        if (at_record(p_.stage_step)) return;
+        if (!p_.result.interrupted && options_.checkpoint_every > 0.0 && p_.stage_step < count &&
+            engine_.time() >= next_checkpoint_time_)
+          write_checkpoint();
+      }
+      if (p_.result.interrupted) {
+        write_checkpoint();
+        stopped_ = true;
+        return;
+      }
     }
   }
   void run_steps(std::int64_t count) {
@@ -224,9 +295,17 @@ class DirectShearRun final : private StepHook {
 
   std::int64_t steps_for(double duration) const { return std::llround(duration / engine_.time_step()); }
 
-  void growth() {
-    begin_stage(ShearStage::growth, false);
-    plate_.hold(engine_);
+  void set_size_scale(double factor) {
+    p_.size_scale = factor;
+    engine_.set_size_scale(factor);
+  }
+
+  void set_lower_box_velocity(double velocity) {
+    for (const int wall : walls_.lower_box()) engine_.set_wall_velocity(wall, Eigen::Vector3d(velocity, 0.0, 0.0));
+  }
+
+  void growth(bool enter) {
+    begin_stage(ShearStage::growth, false, enter);
     const auto& growth = scene_.protocol.growth;
     const std::int64_t growth_steps = std::max<std::int64_t>(1, steps_for(growth.duration));
     const double initial = growth.initial_size_factor;
@@ -236,9 +315,13 @@ class DirectShearRun final : private StepHook {
       return n >= growth_steps ? 1.0
                                : initial + (1.0 - initial) * static_cast<double>(n) / static_cast<double>(growth_steps);
     };
-    engine_.set_size_scale(size_at(1));
+    if (enter) {
+      plate_.hold(engine_);
+      p_.plate_velocity = 0.0;
+      set_size_scale(size_at(1));
+    }
     next_step_ = [&, size_at, growth_steps](std::int64_t n) {
-      if (n <= growth_steps) engine_.set_size_scale(size_at(n));
+      if (n <= growth_steps) set_size_scale(size_at(n));
     };
     run_steps(growth_steps + steps_for(growth.settle_time));
     end_stage();
@@ -246,16 +329,17 @@ class DirectShearRun final : private StepHook {
 
   // fresh: lower the plate onto the packing and ramp the load up; else (a packing from another
   // engine, already under load) keep the plate where it is, under the full load.
-  void loading(bool fresh) {
-    begin_stage(ShearStage::loading, true);
+  void loading(bool fresh, bool enter) {
+    begin_stage(ShearStage::loading, true, enter);
     const BodyStateView view = engine_.bodies();
-    if (fresh) {
+    if (fresh && enter) {
       // Lower the plate onto the highest particle, so the load does not drop it from the box top.
       double top = -std::numeric_limits<double>::infinity();
       for (std::size_t b = 0; b < view.position.size(); ++b)
         top = std::max(top, view.position[b].z() + body_reach_[b]);
       if (top < plate_.height(engine_)) engine_.move_wall(walls_.plate, Eigen::Vector3d(0.0, 0.0, top));
       plate_.hold(engine_);
+      p_.plate_velocity = 0.0;
     }
 
     const auto& loading = scene_.protocol.loading;
@@ -270,51 +354,52 @@ class DirectShearRun final : private StepHook {
     auto load_at = [=](std::int64_t n) {
       return ramp_steps > 0 ? load * std::min(1.0, static_cast<double>(n) / static_cast<double>(ramp_steps)) : load;
     };
-    load_ = load_at(1);
-    next_step_ = [&, load_at](std::int64_t n) { load_ = load_at(n); };
+    if (enter) p_.load = load_at(1);
+    next_step_ = [&, load_at](std::int64_t n) { p_.load = load_at(n); };
     run_steps(max_steps, [&](std::int64_t n) {
-      result_.loading_converged = n >= min_steps &&
-                                  last_kinetic_energy_ < energy_bound &&
-                                  std::abs(plate_.velocity()) < speed_bound;
-      return result_.loading_converged;
+      p_.result.loading_converged = n >= min_steps && p_.last_kinetic_energy < energy_bound &&
+                                    std::abs(plate_.velocity()) < speed_bound;
+      return p_.result.loading_converged;
     });
-    load_ = load;
+    p_.load = load;
     end_stage();
   }
 
   void after_loading_figures() {
     const double plate_z = plate_.height(engine_);
-    result_.plate_z_after_loading = plate_z;
+    p_.result.plate_z_after_loading = plate_z;
     const auto& box = *scene_.shear_box;
     const double height = plate_z - shear_box_levels(box).bottom;
-    result_.packing_fraction = particle_volume_ / (box.length * box.width * height);
-    result_.coordination_number = 2.0 * static_cast<double>(engine_.contact_statistics().particle_contact_count) /
-                                  static_cast<double>(built_.world.bodies.size());
+    p_.result.packing_fraction = particle_volume_ / (box.length * box.width * height);
+    p_.result.coordination_number = 2.0 * static_cast<double>(engine_.contact_statistics().particle_contact_count) /
+                                    static_cast<double>(built_.world.bodies.size());
   }
 
-  void shear() {
-    begin_stage(ShearStage::shear, true);
-    plate_z_at_shear_start_ = plate_.height(engine_);
-    const Eigen::Vector3d velocity(scene_.protocol.shear_velocity, 0.0, 0.0);
-    for (const int wall : walls_.lower_box()) engine_.set_wall_velocity(wall, velocity);
+  void shear(bool enter) {
+    begin_stage(ShearStage::shear, true, enter);
+    if (enter) {
+      p_.plate_z_at_shear_start = plate_.height(engine_);
+      set_lower_box_velocity(scene_.protocol.shear_velocity);
+    }
     const std::int64_t steps =
         std::llround(scene_.protocol.shear_displacement / (scene_.protocol.shear_velocity * engine_.time_step()));
     run_steps(steps);
-    for (const int wall : walls_.lower_box()) engine_.set_wall_velocity(wall, Eigen::Vector3d::Zero());
+    set_lower_box_velocity(0.0);
     end_stage();
 
-    result_.dilation_final = (plate_.height(engine_) - plate_z_at_shear_start_) / mean_diameter_;
-    if (window_steps_ > 0) {
-      const double n = static_cast<double>(window_steps_);
-      result_.mu_b_mean = window_mu_sum_ / n;
-      result_.plate_force_mean = window_plate_force_sum_ / n;
+    DirectShearResult& result = p_.result;
+    result.dilation_final = (plate_.height(engine_) - p_.plate_z_at_shear_start) / mean_diameter_;
+    if (p_.window_steps > 0) {
+      const double n = static_cast<double>(p_.window_steps);
+      result.mu_b_mean = p_.window_mu_sum / n;
+      result.plate_force_mean = p_.window_plate_force_sum / n;
       // At rest the particles carry the load and the plate's weight.
       const double plate_load = scene_.protocol.normal_load + plate_.weight();
-      result_.plate_force_error = std::abs(result_.plate_force_mean - plate_load) / plate_load;
-      result_.lower_box_force_x_mean = window_lower_sum_ / n;
-      result_.shear_balance_error = std::abs(window_shear_sum_ + window_lower_sum_) / std::abs(window_shear_sum_);
+      result.plate_force_error = std::abs(result.plate_force_mean - plate_load) / plate_load;
+      result.lower_box_force_x_mean = p_.window_lower_sum / n;
+      result.shear_balance_error = std::abs(p_.window_shear_sum + p_.window_lower_sum) / std::abs(p_.window_shear_sum);
     }
-    result_.escaped_particles = escaped_particles();
+    result.escaped_particles = escaped_particles();
   }
 
   // Particles whose centre of mass is outside the apparatus (both halves, as offset now, and
@@ -340,6 +425,7 @@ class DirectShearRun final : private StepHook {
   const BuiltWorld& built_;
   const ShearBoxWalls& walls_;
   const scene::SceneSpec& scene_;
+  const DirectShearOptions& options_;
   RunObserver& observer_;
   TopPlate plate_;
   double gravity_;  // m/s^2, |g|
@@ -349,25 +435,11 @@ class DirectShearRun final : private StepHook {
   double mean_diameter_ = 0.0;
   double mean_mass_ = 0.0;
 
-  ShearStage stage_ = ShearStage::growth;
-  std::chrono::steady_clock::time_point stage_start_;
-  std::int64_t stage_start_steps_ = 0;
-  double stage_max_overlap_ = 0.0;
-  OverlapStatistics overlaps_;
-  ForceSums sums_;
-  double load_ = 0.0;  // N, applied now
-  std::int64_t shear_steps_ = 0;
-  std::int64_t stage_step_ = 0;  // steps taken in the current stage
-  double last_kinetic_energy_ = 0.0;  // J, of the last record
-  bool plate_free_ = false;      // the plate follows its law (loading, shear) or is held
+  DirectShearProgress p_;
   std::function<void(std::int64_t)> next_step_;  // the stage's setting for step n, or empty
-  double plate_z_at_shear_start_ = 0.0;
-  double window_mu_sum_ = 0.0;
-  double window_plate_force_sum_ = 0.0;
-  double window_shear_sum_ = 0.0;
-  double window_lower_sum_ = 0.0;
-  std::int64_t window_steps_ = 0;
-  DirectShearResult result_;
+  std::chrono::steady_clock::time_point stage_start_ = std::chrono::steady_clock::now();  // of this process
+  double next_checkpoint_time_ = 0.0;  // s, simulated; set at the first write
+  bool stopped_ = false;  // an interrupt cut a stage short (its checkpoint is written)
 };
 
 }  // namespace
@@ -375,8 +447,8 @@ class DirectShearRun final : private StepHook {
 DirectShearResult run_direct_shear(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls,
                                    const scene::SceneSpec& scene, const DirectShearOptions& options,
                                    RunObserver& observer) {
-  DirectShearRun run(engine, built, walls, scene, observer);
-  return run.run(options);
+  DirectShearRun run(engine, built, walls, scene, options, observer);
+  return run.run();
 }
 
 }  // namespace shearbox::protocol

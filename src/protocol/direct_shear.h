@@ -14,6 +14,12 @@
 // side walls, the plate and the upper flange, each also reported), mu_b = F_S / F_N, x* = x / D,
 // z* = (plate height - plate height when shear starts) / D. Records average the forces over the
 // output interval.
+//
+// Checkpoints: the run's mutable state between two steps is one struct, DirectShearProgress;
+// with the engine's exact state and the wall points it is a DirectShearCheckpoint, from which a
+// run continues (DirectShearOptions::resume) as if it had never stopped: bit for bit on the DEM
+// engine, whose exact state is complete; on Bullet only approximately (its warm-start impulses
+// are not part of its exact state).
 #pragma once
 
 #include <array>
@@ -22,6 +28,7 @@
 #include <vector>
 
 #include "protocol/engine.h"
+#include "protocol/measurements.h"
 #include "protocol/run_observer.h"
 #include "protocol/shear_box.h"
 #include "protocol/top_plate.h"
@@ -63,6 +70,53 @@ struct DirectShearResult {
   double shear_balance_error = 0.0;     // |F_S + F_lower_x| / |F_S|
 };
 
+// Forces of the steps since the last record, summed.
+struct ForceSums {
+  std::int64_t steps = 0;
+  double normal_force = 0.0;                  // N x steps
+  double shear_force = 0.0;                   // N x steps
+  std::array<double, 5> shear_force_parts{};  // N x steps, as ShearSeriesRecord::shear_force_parts
+  double plate_force_z = 0.0;                 // N x steps
+  double bottom_force_z = 0.0;                // N x steps
+  double lower_box_force_x = 0.0;             // N x steps
+  double max_overlap_ratio = 0.0;             // largest over the interval
+};
+
+// Everything of a run that changes from step to step besides the engine's own state, as it
+// stands between two steps. The stages read and write only this (and the engine), so a copy of
+// it with the engine's exact state is a complete checkpoint.
+struct DirectShearProgress {
+  ShearStage stage = ShearStage::growth;
+  std::int64_t stage_step = 0;         // steps taken in the current stage
+  std::int64_t stage_start_steps = 0;  // engine steps when the stage began
+  double stage_wall_time_s = 0.0;      // s, spent in the stage by earlier processes (resumed runs)
+  double stage_max_overlap = 0.0;      // largest overlap ratio of the stage so far
+  OverlapStatistics overlaps;          // of the stage's records
+  ForceSums sums;                      // the record interval under way
+  double size_scale = 1.0;             // of the particles, for the next step (growth)
+  double load = 0.0;                   // N, P applied now
+  double plate_velocity = 0.0;         // m/s
+  bool plate_free = false;             // the plate follows its law (loading, shear) or is held
+  double plate_z_before_reequilibration = 0.0;  // m (a packing from another engine)
+  std::int64_t shear_steps = 0;
+  double last_kinetic_energy = 0.0;    // J, of the last record
+  double plate_z_at_shear_start = 0.0;  // m
+  // Sums over the steps of the averaging window.
+  double window_mu_sum = 0.0;
+  double window_plate_force_sum = 0.0;  // N x steps
+  double window_shear_sum = 0.0;        // N x steps
+  double window_lower_sum = 0.0;        // N x steps
+  std::int64_t window_steps = 0;
+  DirectShearResult result;  // the figures of the stages done so far
+};
+
+// A run stopped between two steps: enough to continue it.
+struct DirectShearCheckpoint {
+  DirectShearProgress progress;
+  scene::ExactEngineState engine;
+  std::vector<Eigen::Vector3d> wall_points;  // m, every wall of the world, in order
+};
+
 struct DirectShearOptions {
   // Start with the shear stage from a packing given in `built` (from a state file).
   bool from_state = false;
@@ -72,6 +126,13 @@ struct DirectShearOptions {
   bool reequilibrate = false;
   // Called once loading is done (for --save-state), with the plate's velocity.
   std::function<void(const Engine&, double plate_velocity)> after_loading;
+  // Checkpoints: written at the first record at or after each multiple of checkpoint_every
+  // (simulated seconds; 0: none) while a stage goes on, and when an interrupt stops the run.
+  double checkpoint_every = 0.0;
+  std::function<void(const DirectShearCheckpoint&)> write_checkpoint;
+  // Continue from this checkpoint (made by a run of the same scene, world and options) instead
+  // of starting; the engine was made from the same world and is otherwise untouched.
+  const DirectShearCheckpoint* resume = nullptr;
 };
 
 // `built` holds the particles and `walls` the box (add_shear_box_walls). The engine was made

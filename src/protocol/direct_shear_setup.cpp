@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "protocol/particle_memory.h"
 #include "scene/scene_parser.h"
 
 namespace shearbox::protocol {
@@ -22,6 +23,7 @@ DirectShearWorld build_direct_shear_world(const scene::SceneSpec& scene, const s
     add_bodies(scene, state->bodies, result.built);
     return result;
   }
+  check_particle_memory(scene);
   const ShearBoxLevels levels = shear_box_levels(box);
   const std::array<Eigen::Vector3d, 2> interior{Eigen::Vector3d(-0.5 * box.length, -0.5 * box.width, levels.bottom),
                                                 Eigen::Vector3d(0.5 * box.length, 0.5 * box.width, levels.plate_start)};

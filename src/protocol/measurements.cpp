@@ -1,6 +1,8 @@
 #include "protocol/measurements.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace shearbox::protocol {
 
@@ -39,6 +41,27 @@ double OverlapStatistics::percentile(double fraction) const {
     if (static_cast<double>(seen) >= wanted) return std::min(max_ratio_, static_cast<double>(bin + 1) * kBinWidth);
   }
   return max_ratio_;
+}
+
+std::vector<std::array<std::int64_t, 2>> OverlapStatistics::nonempty_bins() const {
+  std::vector<std::array<std::int64_t, 2>> bins;
+  for (std::size_t bin = 0; bin <= kBins; ++bin)
+    if (counts_[bin] != 0) bins.push_back({static_cast<std::int64_t>(bin), counts_[bin]});
+  return bins;
+}
+
+OverlapStatistics OverlapStatistics::from_bins(const std::vector<std::array<std::int64_t, 2>>& bins,
+                                               std::int64_t samples, double max_ratio) {
+  OverlapStatistics statistics;
+  for (const auto& [bin, count] : bins) {
+    if (bin < 0 || bin > static_cast<std::int64_t>(kBins) || count < 0)
+      throw std::invalid_argument("overlap histogram: bin " + std::to_string(bin) + " count " + std::to_string(count) +
+                                  " is out of range");
+    statistics.counts_[static_cast<std::size_t>(bin)] = count;
+  }
+  statistics.samples_ = samples;
+  statistics.max_ratio_ = max_ratio;
+  return statistics;
 }
 
 }  // namespace shearbox::protocol

@@ -1,6 +1,7 @@
 // Measurements any protocol takes of any engine through the Engine interface.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,12 @@ class OverlapStatistics {
   double max_ratio() const { return max_ratio_; }
   double percentile(double fraction) const;  // upper edge of the bin holding that fraction
   std::int64_t samples() const { return samples_; }
+
+  // The histogram as its non-empty bins {bin, count} (for checkpoints), and back; from_bins
+  // throws std::invalid_argument for a bin outside [0, kBins] or a negative count.
+  std::vector<std::array<std::int64_t, 2>> nonempty_bins() const;
+  static OverlapStatistics from_bins(const std::vector<std::array<std::int64_t, 2>>& bins, std::int64_t samples,
+                                     double max_ratio);
 
  private:
   static constexpr double kBinWidth = 1e-4;

@@ -1,4 +1,6 @@
-// Files that are never half-written: content goes to PATH.tmp, is flushed, then renamed.
+// Files that are never half-written: content goes to PATH.tmp, is written out to the disk
+// (fsync), then renamed over PATH, and the folder's entry is synced too. A crash at any moment
+// leaves either the old file or the new one (and perhaps a stray PATH.tmp), never a mix.
 #pragma once
 
 #include <string>

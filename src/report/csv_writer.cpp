@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace shearbox::report {
@@ -11,6 +12,18 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
   if (!file_) throw std::runtime_error("cannot open " + path + " for writing");
   for (const auto& column : columns) cell(column);
   end_row();
+}
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns, std::uintmax_t kept_bytes)
+    : path_(path), columns_(columns.size()) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error || size < kept_bytes)
+    throw std::runtime_error(fmt::format("cannot continue {}: it has {} bytes, the checkpoint counts {}", path,
+                                         error ? 0 : size, kept_bytes));
+  std::filesystem::resize_file(path, kept_bytes);
+  file_ = std::fopen(path.c_str(), "a");
+  if (!file_) throw std::runtime_error("cannot open " + path + " for appending");
 }
 
 CsvWriter::~CsvWriter() {

@@ -3,6 +3,7 @@
 // (round-trip exact), so equal files mean equal results.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <initializer_list>
 #include <string>
@@ -14,6 +15,9 @@ namespace shearbox::report {
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  // Continues the file of an earlier run (a resumed one): keeps its first `kept_bytes` (the
+  // header and whole rows) and appends. Throws std::runtime_error if the file is shorter.
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns, std::uintmax_t kept_bytes);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;

@@ -5,27 +5,44 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 
 namespace shearbox::report {
 
 OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec& scene,
-                           const protocol::BuiltWorld& built)
+                           const protocol::BuiltWorld& built, const OutputMark* resume)
     : directory_(directory), built_(built), terminal_(isatty(STDERR_FILENO) != 0) {
+  // A new file, or the resumed run's file cut back to its mark.
+  auto open = [&](const std::string& name, std::vector<std::string> columns) {
+    file_names_.push_back(name);
+    const std::string path = directory + "/" + name;
+    if (!resume) return std::make_unique<CsvWriter>(path, columns);
+    const auto kept = std::find_if(resume->file_bytes.begin(), resume->file_bytes.end(),
+                                   [&](const auto& entry) { return entry.first == name; });
+    if (kept == resume->file_bytes.end())
+      throw std::runtime_error("cannot continue " + path + ": the checkpoint does not count it");
+    return std::make_unique<CsvWriter>(path, columns, kept->second);
+  };
+  if (resume) records_ = resume->records;
   const scene::Output& output = scene.output;
   if (scene.protocol.type == scene::ProtocolType::direct_shear)
-    series_ = std::make_unique<CsvWriter>(
-        directory + "/series.csv",
-        std::vector<std::string>{"t", "stage", "shear_displacement", "x_star", "plate_z", "z_star", "F_N", "F_S", "mu_b",
-                                 "contacts", "max_overlap_ratio", "kinetic_energy", "F_S_upper_x_minus",
-                                 "F_S_upper_x_plus", "F_S_upper_y", "F_S_plate", "F_S_upper_flange", "plate_force_z",
-                                 "bottom_force_z", "lower_box_force_x"});
+    series_ = open("series.csv", {"t", "stage", "shear_displacement", "x_star", "plate_z", "z_star", "F_N", "F_S", "mu_b",
+                                  "contacts", "max_overlap_ratio", "kinetic_energy", "F_S_upper_x_minus",
+                                  "F_S_upper_x_plus", "F_S_upper_y", "F_S_plate", "F_S_upper_flange", "plate_force_z",
+                                  "bottom_force_z", "lower_box_force_x"});
   if (output.bodies)
-    bodies_ = std::make_unique<CsvWriter>(
-        directory + "/bodies.csv", std::vector<std::string>{"t", "id", "x", "y", "z", "qw", "qx", "qy", "qz", "vx",
-                                                            "vy", "vz", "wx", "wy", "wz"});
-  if (output.walls)
-    walls_ = std::make_unique<CsvWriter>(directory + "/walls.csv",
-                                         std::vector<std::string>{"t", "wall", "fx", "fy", "fz"});
+    bodies_ = open("bodies.csv",
+                   {"t", "id", "x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"});
+  if (output.walls) walls_ = open("walls.csv", {"t", "wall", "fx", "fy", "fz"});
+}
+
+OutputMark OutputWriter::mark() const {
+  OutputMark mark;
+  mark.records = records_;
+  for (const auto& name : file_names_)
+    mark.file_bytes.emplace_back(name, std::filesystem::file_size(directory_ + "/" + name));
+  return mark;
 }
 
 void OutputWriter::enable_vtk(bool contacts, int every) {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "protocol/run_observer.h"
@@ -16,9 +17,21 @@
 
 namespace shearbox::report {
 
+// How far a run's files had got at a checkpoint; a resumed run cuts them back to this and
+// appends, so its files end up as those of a run never stopped.
+struct OutputMark {
+  std::int64_t records = 0;  // engine records written (bodies.csv, walls.csv rows, VTK numbering)
+  std::vector<std::pair<std::string, std::uintmax_t>> file_bytes;  // file name in the folder -> size
+};
+
 class OutputWriter final : public protocol::RunObserver {
  public:
-  OutputWriter(const std::string& directory, const scene::SceneSpec& scene, const protocol::BuiltWorld& built);
+  // With `resume`, continues the files of an earlier run of the same scene from that mark.
+  OutputWriter(const std::string& directory, const scene::SceneSpec& scene, const protocol::BuiltWorld& built,
+               const OutputMark* resume = nullptr);
+
+  // The files' sizes now (every row is flushed as it is written).
+  OutputMark mark() const;
 
   void record(const protocol::Engine& engine) override;
   void progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) override;
@@ -34,6 +47,7 @@ class OutputWriter final : public protocol::RunObserver {
  private:
   std::string directory_;
   const protocol::BuiltWorld& built_;
+  std::vector<std::string> file_names_;  // the CSV files this run writes
   std::unique_ptr<CsvWriter> series_;
   std::unique_ptr<CsvWriter> bodies_;
   std::unique_ptr<CsvWriter> walls_;

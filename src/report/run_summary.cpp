@@ -1,5 +1,9 @@
 #include "report/run_summary.h"
 
+#include <fmt/format.h>
+
+#include <cstdio>
+
 #include "report/atomic_file.h"
 #include "scene/scene_parser.h"
 
@@ -40,7 +44,43 @@ nlohmann::json run_summary(const char* protocol, std::int64_t steps_taken, doubl
   return summary;
 }
 
+// The model range of the contact laws: Hertz (and the linear law calibrated on it) assumes
+// overlaps small against the radius. Two flags against kModelRangeOverlapRatio: the 99th
+// percentile of the overlap ratio in some stage (the free run: the run) above it, i.e. more than
+// 1 % of the contacts sampled there beyond it; and the largest overlap of those stages above it.
+// Direct shear's growth stage is left out: grains inflated in a closed box overlap by
+// construction before they settle, which says nothing of the loads the test applies.
+nlohmann::json model_range_json(const std::vector<std::pair<std::string, double>>& p99_per_stage, double max_ratio) {
+  std::string worst_stage;
+  double worst_p99 = 0.0;
+  for (const auto& [stage, p99] : p99_per_stage)
+    if (worst_stage.empty() || p99 > worst_p99) {
+      worst_stage = stage;
+      worst_p99 = p99;
+    }
+  return {{"overlap_threshold", kModelRangeOverlapRatio},
+          {"overlap_above_10_percent", worst_p99 > kModelRangeOverlapRatio},
+          {"max_overlap_above_10_percent", max_ratio > kModelRangeOverlapRatio},
+          {"worst_stage", worst_stage},
+          {"worst_stage_overlap_ratio_p99", worst_p99},
+          {"max_overlap_ratio", max_ratio}};
+}
+
 }  // namespace
+
+std::string model_range_warning(const nlohmann::json& summary) {
+  if (!summary.contains("model_range")) return {};
+  const nlohmann::json& range = summary["model_range"];
+  const bool p99 = range.value("overlap_above_10_percent", false);
+  const bool max = range.value("max_overlap_above_10_percent", false);
+  if (!p99 && !max) return {};
+  return fmt::format(
+      "warning: the contact model left its valid range: overlaps above {:g} % of the radius ({}: largest {:.3g}, 99th "
+      "percentile {:.3g} in {}); results at these loads are outside what Hertz contact describes",
+      100.0 * kModelRangeOverlapRatio, p99 ? "99th percentile and largest" : "largest only",
+      range.value("max_overlap_ratio", 0.0), range.value("worst_stage_overlap_ratio_p99", 0.0),
+      range.value("worst_stage", std::string()));
+}
 
 nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const protocol::Engine& engine,
                                 const scene::SceneSpec& scene) {
@@ -48,6 +88,7 @@ nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const pro
   summary["interrupted"] = result.interrupted;
   summary["max_overlap_ratio"] = result.max_overlap_ratio;
   summary["max_overlap_ratio_p99"] = result.overlap_ratio_p99;
+  summary["model_range"] = model_range_json({{"free", result.overlap_ratio_p99}}, result.max_overlap_ratio);
   // Without moving walls or external forces the loss is what damping and friction dissipated.
   summary["energy"] = {{"initial", energy_json(result.energy_initial)},
                        {"final", energy_json(result.energy_final)},
@@ -62,6 +103,8 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
   double max_overlap = 0.0;
   nlohmann::json stages;
   nlohmann::json overlap_per_stage;
+  std::vector<std::pair<std::string, double>> p99_per_stage;
+  double max_overlap_after_growth = 0.0;
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
     const auto& stage = result.stages[i];
     const char* name = protocol::stage_name(static_cast<protocol::ShearStage>(i));
@@ -69,6 +112,10 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
     wall_time += stage.wall_time_s;
     max_overlap = std::max(max_overlap, stage.max_overlap_ratio);
     overlap_per_stage[name] = stage.max_overlap_ratio;
+    if (stage.steps > 0 && static_cast<protocol::ShearStage>(i) != protocol::ShearStage::growth) {
+      p99_per_stage.emplace_back(name, stage.overlap_ratio_p99);
+      max_overlap_after_growth = std::max(max_overlap_after_growth, stage.max_overlap_ratio);
+    }
     stages[name] = {
         {"steps", stage.steps},
         {"wall_time_s", stage.wall_time_s},
@@ -91,6 +138,7 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
   summary["reequilibration_plate_change"] = result.reequilibration_plate_change;
   summary["max_overlap_ratio"] = max_overlap;
   summary["max_overlap_ratio_per_stage"] = overlap_per_stage;
+  summary["model_range"] = model_range_json(p99_per_stage, max_overlap_after_growth);
   summary["stages"] = stages;
   summary["checks"] = {{"plate_force_mean", result.plate_force_mean},
                        {"plate_force_error", result.plate_force_error},
@@ -101,6 +149,8 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
 
 void write_summary(const std::string& directory, const nlohmann::json& summary) {
   write_file_atomically(directory + "/summary.json", summary.dump(2) + "\n");
+  if (const std::string warning = model_range_warning(summary); !warning.empty())
+    std::fprintf(stderr, "%s\n", warning.c_str());
 }
 
 }  // namespace shearbox::report

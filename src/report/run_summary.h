@@ -17,7 +17,14 @@ nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const pro
 nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, const protocol::Engine& engine,
                                     const scene::SceneSpec& scene);
 
-// summary.json in `directory`, written atomically.
+// Overlap / radius beyond which a summary flags the contact model as out of its range
+// (summary.json "model_range", README "Outputs").
+inline constexpr double kModelRangeOverlapRatio = 0.1;
+
+// The stderr line for a summary whose model_range flags are set; empty when they are not.
+std::string model_range_warning(const nlohmann::json& summary);
+
+// summary.json in `directory`, written atomically; prints model_range_warning to stderr.
 void write_summary(const std::string& directory, const nlohmann::json& summary);
 
 }  // namespace shearbox::report

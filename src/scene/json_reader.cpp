@@ -240,6 +240,11 @@ Json parse_json_document(const std::string& text) {
     return Json::parse(text);
   } catch (const Json::parse_error& error) {
     throw SceneError({SceneIssue{"", describe_parse_error(text, error)}});
+  } catch (const Json::out_of_range& error) {
+    // A number beyond the double range ("5e8000000", found by fuzz/): nlohmann gives no position.
+    std::string reason = error.what();
+    if (const std::size_t bracket = reason.find("] "); bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    throw SceneError({SceneIssue{"", reason}});
   }
 }
 

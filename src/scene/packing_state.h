@@ -33,6 +33,17 @@ struct ExactEngineState {
     bool operator==(const Spring&) const = default;
   };
   std::vector<Spring> springs;
+  // The neighbour lists' last build (DEM): which contacts are candidates depends on when the
+  // lists were built (a panel's rim is not a distance bound), so an exact restart rebuilds them
+  // from the same positions and sizes. Absent in older files: the lists are built anew.
+  struct NeighbourBuild {
+    double size_scale = 1.0;                // of the particles at the build
+    std::vector<Vec3> sphere_position;      // m, at the build
+    std::vector<Vec3> wall_point;           // m, at the build
+    std::int64_t builds = 0;                // count so far (summary's neighbour_rebuilds)
+    bool operator==(const NeighbourBuild&) const = default;
+  };
+  std::optional<NeighbourBuild> neighbour_build;
   bool operator==(const ExactEngineState&) const = default;
 };
 

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Builds shearbox with AddressSanitizer and UndefinedBehaviorSanitizer (-DSHEARBOX_SANITIZE=ON)
+# in build-sanitize/ and runs the unit tests under them; a sanitizer report fails the test.
+#   bash scripts/sanitize.sh [CTEST_REGEX]     (default: every unit test)
+# The tests run the tiny scene; under the sanitizers they take several times as long.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-sanitize
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHEARBOX_SANITIZE=ON >/dev/null
+cmake --build "$build" -j 2 --target shearbox shearbox_tests
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir "$build" -L unit --output-on-failure -j 2 ${1:+-R "$1"}

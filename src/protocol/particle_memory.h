@@ -1,0 +1,30 @@
+// The memory a run's particles will need, estimated from the scene before any particle exists.
+// Scene validation refuses particles that do not fit their box; this refuses, at once, particles
+// that fit a (huge) box but not the machine: a count of 1e12 in a box of 1e5 m would otherwise
+// fill the memory during insertion before anything fails.
+//
+// 1 KiB a sphere bounds the DEM engine's per-sphere, per-body and per-contact arrays (measured:
+// 2e5 spheres of Table 1 clumps took 133 MB, about 650 bytes a sphere, during growth).
+#pragma once
+
+#include "scene/scene_spec.h"
+
+namespace shearbox::protocol {
+
+inline constexpr double kBytesPerSphere = 1024.0;
+
+struct ParticleMemoryEstimate {
+  double particles = 0.0;  // count, or for a population given by mass at least total_mass / largest particle mass
+  double spheres = 0.0;
+  double bytes = 0.0;      // spheres x kBytesPerSphere
+};
+
+ParticleMemoryEstimate estimate_particle_memory(const scene::SceneSpec& scene);
+
+// The machine's physical memory, bytes.
+double physical_memory_bytes();
+
+// Throws SceneError at /particles, stating the estimate, when it exceeds `available_bytes`.
+void check_particle_memory(const scene::SceneSpec& scene, double available_bytes = physical_memory_bytes());
+
+}  // namespace shearbox::protocol

@@ -1,0 +1,229 @@
+#include "report/run_checkpoint.h"
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <type_traits>
+
+#include "scene/exact_state_json.h"
+#include "scene/json_reader.h"
+
+namespace shearbox::report {
+namespace {
+
+using scene::Json;
+using scene::ObjectReader;
+using scene::ValueReader;
+
+constexpr const char* kFormat = "shearbox-checkpoint";
+constexpr std::int64_t kVersion = 1;
+
+// Every scalar field of the progress once, named as in the file: printing and reading both go
+// through this list, so the two cannot drift apart. `Progress` is const for printing.
+template <class Progress, class Visit>
+void visit_progress(Progress& p, Visit&& visit) {
+  visit("stage_step", p.stage_step);
+  visit("stage_start_steps", p.stage_start_steps);
+  visit("stage_wall_time_s", p.stage_wall_time_s);
+  visit("stage_max_overlap", p.stage_max_overlap);
+  visit("size_scale", p.size_scale);
+  visit("load", p.load);
+  visit("plate_velocity", p.plate_velocity);
+  visit("plate_free", p.plate_free);
+  visit("plate_z_before_reequilibration", p.plate_z_before_reequilibration);
+  visit("shear_steps", p.shear_steps);
+  visit("last_kinetic_energy", p.last_kinetic_energy);
+  visit("plate_z_at_shear_start", p.plate_z_at_shear_start);
+  visit("window_mu_sum", p.window_mu_sum);
+  visit("window_plate_force_sum", p.window_plate_force_sum);
+  visit("window_shear_sum", p.window_shear_sum);
+  visit("window_lower_sum", p.window_lower_sum);
+  visit("window_steps", p.window_steps);
+}
+
+template <class Sums, class Visit>
+void visit_sums(Sums& s, Visit&& visit) {
+  visit("steps", s.steps);
+  visit("normal_force", s.normal_force);
+  visit("shear_force", s.shear_force);
+  visit("shear_force_parts", s.shear_force_parts);
+  visit("plate_force_z", s.plate_force_z);
+  visit("bottom_force_z", s.bottom_force_z);
+  visit("lower_box_force_x", s.lower_box_force_x);
+  visit("max_overlap_ratio", s.max_overlap_ratio);
+}
+
+// The figures a run has once some stages are done (the rest are set at the end of shear).
+template <class Result, class Visit>
+void visit_result(Result& r, Visit&& visit) {
+  visit("loading_converged", r.loading_converged);
+  visit("plate_z_after_loading", r.plate_z_after_loading);
+  visit("packing_fraction", r.packing_fraction);
+  visit("coordination_number", r.coordination_number);
+  visit("mu_b_peak", r.mu_b_peak);
+  visit("x_star_at_peak", r.x_star_at_peak);
+  visit("reequilibration_plate_change", r.reequilibration_plate_change);
+}
+
+template <class Figures, class Visit>
+void visit_stage(Figures& f, Visit&& visit) {
+  visit("steps", f.steps);
+  visit("wall_time_s", f.wall_time_s);
+  visit("end_time", f.end_time);
+  visit("max_overlap_ratio", f.max_overlap_ratio);
+  visit("overlap_ratio_p99", f.overlap_ratio_p99);
+}
+
+// Printing: each field becomes a member of `json`.
+struct Printer {
+  Json& json;
+  template <class T>
+  void operator()(const char* key, const T& value) const {
+    json[key] = value;
+  }
+};
+
+// Reading: each field is required and read with its type's reader.
+struct Reader {
+  ObjectReader& object;
+  void operator()(const char* key, double& value) const {
+    if (auto number = object.required(key).number()) value = *number;
+  }
+  void operator()(const char* key, std::int64_t& value) const {
+    if (auto number = object.required(key).integer(0)) value = *number;
+  }
+  void operator()(const char* key, bool& value) const {
+    if (auto flag = object.required(key).boolean()) value = *flag;
+  }
+  template <std::size_t N>
+  void operator()(const char* key, std::array<double, N>& value) const {
+    if (auto numbers = object.required(key).numbers(N))
+      for (std::size_t i = 0; i < N; ++i) value[i] = (*numbers)[i];
+  }
+};
+
+Json vector_json(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json progress_json(const protocol::DirectShearProgress& p) {
+  Json json;
+  json["stage"] = protocol::stage_name(p.stage);
+  visit_progress(p, Printer{json});
+  Json sums;
+  visit_sums(p.sums, Printer{sums});
+  json["record_interval"] = sums;
+  Json overlaps;
+  overlaps["samples"] = p.overlaps.samples();
+  overlaps["max_ratio"] = p.overlaps.max_ratio();
+  overlaps["bins"] = p.overlaps.nonempty_bins();
+  json["overlaps"] = overlaps;
+  Json result;
+  visit_result(p.result, Printer{result});
+  Json stages = Json::array();
+  for (const auto& figures : p.result.stages) {
+    Json stage;
+    visit_stage(figures, Printer{stage});
+    stages.push_back(stage);
+  }
+  result["stages"] = stages;
+  json["result"] = result;
+  return json;
+}
+
+void read_progress(const ValueReader& value, protocol::DirectShearProgress& p) {
+  ObjectReader object(value);
+  static constexpr std::pair<std::string_view, protocol::ShearStage> kStages[] = {
+      {"growth", protocol::ShearStage::growth},
+      {"loading", protocol::ShearStage::loading},
+      {"shear", protocol::ShearStage::shear}};
+  if (auto stage = object.required("stage").choice<protocol::ShearStage>(kStages)) p.stage = *stage;
+  visit_progress(p, Reader{object});
+  {
+    ObjectReader sums(object.required("record_interval"));
+    visit_sums(p.sums, Reader{sums});
+  }
+  {
+    ObjectReader overlaps(object.required("overlaps"));
+    std::int64_t samples = 0;
+    double max_ratio = 0.0;
+    if (auto number = overlaps.required("samples").integer(0)) samples = *number;
+    if (auto number = overlaps.required("max_ratio").number()) max_ratio = *number;
+    std::vector<std::array<std::int64_t, 2>> bins;
+    for (const ValueReader& element : overlaps.required("bins").elements()) {
+      const auto pair = element.numbers(2, scene::at_least(0.0));
+      if (pair) bins.push_back({static_cast<std::int64_t>((*pair)[0]), static_cast<std::int64_t>((*pair)[1])});
+    }
+    const ValueReader bins_value = overlaps.optional("bins");
+    try {
+      p.overlaps = protocol::OverlapStatistics::from_bins(bins, samples, max_ratio);
+    } catch (const std::invalid_argument& error) {
+      bins_value.fail(error.what());
+    }
+  }
+  ObjectReader result(object.required("result"));
+  visit_result(p.result, Reader{result});
+  const ValueReader stages = result.required("stages");
+  const std::vector<ValueReader> elements = stages.elements();
+  if (stages.present() && elements.size() != p.result.stages.size())
+    stages.fail("must have one entry per stage (3, got " + std::to_string(elements.size()) + ")");
+  for (std::size_t i = 0; i < std::min(elements.size(), p.result.stages.size()); ++i) {
+    ObjectReader stage(elements[i]);
+    visit_stage(p.result.stages[i], Reader{stage});
+  }
+}
+
+}  // namespace
+
+std::string print_run_checkpoint(const RunCheckpoint& c) {
+  Json files = Json::object();
+  for (const auto& [name, bytes] : c.outputs.file_bytes) files[name] = bytes;
+  Json walls = Json::array();
+  for (const auto& point : c.shear.wall_points) walls.push_back(vector_json(point));
+  Json json{{"format", kFormat},
+            {"version", kVersion},
+            {"scene_hash", c.scene_hash},
+            {"backend", c.backend},
+            {"from_state", c.from_state},
+            {"outputs", Json{{"records", c.outputs.records}, {"file_bytes", files}}},
+            {"progress", progress_json(c.shear.progress)},
+            {"wall_points", walls},
+            {"engine", scene::exact_state_json(c.shear.engine)}};
+  return json.dump() + "\n";  // compact: 1e5 bodies take about 25 MB
+}
+
+RunCheckpoint parse_run_checkpoint(const std::string& json_text) {
+  const Json document = scene::parse_json_document(json_text);
+  scene::IssueList issues;
+  RunCheckpoint c;
+  {
+    ObjectReader root(ValueReader(&document, "", issues));
+    const ValueReader format = root.required("format");
+    if (auto text = format.string(); text && *text != kFormat)
+      format.fail(std::string("must be \"") + kFormat + "\" (got \"" + *text + "\")");
+    const ValueReader version = root.required("version");
+    if (auto number = version.integer(1); number && *number != kVersion)
+      version.fail("must be " + std::to_string(kVersion) + " (got " + std::to_string(*number) + ")");
+    if (auto hash = root.required("scene_hash").string()) c.scene_hash = *hash;
+    if (auto backend = root.required("backend").string()) c.backend = *backend;
+    if (auto from_state = root.required("from_state").boolean()) c.from_state = *from_state;
+    {
+      ObjectReader outputs(root.required("outputs"));
+      if (auto records = outputs.required("records").integer(0)) c.outputs.records = *records;
+      ObjectReader files(outputs.required("file_bytes"));
+      for (auto& [name, value] : files.members())
+        if (auto bytes = value.integer(0)) c.outputs.file_bytes.emplace_back(name, static_cast<std::uintmax_t>(*bytes));
+    }
+    read_progress(root.required("progress"), c.shear.progress);
+    for (const ValueReader& element : root.required("wall_points").elements())
+      if (auto point = element.vec3()) c.shear.wall_points.emplace_back((*point)[0], (*point)[1], (*point)[2]);
+    const ValueReader engine = root.required("engine");
+    const Json* positions = engine.present() && engine.json()->is_object() && engine.json()->contains("position")
+                                ? &(*engine.json())["position"]
+                                : nullptr;
+    const std::size_t bodies = positions && positions->is_array() ? positions->size() : 0;
+    c.shear.engine = scene::read_exact_state(engine, bodies);
+  }
+  if (!issues.empty()) throw scene::SceneError(issues.issues());
+  return c;
+}
+
+}  // namespace shearbox::report

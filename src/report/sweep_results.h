@@ -1,0 +1,80 @@
+// What a sweep's members gave: each member's outcome read back from its folder, the table of
+// members (DIR/table.csv) and the aggregate per point over its packings.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/study_spec.h"
+
+namespace shearbox::report {
+
+// summary.json's figures of one direct-shear run (README "Outputs"), and the normal stress.
+struct MemberFigures {
+  double mu_b_mean = 0.0, mu_b_peak = 0.0, x_star_at_peak = 0.0, dilation_final = 0.0;
+  double packing_fraction = 0.0, max_overlap_ratio = 0.0;
+  double normal_stress = 0.0;  // Pa: mean F_N over the averaging window / (length * width)
+};
+inline constexpr std::size_t kFigureCount = 6;  // the first six fields, the table's columns
+inline constexpr std::array<const char*, kFigureCount> kFigureNames{
+    "mu_b_mean", "mu_b_peak", "x_star_at_peak", "dilation_final", "packing_fraction", "max_overlap_ratio"};
+std::array<double, kFigureCount> figure_values(const MemberFigures& figures);
+
+enum class MemberStatus { finished, failed, interrupted, not_run };
+const char* status_name(MemberStatus status);
+
+struct MemberOutcome {
+  MemberStatus status = MemberStatus::not_run;
+  int exit_code = -1;        // of `shearbox run`; -1 when not run (or ended by a signal)
+  double wall_time_s = 0.0;  // spawn to exit, as the sweep measured it
+  std::optional<MemberFigures> figures;  // when finished
+};
+
+// The member's --out folder is finished iff it holds summary.json with "interrupted" false.
+bool member_finished(const std::filesystem::path& member_directory);
+
+// The figures of a finished member: summary.json, and series.csv for the normal stress over
+// the window [from, to] of shear displacement (m) on a box of `area` (m^2).
+MemberFigures read_member_figures(const std::filesystem::path& member_directory,
+                                  const std::array<double, 2>& window, double area);
+
+// The exit record DIR/logs/NAME.json (exit code, wall time) the sweep writes after each member,
+// so a resumed sweep reports the members it skips as they ended.
+void write_exit_record(const std::filesystem::path& path, const MemberOutcome& outcome);
+std::optional<MemberOutcome> read_exit_record(const std::filesystem::path& path);
+
+// DIR/table.csv: one row per member: member, the point's axis values, seed, the figures,
+// wall_time_s, exit_code, status.
+void write_sweep_table(const std::filesystem::path& path, const StudySpec& study,
+                       const std::vector<StudyMember>& members, const std::vector<MemberOutcome>& outcomes);
+
+// Mean and sample standard deviation (n - 1; 0 for one value) of each figure over the finished
+// packings of a point.
+struct PointAggregate {
+  std::size_t finished = 0, failed = 0;
+  std::array<double, kFigureCount> mean{}, deviation{};
+  double normal_stress = 0.0;  // mean, Pa
+};
+std::vector<PointAggregate> aggregate_points(const StudySpec& study, const std::vector<StudyMember>& members,
+                                             const std::vector<MemberOutcome>& outcomes);
+
+// Least squares tau = cohesion + sigma tan(friction_angle) over (sigma, tau) pairs.
+struct MohrCoulombFit {
+  double friction_angle_deg = 0.0;
+  double cohesion = 0.0;  // Pa
+  double r_squared = 0.0;
+  std::size_t samples = 0;
+};
+// Needs two distinct normal stresses; std::nullopt otherwise.
+std::optional<MohrCoulombFit> fit_mohr_coulomb(const std::vector<double>& sigma, const std::vector<double>& tau);
+
+// The shear stage of series.csv: x*, mu_b, z* per record.
+struct ShearCurve {
+  std::vector<double> x_star, mu_b, z_star;
+};
+ShearCurve read_shear_curve(const std::filesystem::path& series_csv);
+
+}  // namespace shearbox::report

@@ -1,0 +1,239 @@
+// `shearbox sweep`: the study file (expansion, errors by JSON pointer), the Mohr-Coulomb fit,
+// the mean curve, and the command on tiny members: table and report, resume, failed members,
+// SIGTERM, two MPI ranks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "cli_test_support.h"
+#include "report/study_spec.h"
+#include "report/sweep_report.h"
+#include "report/sweep_results.h"
+#include "scene/scene_error.h"
+
+namespace shearbox {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::read_text;
+using testing_support::run_shearbox;
+using testing_support::TempDirectory;
+
+// The issues of a bad study, one text per issue.
+std::string study_errors(const std::string& json) {
+  try {
+    report::parse_study(json, "/studies/study.json");
+  } catch (const scene::SceneError& error) {
+    std::string text;
+    for (const auto& issue : error.issues()) text += issue.text() + "\n";
+    return text;
+  }
+  return "";
+}
+
+TEST(StudySpec, CartesianProductExpandsPointMajorWithTheLastAxisFastest) {
+  const report::StudySpec study = report::parse_study(
+      R"({"scene": "../quick.json", "overrides": {"/scale/alpha": [1, 4], "/protocol/normal_load": [10, 20, 30]},
+          "set": {"/numerics/dem/threads": 1}, "packings": 3, "first_seed": 7})",
+      "/studies/study.json");
+  EXPECT_EQ(study.scene_path, fs::path("/quick.json"));
+  ASSERT_EQ(study.points.size(), 6u);
+  EXPECT_EQ(study.axes, (std::vector<std::string>{"/scale/alpha", "/protocol/normal_load"}));
+  EXPECT_EQ(study.points[1].label(), "alpha=1 normal_load=20");
+  EXPECT_EQ(study.points[3].label(), "alpha=4 normal_load=10");
+  EXPECT_EQ(study.summary_axis, "/scale/alpha");
+  EXPECT_EQ(study.summary_curves, std::vector<std::string>{"/protocol/normal_load"});
+
+  const std::vector<report::StudyMember> members = report::expand_members(study);
+  ASSERT_EQ(members.size(), 18u);
+  EXPECT_EQ(members[4].name, "p01_seed8");
+  EXPECT_EQ(members[4].point, 1u);
+  EXPECT_EQ(members[4].set_arguments, (std::vector<std::string>{"/numerics/dem/threads=1", "/scale/alpha=1",
+                                                                "/protocol/normal_load=20", "/seed=8"}));
+}
+
+TEST(StudySpec, ListOfPointsMayLeaveAxesAtTheBaseValue) {
+  const report::StudySpec study = report::parse_study(
+      R"({"scene": "s.json", "overrides": [{"/a": 1, "/b": "linear"}, {"/b": "hertz"}]})", "study.json");
+  ASSERT_EQ(study.points.size(), 2u);
+  EXPECT_EQ(study.axes, (std::vector<std::string>{"/a", "/b"}));
+  EXPECT_EQ(study.points[1].find("/a"), nullptr);
+  EXPECT_EQ(study.points[0].label(), "a=1 b=linear");
+  EXPECT_EQ(report::expand_members(study)[0].set_arguments[1], "/b=\"linear\"");
+}
+
+TEST(StudySpec, BadFieldsAreNamedByTheirPointer) {
+  const std::string errors = study_errors(
+      R"({"overrides": {"/scale/alpha": 4, "seed": [1]}, "packings": 2, "backnd": "dem",
+          "set": {"/seed": 3}, "summary_axis": "/nowhere"})");
+  EXPECT_NE(errors.find("/scene: is required"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("/overrides/~1scale~1alpha: must be an array"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("/overrides/seed: must be keyed by a JSON pointer"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("/packings: must be"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("/set/~1seed: /seed is set by \"packings\""), std::string::npos) << errors;
+  EXPECT_NE(errors.find("/summary_axis: must be one of the pointers"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("/backnd: unknown key"), std::string::npos) << errors;
+}
+
+TEST(MohrCoulomb, RecoversTheEnvelopeOfExactPoints) {
+  const double tan_phi = std::tan(32.0 * std::acos(-1.0) / 180.0);
+  std::vector<double> sigma{5e3, 50e3, 500e3}, tau;
+  for (const double s : sigma) tau.push_back(2e3 + s * tan_phi);
+  const auto fit = report::fit_mohr_coulomb(sigma, tau);
+  ASSERT_TRUE(fit);
+  EXPECT_NEAR(fit->friction_angle_deg, 32.0, 1e-9);
+  EXPECT_NEAR(fit->cohesion, 2e3, 1e-6);
+  EXPECT_NEAR(fit->r_squared, 1.0, 1e-12);
+  EXPECT_FALSE(report::fit_mohr_coulomb({5e3, 5e3}, {1e3, 2e3}));  // one normal stress: no envelope
+}
+
+TEST(MeanShearCurve, AveragesOnTheCommonRangeOfXStar) {
+  report::ShearCurve a{{0.0, 1.0, 2.0}, {0.0, 1.0, 2.0}, {0.0, 0.0, 0.0}};
+  report::ShearCurve b{{0.0, 0.5, 1.5}, {1.0, 1.0, 1.0}, {0.0, 0.5, 1.5}};
+  const report::MeanCurve mean = report::mean_shear_curve({a, b}, 4);
+  ASSERT_EQ(mean.x_star.size(), 4u);
+  EXPECT_DOUBLE_EQ(mean.x_star.back(), 1.5);  // b ends there
+  EXPECT_NEAR(mean.mu_b[2], (1.0 + 1.0) / 2.0, 1e-12);  // x* = 1: a gives 1, b gives 1
+  EXPECT_NEAR(mean.z_star[3], (0.0 + 1.5) / 2.0, 1e-12);
+}
+
+// A study of `points` on the tiny scene with stages cut short (about a second per member). The
+// scene is tiny.json without its time_step_fraction (the default, the same 0.1), so that a point
+// may give a time_step.
+fs::path write_tiny_study(const fs::path& directory, const std::string& points, const std::string& extra = "") {
+  std::string scene = read_text(fs::path(SHEARBOX_SOURCE_DIR) / "scenes/tiny.json");
+  const std::string fraction = R"("dem": {"time_step_fraction": 0.1})";
+  scene.replace(scene.find(fraction), fraction.size(), R"("dem": {})");
+  std::ofstream(directory / "tiny_scene.json") << scene;
+  const fs::path path = directory / "study.json";
+  std::ofstream(path) << R"({"scene": "tiny_scene.json", "overrides": )" << points
+                      << R"(, "set": {"/numerics/dem/threads": 1, "/protocol/growth/duration": 0.02,
+      "/protocol/growth/settle_time": 0.005, "/protocol/loading/ramp_duration": 0.005,
+      "/protocol/loading/min_duration": 0.01, "/protocol/loading/max_duration": 0.02,
+      "/protocol/shear_displacement": 0.0003, "/protocol/average_window": [0, 0.0003]})"
+                      << extra << "}";
+  return path;
+}
+
+std::vector<std::string> table_rows(const fs::path& table) {
+  std::vector<std::string> rows;
+  std::ifstream file(table);
+  for (std::string line; std::getline(file, line);) rows.push_back(line);
+  return rows;
+}
+
+TEST(SweepCommand, RunsEveryMemberThenResumesOnlyTheUnfinished) {
+  TempDirectory temp("sweep_resume");
+  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/normal_load": [31.25]})");
+  const fs::path out = temp.path() / "out";
+  const std::string command = "sweep '" + study.string() + "' --out '" + out.string() + "' --jobs 2";
+  const auto first = run_shearbox(command, temp.path());
+  ASSERT_EQ(first.exit_code, 0) << first.out << first.err;
+  const auto rows = table_rows(out / "table.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].rfind("member,point,/protocol/normal_load,seed,mu_b_mean,", 0), 0u) << rows[0];
+  for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_NE(rows[r].find(",0,finished"), std::string::npos) << rows[r];
+  const std::string report = read_text(out / "report.md");
+  EXPECT_NE(report.find("| normal_load=31.25 | 3 |"), std::string::npos) << report;
+
+  // Seed 2 left unfinished: only it runs again, the others keep their files.
+  const auto kept = fs::last_write_time(out / "members/p00_seed1/summary.json");
+  fs::remove(out / "members/p00_seed2/summary.json");
+  const auto second = run_shearbox(command, temp.path());
+  ASSERT_EQ(second.exit_code, 0) << second.out << second.err;
+  EXPECT_NE(second.out.find("2 of 3 members already finished"), std::string::npos) << second.out;
+  EXPECT_NE(second.out.find("start p00_seed2"), std::string::npos) << second.out;
+  EXPECT_EQ(second.out.find("start p00_seed1"), std::string::npos) << second.out;
+  EXPECT_EQ(fs::last_write_time(out / "members/p00_seed1/summary.json"), kept);
+  EXPECT_TRUE(report::member_finished(out / "members/p00_seed2"));
+
+  // Another study into the same folder is refused.
+  fs::create_directories(temp.path() / "other");
+  const fs::path other = write_tiny_study(temp.path() / "other", R"({"/protocol/normal_load": [40]})");
+  const auto refused = run_shearbox("sweep '" + other.string() + "' --out '" + out.string() + "'", temp.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("holds another sweep"), std::string::npos) << refused.err;
+}
+
+TEST(SweepCommand, AFailedMemberIsRecordedAndDoesNotStopTheOthers) {
+  TempDirectory temp("sweep_failed");
+  // A time step far above the critical one passes the scene's validation and fails in the run.
+  const fs::path study = write_tiny_study(temp.path(), R"([{}, {"/numerics/dem/time_step": 0.01}])");
+  const fs::path out = temp.path() / "out";
+  const auto result = run_shearbox("sweep '" + study.string() + "' --out '" + out.string() + "' --jobs 2", temp.path());
+  EXPECT_EQ(result.exit_code, 4) << result.out << result.err;
+  const auto rows = table_rows(out / "table.csv");
+  ASSERT_EQ(rows.size(), 7u);
+  for (std::size_t r = 1; r <= 3; ++r) EXPECT_NE(rows[r].find(",0,finished"), std::string::npos) << rows[r];
+  for (std::size_t r = 4; r <= 6; ++r) EXPECT_NE(rows[r].find(",2,failed"), std::string::npos) << rows[r];
+  EXPECT_NE(read_text(out / "report.md").find("`p01_seed1` (time_step=0.01): failed, exit code 2"), std::string::npos);
+  EXPECT_FALSE(read_text(out / "logs/p01_seed1.log").empty());
+}
+
+TEST(SweepCommand, BadStudyOrMemberSceneIsExitTwoNamingTheField) {
+  TempDirectory temp("sweep_bad");
+  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/normal_load": [-1]})");
+  const auto member = run_shearbox("sweep '" + study.string() + "' --out '" + (temp.path() / "out").string() + "'",
+                                   temp.path());
+  EXPECT_EQ(member.exit_code, 2);
+  EXPECT_NE(member.err.find("/protocol/normal_load: must be >= 0 (got -1) (member p00_seed1"), std::string::npos)
+      << member.err;
+  EXPECT_FALSE(fs::exists(temp.path() / "out"));
+
+  const fs::path bad = write_tiny_study(temp.path(), R"({"/protocol/normal_load": 31})", R"(, "backend": "lammps")");
+  const auto study_error = run_shearbox("sweep '" + bad.string() + "' --out '" + (temp.path() / "out").string() + "'",
+                                        temp.path());
+  EXPECT_EQ(study_error.exit_code, 2);
+  EXPECT_NE(study_error.err.find("error: /overrides/~1protocol~1normal_load: must be an array"), std::string::npos)
+      << study_error.err;
+}
+
+TEST(SweepCommand, SigtermStopsTheMembersAndARerunContinuesThem) {
+  TempDirectory temp("sweep_sigterm");
+  // A longer shear (a few seconds a member): the signal arrives while the first two run.
+  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/shear_displacement": [0.003]})");
+  const fs::path out = temp.path() / "out";
+  const std::string arguments = "sweep '" + study.string() + "' --out '" + out.string() + "' --jobs 2";
+  const std::string script = std::string("'") + SHEARBOX_EXECUTABLE + "' " + arguments +
+                             " >/dev/null 2>&1 & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo $? > '" +
+                             (temp.path() / "rc").string() + "'";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_EQ(read_text(temp.path() / "rc"), "143\n");
+  const auto rows = table_rows(out / "table.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_NE(rows[1].find(",interrupted"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[3].find(",not_run"), std::string::npos) << rows[3];
+  EXPECT_NE(read_text(out / "members/p00_seed1/summary.json").find("\"interrupted\": true"), std::string::npos);
+  EXPECT_FALSE(report::member_finished(out / "members/p00_seed1"));
+
+  // The rerun continues the interrupted members (--resume, the log appended) and runs the third.
+  const auto rerun = run_shearbox(arguments, temp.path());
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.out << rerun.err;
+  for (const char* name : {"p00_seed1", "p00_seed2", "p00_seed3"})
+    EXPECT_TRUE(report::member_finished(out / "members" / name)) << name;
+  EXPECT_NE(read_text(out / "logs/p00_seed1.log").find("interrupted"), std::string::npos);
+}
+
+#ifdef SHEARBOX_MPIEXEC
+TEST(SweepCommand, TwoMpiRanksShareTheMembersAndRankZeroWritesTheTable) {
+  TempDirectory temp("sweep_mpi");
+  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/normal_load": [31.25]})");
+  const fs::path out = temp.path() / "out";
+  const std::string command = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '") +
+                              SHEARBOX_MPIEXEC + "' -np 2 --oversubscribe '" + SHEARBOX_EXECUTABLE + "' sweep '" +
+                              study.string() + "' --out '" + out.string() + "' > '" +
+                              (temp.path() / "mpi.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(temp.path() / "mpi.txt");
+  const std::string log = read_text(temp.path() / "mpi.txt");
+  EXPECT_NE(log.find("[rank 0]: start p00_seed1"), std::string::npos) << log;
+  EXPECT_NE(log.find("[rank 1]: start p00_seed2"), std::string::npos) << log;
+  EXPECT_NE(log.find("[rank 0]: start p00_seed3"), std::string::npos) << log;
+  const auto rows = table_rows(out / "table.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_NE(rows[r].find(",0,finished"), std::string::npos) << rows[r];
+}
+#endif
+
+}  // namespace
+}  // namespace shearbox
