@@ -196,12 +196,7 @@ RunCheckpoint parse_run_checkpoint(const std::string& json_text) {
   RunCheckpoint c;
   {
     ObjectReader root(ValueReader(&document, "", issues));
-    const ValueReader format = root.required("format");
-    if (auto text = format.string(); text && *text != kFormat)
-      format.fail(std::string("must be \"") + kFormat + "\" (got \"" + *text + "\")");
-    const ValueReader version = root.required("version");
-    if (auto number = version.integer(1); number && *number != kVersion)
-      version.fail("must be " + std::to_string(kVersion) + " (got " + std::to_string(*number) + ")");
+    scene::read_file_format(root, kFormat, kVersion);
     if (auto hash = root.required("scene_hash").string()) c.scene_hash = *hash;
     if (auto backend = root.required("backend").string()) c.backend = *backend;
     if (auto from_state = root.required("from_state").boolean()) c.from_state = *from_state;

@@ -255,4 +255,13 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
 }
 
+void read_file_format(ObjectReader& root, std::string_view format, std::int64_t version) {
+  const ValueReader format_value = root.required("format");
+  if (auto text = format_value.string(); text && *text != format)
+    format_value.fail("must be \"" + std::string(format) + "\" (got \"" + *text + "\")");
+  const ValueReader version_value = root.required("version");
+  if (auto number = version_value.integer(1); number && *number != version)
+    version_value.fail("must be " + std::to_string(version) + " (got " + std::to_string(*number) + ")");
+}
+
 }  // namespace shearbox::scene

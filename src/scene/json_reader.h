@@ -147,4 +147,8 @@ class ObjectReader {
   std::vector<std::string> accepted_;
 };
 
+// The "format" and "version" members that open each of shearbox's state files: an issue unless
+// they name `format` and `version`.
+void read_file_format(ObjectReader& root, std::string_view format, std::int64_t version);
+
 }  // namespace shearbox::scene

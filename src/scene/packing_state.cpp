@@ -31,12 +31,7 @@ PackingState parse_packing_state(const std::string& json_text) {
   PackingState state;
   {
     ObjectReader root(ValueReader(&document, "", issues));
-    const ValueReader format = root.required("format");
-    if (auto text = format.string(); text && *text != kFormat)
-      format.fail(std::string("must be \"") + kFormat + "\" (got \"" + *text + "\")");
-    const ValueReader version = root.required("version");
-    if (auto number = version.integer(1); number && *number != kVersion)
-      version.fail("must be " + std::to_string(kVersion) + " (got " + std::to_string(*number) + ")");
+    read_file_format(root, kFormat, kVersion);
     if (auto hash = root.optional("scene_hash").string()) state.scene_hash = *hash;
     {
       ObjectReader plate(root.required("plate"));
