@@ -8,8 +8,6 @@
 // ones with `shearbox run --resume` (from their last checkpoint, from the start without one).
 // DIR/sweep.json records the members' arguments, so a DIR made by another study is refused
 // instead of mixed.
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,6 +26,7 @@
 #include "cli/interrupts.h"
 #include "report/atomic_file.h"
 #include "report/study_spec.h"
+#include "report/subprocess.h"
 #include "report/sweep_report.h"
 #include "report/sweep_results.h"
 #include "scene/json_reader.h"
@@ -37,8 +36,6 @@
 #ifdef SHEARBOX_HAVE_MPI
 #include <mpi.h>
 #endif
-
-extern char** environ;
 
 namespace shearbox::cli {
 namespace {
@@ -143,21 +140,16 @@ pid_t spawn_member(const report::StudySpec& study, const report::StudyMember& me
     argv.push_back("--set");
     argv.push_back(set);
   }
-  std::vector<char*> arguments;
-  for (auto& argument : argv) arguments.push_back(argument.data());
-  arguments.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC), 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, arguments.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) throw std::runtime_error("cannot start member " + member.name + ": " + std::strerror(error));
-  return pid;
+  report::ProcessOptions options;
+  options.stdout_path = log;
+  options.append_output = resume;
+  options.stderr_to_stdout = true;
+  options.stdin_from_null = true;
+  try {
+    return report::spawn_process(argv, options);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error("member " + member.name + ": " + error.what());
+  }
 }
 
 // The outcome of a child from its wait status.

@@ -38,23 +38,25 @@ class FileActions {
 
 }  // namespace
 
-ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
-  if (argv.empty()) throw std::invalid_argument("run_process: no program given");
+pid_t spawn_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
+  if (argv.empty()) throw std::invalid_argument("spawn_process: no program given");
   const std::string& program = argv.front();
   FileActions actions;
   if (!options.working_directory.empty())
     posix_spawn_file_actions_addchdir_np(actions.get(), options.working_directory.c_str());
-  constexpr int kOutputFlags = O_WRONLY | O_CREAT | O_TRUNC;
+  if (options.stdin_from_null) posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  const int output_flags = O_WRONLY | O_CREAT | (options.append_output ? O_APPEND : O_TRUNC);
   if (!options.stdout_path.empty())
-    posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, options.stdout_path.c_str(), kOutputFlags, 0644);
-  if (!options.stderr_path.empty())
-    posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, options.stderr_path.c_str(), kOutputFlags, 0644);
+    posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, options.stdout_path.c_str(), output_flags, 0644);
+  if (options.stderr_to_stdout)
+    posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
+  else if (!options.stderr_path.empty())
+    posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, options.stderr_path.c_str(), output_flags, 0644);
 
   std::vector<char*> arguments;
   for (const std::string& argument : argv) arguments.push_back(const_cast<char*>(argument.c_str()));
   arguments.push_back(nullptr);
 
-  const auto start = Clock::now();
   pid_t child = 0;
   const bool use_path = program.find('/') == std::string::npos;
   const int spawn_error = use_path
@@ -63,7 +65,14 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
   if (spawn_error != 0)
     throw std::runtime_error("cannot start " + program + ": " + std::strerror(spawn_error) +
                              (spawn_error == ENOENT ? " (is it installed? see scripts/setup.sh)" : ""));
+  return child;
+}
 
+ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
+  const auto start = Clock::now();
+  const pid_t child = spawn_process(argv, options);
+  const std::string& program = argv.front();
+  const bool use_path = program.find('/') == std::string::npos;
   ProcessResult result;
   int status = 0;
   bool terminated = false;

@@ -2,6 +2,8 @@
 // itself for compare / tradeoff / stress): posix_spawn, wait, an optional time limit.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,6 +14,9 @@ struct ProcessOptions {
   std::filesystem::path working_directory;  // empty = the caller's
   std::filesystem::path stdout_path;        // empty = inherited
   std::filesystem::path stderr_path;        // empty = inherited
+  bool append_output = false;      // append to stdout_path / stderr_path instead of truncating
+  bool stderr_to_stdout = false;   // stderr goes where stdout goes (stderr_path ignored)
+  bool stdin_from_null = false;    // stdin reads /dev/null
   double time_limit_s = 0.0;  // 0 = none; past it SIGTERM, then SIGKILL 10 s later
 };
 
@@ -22,7 +27,12 @@ struct ProcessResult {
   double wall_time_s = 0.0;  // from spawn to exit
 };
 
-// Runs argv[0] (looked up in PATH unless it contains a '/') with arguments argv[1...].
+// Starts argv[0] (looked up in PATH unless it contains a '/') with arguments argv[1...] and
+// returns at once with its pid (time_limit_s does not apply: the caller waits). Throws
+// std::runtime_error naming the program if it cannot be started.
+pid_t spawn_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
+
+// spawn_process, then waits for the child within the time limit.
 // Throws std::runtime_error naming the program if it cannot be started (e.g. not installed).
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
 
