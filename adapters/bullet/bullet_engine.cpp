@@ -45,6 +45,10 @@ constexpr double kMaxErrorReduction = 20.0;
 // (warm starting) while they touch.
 constexpr double kContactProcessingThreshold = 0.0;
 
+// The solver took the points that touch (distance <= kContactProcessingThreshold = 0); the
+// others hold a stale impulse.
+bool solved(const btManifoldPoint& cp) { return cp.getDistance() <= bt(kContactProcessingThreshold); }
+
 // A collision object's tags: user pointer = the engine's Impl, user index = material,
 // user index 2 = body index (>= 0) or ~wall (< 0).
 constexpr int wall_tag(int wall) { return ~wall; }
@@ -198,9 +202,7 @@ struct BulletEngine::Impl {
     }
   }
 
-  // Wall forces and contact statistics from the manifolds of the step just taken. The solver
-  // took the points that touch (distance <= kContactProcessingThreshold = 0); the others hold a
-  // stale impulse and are skipped.
+  // Wall forces and contact statistics from the solved points of the step just taken.
   void read_contacts() {
     for (auto& f : wall_force) f.setZero();
     statistics = {};
@@ -214,7 +216,7 @@ struct BulletEngine::Impl {
       for (int p = 0; p < manifold->getNumContacts(); ++p) {
         const btManifoldPoint& cp = manifold->getContactPoint(p);
         const double depth = -static_cast<double>(cp.getDistance());
-        if (!(cp.getDistance() <= bt(kContactProcessingThreshold))) continue;
+        if (!solved(cp)) continue;
         const double smaller = std::min(point_radius(tag0, cp.m_index0), point_radius(tag1, cp.m_index1));
         const double ratio = std::max(depth, 0.0) / smaller;
         ++statistics.contact_count;
@@ -631,7 +633,7 @@ void BulletEngine::collect_contacts(std::vector<protocol::ContactView>& contacts
     if (tag0 < 0 && tag1 < 0) continue;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& cp = manifold->getContactPoint(p);
-      if (!(cp.getDistance() <= bt(kContactProcessingThreshold))) continue;  // not solved (read_contacts)
+      if (!solved(cp)) continue;
       const double force = static_cast<double>(cp.getAppliedImpulse()) * to_force;
       if (tag0 >= 0 && tag1 >= 0) {
         contacts.push_back({from_bt(m.sphere_centre(tag0, cp.m_index0), m.units.length),
