@@ -149,5 +149,44 @@ TEST(DemNeighbourList, ForcesDoNotDependOnTheSkin) {
   EXPECT_LE(worst, 1e-12 * largest);
 }
 
+// A sphere beside a panel's rim and just behind its plane touches nothing (a panel is one-sided),
+// but rising 0.1 r (less than half the skin, so no rebuild is due) brings it in front of the
+// plane, where it touches the rim. The candidate test must list it at the build before, or the
+// contact is missed until the next rebuild (the defect seen on the upper box's flange at the gap).
+// The sphere starts at u = L + 0.9 r, height -0.1 r, and rises along the normal at 0.5 m/s
+// without gravity; at the first step it touches the panel, it has a wall slot.
+TEST(DemNeighbourList, ListsASphereBehindAndBesideAPanelBeforeItRisesPastThePlane) {
+  constexpr double kRadius = 0.5 * kSize;
+  constexpr double kHalfLength = 2.0 * kSize;
+  protocol::WorldDefinition world;
+  world.gravity = Eigen::Vector3d::Zero();
+  world.materials = {testing::elastic_material(1.0e7), testing::rigid_material()};
+  world.interactions = {testing::interaction(0, 1, 0.3, 0.8)};
+  protocol::WallDefinition panel = testing::plane_wall(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1, "panel");
+  panel.shape = protocol::WallShape::panel;
+  panel.axis_u = Eigen::Vector3d::UnitX();
+  panel.half_length_u = panel.half_length_v = kHalfLength;
+  world.walls = {panel};
+  protocol::BodyDefinition sphere =
+      testing::sphere(kRadius, 2500.0, 0, Eigen::Vector3d(kHalfLength + 0.9 * kRadius, 0.0, -0.1 * kRadius));
+  sphere.velocity = Eigen::Vector3d(0.0, 0.0, 0.5);
+  world.bodies = {sphere};
+  DemEngine engine(world, packing_numerics(0.5));
+  const DemModel& model = engine.model();
+  const DemData& data = engine.data();
+  int touching_steps = 0;
+  for (int step = 0; step < 5000 && touching_steps == 0; ++step) {
+    engine.step(1);
+    WallProximity proximity;
+    if (!wall_proximity(model.wall_geometry[0], data.sphere_position[0] - data.wall_point[0], kRadius, proximity))
+      continue;
+    ++touching_steps;
+    ASSERT_EQ(data.wall_contacts.size(), 1u) << "step " << step << ": the sphere touches the panel unlisted";
+    EXPECT_TRUE(data.wall_contacts[0].touching) << "step " << step;
+  }
+  EXPECT_EQ(touching_steps, 1) << "the sphere must reach the panel's face within 5000 steps";
+  EXPECT_EQ(data.neighbour_builds, 1) << "the rise past the plane must not trigger a rebuild, or it tests nothing";
+}
+
 }  // namespace
 }  // namespace shearbox::dem

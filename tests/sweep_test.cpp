@@ -191,12 +191,16 @@ TEST(SweepCommand, BadStudyOrMemberSceneIsExitTwoNamingTheField) {
 
 TEST(SweepCommand, SigtermStopsTheMembersAndARerunContinuesThem) {
   TempDirectory temp("sweep_sigterm");
-  // A longer shear (a few seconds a member): the signal arrives while the first two run.
-  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/shear_displacement": [0.003]})");
+  // A longer shear (about 4 s a member on an idle machine, 0.4 s before it): the signal arrives
+  // half a second after both members have opened their series, whatever the machine's load.
+  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/shear_displacement": [0.02]})");
   const fs::path out = temp.path() / "out";
   const std::string arguments = "sweep '" + study.string() + "' --out '" + out.string() + "' --jobs 2";
+  const std::string started = "[ -e '" + (out / "members/p00_seed1/series.csv").string() + "' ] && [ -e '" +
+                              (out / "members/p00_seed2/series.csv").string() + "' ]";
   const std::string script = std::string("'") + SHEARBOX_EXECUTABLE + "' " + arguments +
-                             " >/dev/null 2>&1 & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo $? > '" +
+                             " >/dev/null 2>&1 & pid=$!; for i in $(seq 600); do " + started +
+                             " && break; sleep 0.1; done; sleep 0.5; kill -TERM $pid; wait $pid; echo $? > '" +
                              (temp.path() / "rc").string() + "'";
   ASSERT_EQ(std::system(script.c_str()), 0);
   EXPECT_EQ(read_text(temp.path() / "rc"), "143\n");

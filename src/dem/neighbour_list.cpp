@@ -134,9 +134,8 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
   if (model.features.walls) {
     for (std::size_t s = 0; s < sphere_count; ++s) {
       for (std::size_t w = 0; w < static_cast<std::size_t>(model.wall_count()); ++w) {
-        WallProximity proximity;
-        if (wall_proximity(model.wall_geometry[w], data.sphere_position[s] - data.wall_point[w],
-                           model.sphere_radius[s] + model.skin, proximity))
+        if (wall_candidate(model.wall_geometry[w], data.sphere_position[s] - data.wall_point[w],
+                           model.sphere_radius[s] + model.skin))
           wall_contacts.push_back(new_slot(static_cast<std::int32_t>(w), static_cast<std::int32_t>(s)));
       }
       data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());

@@ -55,4 +55,19 @@ inline bool wall_proximity(const WallGeometry& wall, const Eigen::Vector3d& cent
   return true;
 }
 
+// The neighbour-list candidate test: true if the sphere centre is within `reach` (m) of the wall
+// surface on either side, so that a move smaller than the skin cannot bring a sphere into
+// contact unlisted. A panel's rectangle is reached from behind too: a sphere behind the plane
+// and beside the rim touches nothing now (wall_proximity) but a small move over the rim puts it
+// in contact with the face.
+inline bool wall_candidate(const WallGeometry& wall, const Eigen::Vector3d& centre, double reach) {
+  const double height = centre.dot(wall.normal);
+  if (wall.shape == protocol::WallShape::plane) return height < reach;
+  const double u = centre.dot(wall.axis_u);
+  const double v = centre.dot(wall.axis_v);
+  const double outside_u = u - std::clamp(u, -wall.half_length_u, wall.half_length_u);
+  const double outside_v = v - std::clamp(v, -wall.half_length_v, wall.half_length_v);
+  return height * height + outside_u * outside_u + outside_v * outside_v < reach * reach;
+}
+
 }  // namespace shearbox::dem
