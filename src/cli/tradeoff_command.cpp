@@ -39,13 +39,17 @@ std::vector<report::TradeoffSetting> all_settings(double reference_fraction, con
     if (fraction != reference_fraction)
       settings.push_back({fmt::format("dem-f{:g}", fraction), "dem", fmt::format("time_step_fraction {:g}", fraction),
                           {fraction_override(fraction)}, false});
-  settings.push_back({"dem-linear", "dem", "linear contact law, time_step_fraction 0.1",
-                      {fraction_override(0.1), "/numerics/dem/contact_law=linear"}, false});
-  settings.push_back({"dem-paper-euler", "dem", "paper_euler rotation, time_step_fraction 0.1",
-                      {fraction_override(0.1), "/numerics/dem/rotation_scheme=paper_euler"}, false});
+  // The other knobs at the scene's own time steps, so that each differs from the default in one thing.
+  settings.push_back({"dem-linear", "dem", "linear contact law", {"/numerics/dem/contact_law=linear"}, false});
+  settings.push_back({"dem-paper-euler", "dem", "paper_euler rotation", {"/numerics/dem/rotation_scheme=paper_euler"},
+                      false});
   settings.push_back({"bullet-default", "bullet", "the scene's Bullet numerics", {}, false});
-  settings.push_back({"bullet-dt5e-5", "bullet", "time_step 5e-5 s", {"/numerics/bullet/time_step=5e-5"}, false});
-  settings.push_back({"bullet-dt2e-4", "bullet", "time_step 2e-4 s", {"/numerics/bullet/time_step=2e-4"}, false});
+  const double bullet_step = scene.numerics.bullet.time_step;
+  for (const double factor : {0.5, 2.0}) {
+    const double step = factor * bullet_step;
+    settings.push_back({fmt::format("bullet-dt{:g}", step), "bullet", fmt::format("time_step {:g} s", step),
+                        {fmt::format("/numerics/bullet/time_step={:g}", step)}, false});
+  }
   settings.push_back({"bullet-it5", "bullet", "5 solver iterations", {"/numerics/bullet/solver_iterations=5"}, false});
   settings.push_back({"bullet-it50", "bullet", "50 solver iterations", {"/numerics/bullet/solver_iterations=50"}, false});
   // The other contact model than the scene's.
