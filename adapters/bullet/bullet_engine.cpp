@@ -637,13 +637,13 @@ void BulletEngine::collect_contacts(std::vector<protocol::ContactView>& contacts
       const double force = static_cast<double>(cp.getAppliedImpulse()) * to_force;
       if (tag0 >= 0 && tag1 >= 0) {
         contacts.push_back({from_bt(m.sphere_centre(tag0, cp.m_index0), m.units.length),
-                            from_bt(m.sphere_centre(tag1, cp.m_index1), m.units.length), force, false});
+                            from_bt(m.sphere_centre(tag1, cp.m_index1), m.units.length), force, tag0, tag1});
       } else if (tag0 >= 0) {
         contacts.push_back({from_bt(m.sphere_centre(tag0, cp.m_index0), m.units.length),
-                            from_bt(cp.getPositionWorldOnB(), m.units.length), force, true});
+                            from_bt(cp.getPositionWorldOnB(), m.units.length), force, tag0, protocol::kWallBody});
       } else {
         contacts.push_back({from_bt(m.sphere_centre(tag1, cp.m_index1), m.units.length),
-                            from_bt(cp.getPositionWorldOnA(), m.units.length), force, true});
+                            from_bt(cp.getPositionWorldOnA(), m.units.length), force, tag1, protocol::kWallBody});
       }
     }
   }

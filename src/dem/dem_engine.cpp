@@ -565,7 +565,7 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
     if (!slot.touching) continue;
     const Eigen::Vector3d normal = (data_.sphere_position[slot.b] - data_.sphere_position[slot.a]).normalized();
     contacts.push_back({data_.sphere_position[slot.a], data_.sphere_position[slot.b], data_.pair_force[p].dot(normal),
-                        false});
+                        model_.sphere_body[slot.a], model_.sphere_body[slot.b]});
   }
   for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c) {
     const ContactSlot& slot = data_.wall_contacts[c];
@@ -576,7 +576,8 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
     // The wall's normal at the contact: along the force's normal part, from the geometry.
     WallProximity proximity;
     wall_proximity(model_.wall_geometry[slot.a], centre - data_.wall_point[slot.a], 2.0 * radius, proximity);
-    contacts.push_back({centre, centre - proximity.distance * proximity.normal, force.dot(proximity.normal), true});
+    contacts.push_back({centre, centre - proximity.distance * proximity.normal, force.dot(proximity.normal),
+                        model_.sphere_body[slot.b], protocol::kWallBody});
   }
 }
 

@@ -95,8 +95,10 @@ struct ContactView {
   Eigen::Vector3d from;  // m, centre of the first sphere
   Eigen::Vector3d to;    // m, centre of the second sphere, or the contact point on the wall
   double normal_force;   // N
-  bool with_wall;
+  int body_a;            // the first sphere's body
+  int body_b;            // the second sphere's body, or kWallBody
 };
+inline constexpr int kWallBody = -1;
 
 // Figures an engine reports about itself (0 where they do not apply).
 struct EngineInfo {

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "protocol/force_chains.h"
 #include "report/atomic_file.h"
 #include "scene/scene_parser.h"
 
@@ -131,6 +132,20 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
   summary["dilation_final"] = result.dilation_final;
   summary["packing_fraction"] = result.packing_fraction;
   summary["coordination_number"] = result.coordination_number;
+  if (!result.interrupted) {  // the shear's last step
+    const protocol::ForceChainFigures chains = protocol::measure_force_chains(engine, result.mean_diameter);
+    summary["force_chains"] = {{"contacts", chains.contacts},
+                               {"mean_force", chains.mean_force},
+                               {"strong_fraction", chains.strong_fraction},
+                               {"strong_force_share", chains.strong_force_share},
+                               {"largest_force_ratio", chains.largest_force_ratio},
+                               {"tail_decay_rate", chains.tail_decay_rate},
+                               {"chains", chains.chains},
+                               {"mean_chain_bodies", chains.mean_chain_bodies},
+                               {"longest_chain_bodies", chains.longest_chain_bodies},
+                               {"mean_chain_span", chains.mean_chain_span},
+                               {"longest_chain_span", chains.longest_chain_span}};
+  }
   summary["escaped_particles"] = result.escaped_particles;
   summary["loading_converged"] = result.loading_converged;
   summary["mean_diameter"] = result.mean_diameter;

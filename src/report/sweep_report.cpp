@@ -102,10 +102,13 @@ std::vector<Figure> write_figures(const fs::path& directory, const StudySpec& st
       const char* file;
       const char* title;
     };
-    const std::array<Summary, 4> summaries{{{0, "summary_mu_b_mean.png", "mu_b over the averaging window"},
-                                            {1, "summary_mu_b_peak.png", "peak mu_b"},
-                                            {3, "summary_dilation_final.png", "z* at the end of shear"},
-                                            {5, "summary_max_overlap_ratio.png", "largest overlap / smaller radius"}}};
+    const std::array<Summary, 6> summaries{
+        {{0, "summary_mu_b_mean.png", "mu_b over the averaging window"},
+         {1, "summary_mu_b_peak.png", "peak mu_b"},
+         {3, "summary_dilation_final.png", "z* at the end of shear"},
+         {5, "summary_max_overlap_ratio.png", "largest overlap / smaller radius"},
+         {8, "summary_mean_chain_bodies.png", "force chains at the end of shear: mean bodies per chain"},
+         {9, "summary_longest_chain_span.png", "force chains at the end of shear: longest chain's span / D"}}};
     for (const Summary& summary : summaries) {
       PlotSpec spec{summary.title, x_label, kFigureNames[summary.figure], {}, study.summary_log_x, false};
       std::map<std::string, std::size_t> curve_of_group;
@@ -197,7 +200,8 @@ void write_sweep_report(const fs::path& directory, const std::string& command, c
   }
   text += "## Per point (mean ± standard deviation over the finished packings)\n\n"
           "| point | n | mu_b_mean | mu_b_peak | x*_at_peak | z*_final | packing fraction | max overlap ratio | "
-          "sigma_n (kPa) |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+          "strong fraction | tail decay rate | mean chain (bodies) | longest chain (D) | sigma_n (kPa) |\n"
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (std::size_t p = 0; p < study.points.size(); ++p) {
     const PointAggregate& point = aggregates[p];
     text += fmt::format("| {} | {}{} |", point_label(study, p), point.finished,

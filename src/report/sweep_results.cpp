@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -64,7 +65,8 @@ std::string csv_cell(const std::string& text) {
 }  // namespace
 
 std::array<double, kFigureCount> figure_values(const MemberFigures& f) {
-  return {f.mu_b_mean, f.mu_b_peak, f.x_star_at_peak, f.dilation_final, f.packing_fraction, f.max_overlap_ratio};
+  return {f.mu_b_mean,       f.mu_b_peak,       f.x_star_at_peak,    f.dilation_final,   f.packing_fraction,
+          f.max_overlap_ratio, f.strong_fraction, f.tail_decay_rate, f.mean_chain_bodies, f.longest_chain_span};
 }
 
 const char* status_name(MemberStatus status) {
@@ -98,6 +100,14 @@ MemberFigures read_member_figures(const fs::path& member_directory, const std::a
   figures.dilation_final = summary.at("dilation_final").get<double>();
   figures.packing_fraction = summary.at("packing_fraction").get<double>();
   figures.max_overlap_ratio = summary.at("max_overlap_ratio").get<double>();
+  const auto chain_figure = [&](const char* key) {
+    return summary.contains("force_chains") ? summary["force_chains"].at(key).get<double>()
+                                            : std::numeric_limits<double>::quiet_NaN();
+  };
+  figures.strong_fraction = chain_figure("strong_fraction");
+  figures.tail_decay_rate = chain_figure("tail_decay_rate");
+  figures.mean_chain_bodies = chain_figure("mean_chain_bodies");
+  figures.longest_chain_span = chain_figure("longest_chain_span");
   double force_sum = 0.0;
   std::size_t records = 0;
   for_each_shear_row(member_directory / "series.csv", {"shear_displacement", "F_N"}, [&](const std::vector<double>& v) {

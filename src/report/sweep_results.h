@@ -16,11 +16,14 @@ namespace shearbox::report {
 struct MemberFigures {
   double mu_b_mean = 0.0, mu_b_peak = 0.0, x_star_at_peak = 0.0, dilation_final = 0.0;
   double packing_fraction = 0.0, max_overlap_ratio = 0.0;
+  // Force chains at the end of shear (protocol/force_chains.h); NaN when the summary has none.
+  double strong_fraction = 0.0, tail_decay_rate = 0.0, mean_chain_bodies = 0.0, longest_chain_span = 0.0;
   double normal_stress = 0.0;  // Pa: mean F_N over the averaging window / (length * width)
 };
-inline constexpr std::size_t kFigureCount = 6;  // the first six fields, the table's columns
+inline constexpr std::size_t kFigureCount = 10;  // the fields but normal_stress, the table's columns
 inline constexpr std::array<const char*, kFigureCount> kFigureNames{
-    "mu_b_mean", "mu_b_peak", "x_star_at_peak", "dilation_final", "packing_fraction", "max_overlap_ratio"};
+    "mu_b_mean",       "mu_b_peak",       "x_star_at_peak",    "dilation_final",   "packing_fraction",
+    "max_overlap_ratio", "strong_fraction", "tail_decay_rate", "mean_chain_bodies", "longest_chain_span"};
 std::array<double, kFigureCount> figure_values(const MemberFigures& figures);
 
 enum class MemberStatus { finished, failed, interrupted, not_run };
