@@ -304,26 +304,32 @@ class DirectShearRun final : private StepHook {
     for (const int wall : walls_.lower_box()) engine_.set_wall_velocity(wall, Eigen::Vector3d(velocity, 0.0, 0.0));
   }
 
+  // The packing stage: the particles grow to full size over growth.duration, or with packing
+  // "pour" fall at full size from the column for pour.duration; then settle for settle_time.
   void growth(bool enter) {
     begin_stage(ShearStage::growth, false, enter);
-    const auto& growth = scene_.protocol.growth;
-    const std::int64_t growth_steps = std::max<std::int64_t>(1, steps_for(growth.duration));
-    const double initial = growth.initial_size_factor;
-    // Step n runs at the size of n / growth_steps; the last exactly at full size (initial +
-    // (1 - initial) need not round to 1).
-    auto size_at = [=](std::int64_t n) {
-      return n >= growth_steps ? 1.0
-                               : initial + (1.0 - initial) * static_cast<double>(n) / static_cast<double>(growth_steps);
-    };
+    const auto& protocol = scene_.protocol;
+    const bool pour = protocol.packing == scene::PackingMethod::pour;
+    const std::int64_t fill_steps =
+        std::max<std::int64_t>(1, steps_for(pour ? protocol.pour.duration : protocol.growth.duration));
     if (enter) {
       plate_.hold(engine_);
       p_.plate_velocity = 0.0;
-      set_size_scale(size_at(1));
     }
-    next_step_ = [&, size_at, growth_steps](std::int64_t n) {
-      if (n <= growth_steps) set_size_scale(size_at(n));
-    };
-    run_steps(growth_steps + steps_for(growth.settle_time));
+    if (!pour) {
+      const double initial = protocol.growth.initial_size_factor;
+      // Step n runs at the size of n / fill_steps; the last exactly at full size (initial +
+      // (1 - initial) need not round to 1).
+      auto size_at = [=](std::int64_t n) {
+        return n >= fill_steps ? 1.0
+                               : initial + (1.0 - initial) * static_cast<double>(n) / static_cast<double>(fill_steps);
+      };
+      if (enter) set_size_scale(size_at(1));
+      next_step_ = [&, size_at, fill_steps](std::int64_t n) {
+        if (n <= fill_steps) set_size_scale(size_at(n));
+      };
+    }
+    run_steps(fill_steps + steps_for(protocol.growth.settle_time));
     end_stage();
   }
 

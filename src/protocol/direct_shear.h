@@ -1,7 +1,10 @@
 // The `direct_shear` protocol: the paper's three stages on any engine.
 //
 //   growth   particles inserted at random at initial_size_factor of their size inside the closed
-//            box grow linearly to full size over growth.duration, then settle for settle_time
+//            box grow linearly to full size over growth.duration, then settle for settle_time.
+//            With protocol.packing "pour" this stage (still named "growth" in the outputs) is
+//            the pour: no growth; the particles, inserted at full size in the column over the
+//            box (shear_box.h), fall for pour.duration, then settle for growth.settle_time
 //   loading  the plate is lowered onto the packing and left free (top_plate.h) while the load
 //            rises from 0 to P over ramp_duration; the stage ends at steady state: kinetic
 //            energy per particle below kinetic_energy_fraction * m g D and plate speed below
@@ -136,7 +139,8 @@ struct DirectShearOptions {
 };
 
 // `built` holds the particles and `walls` the box (add_shear_box_walls). The engine was made
-// from built.world; for a fresh run its size scale is the growth stage's initial one.
+// from built.world; for a fresh run its size scale is the particles' at insertion (the growth
+// stage's initial one, or 1 for a pour).
 DirectShearResult run_direct_shear(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls,
                                    const scene::SceneSpec& scene, const DirectShearOptions& options,
                                    RunObserver& observer);

@@ -1,11 +1,24 @@
 #include "protocol/direct_shear_setup.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <stdexcept>
 
 #include "protocol/particle_memory.h"
 #include "scene/scene_parser.h"
 
 namespace shearbox::protocol {
+
+namespace {
+
+// The particles' size at insertion, as a fraction of their full size: growth starts them small,
+// a pour at full size.
+double insertion_size_factor(const scene::Protocol& protocol) {
+  return protocol.packing == scene::PackingMethod::pour ? 1.0 : protocol.growth.initial_size_factor;
+}
+
+}  // namespace
 
 DirectShearWorld build_direct_shear_world(const scene::SceneSpec& scene, const scene::PackingState* state) {
   DirectShearWorld result;
@@ -16,27 +29,39 @@ DirectShearWorld build_direct_shear_world(const scene::SceneSpec& scene, const s
   double largest_diameter = 0.0;
   for (const auto& population : scene.particles)
     largest_diameter = std::max(largest_diameter, population.diameter.mean * population.diameter.max_factor);
+  const double top = fill_top(box, scene.protocol);
   result.walls = add_shear_box_walls(box, material_index(scene, box.side_wall_material),
                                      material_index(scene, box.cover_material),
-                                     scene.protocol.shear_displacement + 2.0 * largest_diameter, result.built.world);
+                                     scene.protocol.shear_displacement + 2.0 * largest_diameter, top,
+                                     result.built.world);
   if (state) {
     add_bodies(scene, state->bodies, result.built);
     return result;
   }
   check_particle_memory(scene);
-  const ShearBoxLevels levels = shear_box_levels(box);
-  const std::array<Eigen::Vector3d, 2> interior{Eigen::Vector3d(-0.5 * box.length, -0.5 * box.width, levels.bottom),
-                                                Eigen::Vector3d(0.5 * box.length, 0.5 * box.width, levels.plate_start)};
+  // The closed box (growth), or the pour column over its footprint.
+  const std::array<Eigen::Vector3d, 2> fill_region{
+      Eigen::Vector3d(-0.5 * box.length, -0.5 * box.width, shear_box_levels(box).bottom),
+      Eigen::Vector3d(0.5 * box.length, 0.5 * box.width, top)};
   clump::Random random(scene.seed);
-  for (std::size_t p = 0; p < scene.particles.size(); ++p)
-    insert_population(scene, p, interior, scene.protocol.growth.initial_size_factor, random, result.built);
+  try {
+    for (std::size_t p = 0; p < scene.particles.size(); ++p)
+      insert_population(scene, p, fill_region, insertion_size_factor(scene.protocol), random, result.built);
+  } catch (const std::invalid_argument& error) {
+    if (scene.protocol.packing != scene::PackingMethod::pour) throw;
+    // Name the key that enlarges the region: inserting full-size clumps at random into the
+    // column of a narrow box can fail.
+    throw std::invalid_argument(
+        fmt::format("{} (the region is the pour column: raise /protocol/pour/height_factor, now {:g})", error.what(),
+                    scene.protocol.pour.height_factor));
+  }
   return result;
 }
 
 DirectShearOptions prepare_engine(Engine& engine, const DirectShearWorld& world, const scene::SceneSpec& scene) {
   DirectShearOptions options;
   if (!world.state) {
-    engine.set_size_scale(scene.protocol.growth.initial_size_factor);
+    engine.set_size_scale(insertion_size_factor(scene.protocol));
     return options;
   }
   engine.move_wall(world.walls.plate, Eigen::Vector3d(0.0, 0.0, world.state->plate_z));

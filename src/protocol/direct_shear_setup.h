@@ -1,6 +1,7 @@
 // Everything a direct-shear run needs before an engine exists: the scene's world, the box
-// (shear_box.h) and the particles, either inserted at random at the growth stage's initial size
-// or taken from a state file. Shared by every command and backend.
+// (shear_box.h) and the particles, either inserted at random (at the growth stage's initial size
+// in the closed box, or at full size in the pour column) or taken from a state file. Shared by
+// every command and backend.
 #pragma once
 
 #include "protocol/direct_shear.h"
@@ -18,10 +19,12 @@ struct DirectShearWorld {
 };
 
 // With `state`, the bodies are the state's (full size); else the scene's particles are inserted
-// into the closed box at growth.initial_size_factor.
+// into the closed box at growth.initial_size_factor (packing "growth"), or at full size into the
+// column from the box's bottom to fill_top (packing "pour"), whose top the upper side walls and
+// the plate reach (shear_box.h).
 DirectShearWorld build_direct_shear_world(const scene::SceneSpec& scene, const scene::PackingState* state);
 
-// Readies an engine made from world.built.world: the growth stage's initial size, or the state's
+// Readies an engine made from world.built.world: the particles' size at insertion, or the state's
 // plate height and, when the state was written by the same backend, its exact state. Returns the
 // options for run_direct_shear.
 DirectShearOptions prepare_engine(Engine& engine, const DirectShearWorld& world, const scene::SceneSpec& scene);

@@ -1,5 +1,7 @@
 #include "protocol/shear_box.h"
 
+#include <algorithm>
+
 namespace shearbox::protocol {
 namespace {
 
@@ -24,14 +26,21 @@ ShearBoxLevels shear_box_levels(const scene::ShearBox& box) {
   return {0.5 * box.gap + box.upper_height, -(0.5 * box.gap + box.lower_height)};
 }
 
+double fill_top(const scene::ShearBox& box, const scene::Protocol& protocol) {
+  const ShearBoxLevels levels = shear_box_levels(box);
+  if (protocol.packing == scene::PackingMethod::growth) return levels.top;
+  return levels.bottom + protocol.pour.height_factor * (levels.top - levels.bottom);
+}
+
 ShearBoxWalls add_shear_box_walls(const scene::ShearBox& box, int side_material, int cover_material,
-                                  double flange_width, WorldDefinition& world) {
+                                  double flange_width, double plate_start, WorldDefinition& world) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
   const double half_length = 0.5 * box.length;
   const double half_width = 0.5 * box.width;
   const double half_gap = 0.5 * box.gap;
-  // The upper walls rise half an upper height above the plate's start, for dilation.
-  const double upper_wall_height = 1.5 * box.upper_height;
+  // The upper walls rise half an upper height above the box's top, for dilation, or to the
+  // plate's start when that is higher (a pour column).
+  const double upper_wall_height = std::max(1.5 * box.upper_height, plate_start - half_gap);
   const double upper_centre = half_gap + 0.5 * upper_wall_height;
   const double lower_centre = -half_gap - 0.5 * box.lower_height;
   const double half_upper = 0.5 * upper_wall_height;
@@ -43,7 +52,7 @@ ShearBoxWalls add_shear_box_walls(const scene::ShearBox& box, int side_material,
   walls.upper_x_plus = add_panel(world, "upper_x_plus", side_material, {half_length, 0, upper_centre}, -x, y, half_width, half_upper);
   walls.upper_y_minus = add_panel(world, "upper_y_minus", side_material, {0, -half_width, upper_centre}, y, x, half_length, half_upper);
   walls.upper_y_plus = add_panel(world, "upper_y_plus", side_material, {0, half_width, upper_centre}, -y, x, half_length, half_upper);
-  walls.plate = add_panel(world, "plate", cover_material, {0, 0, levels.plate_start}, -z, x, half_length, half_width);
+  walls.plate = add_panel(world, "plate", cover_material, {0, 0, plate_start}, -z, x, half_length, half_width);
   walls.upper_flange = add_panel(world, "upper_flange", side_material, {half_length + 0.5 * flange_width, 0, half_gap},
                                  -z, x, 0.5 * flange_width, half_width);
   walls.lower_x_minus = add_panel(world, "lower_x_minus", side_material, {-half_length, 0, lower_centre}, x, y, half_width, half_lower);

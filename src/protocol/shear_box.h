@@ -12,9 +12,11 @@
 //     (moves)   |  lower box (moves +x)|
 //               |______________________|   <- bottom
 //
-// The upper side walls reach `upper_extension` above the plate's starting height, so the plate
-// can rise (dilation) without opening the box. A flange is as wide as the shear displacement plus
-// a particle, so the halves never leave a hole where they offset.
+// The upper side walls reach half an upper height above the top of the upper box, so the plate
+// can rise (dilation) without opening the box, or up to the plate's start when that is higher (the
+// top of a pour column: the walls then hold the falling particles; they are kinematic, and above
+// the plate nothing touches them once it is lowered onto the packing). A flange is as wide as the
+// shear displacement plus a particle, so the halves never leave a hole where they offset.
 #pragma once
 
 #include "protocol/engine.h"
@@ -42,13 +44,18 @@ struct ShearBoxWalls {
 
 // Heights of the box, m, in the frame of shear_box.h (origin at the centre of the shear plane).
 struct ShearBoxLevels {
-  double plate_start;  // gap/2 + upper_height
-  double bottom;       // -(gap/2 + lower_height)
+  double top;     // gap/2 + upper_height, the top of the upper box
+  double bottom;  // -(gap/2 + lower_height), the bottom of the lower box
 };
 ShearBoxLevels shear_box_levels(const scene::ShearBox& box);
 
-// Appends the panels to world.walls and returns their indices. `flange_width` in m.
+// The top of the space the particles are inserted in, where the plate starts, m: the top of the
+// upper box for packing "growth"; for "pour" the column's, bottom + height_factor (top - bottom).
+double fill_top(const scene::ShearBox& box, const scene::Protocol& protocol);
+
+// Appends the panels to world.walls and returns their indices. `flange_width` and `plate_start`
+// (the plate's height, at least the top of the upper box) in m.
 ShearBoxWalls add_shear_box_walls(const scene::ShearBox& box, int side_material, int cover_material,
-                                  double flange_width, WorldDefinition& world);
+                                  double flange_width, double plate_start, WorldDefinition& world);
 
 }  // namespace shearbox::protocol

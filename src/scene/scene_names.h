@@ -16,6 +16,8 @@ inline constexpr NameTable<SizeDistributionKind, 2> kDistributionNames{
     {{"uniform", SizeDistributionKind::uniform}, {"constant", SizeDistributionKind::constant}}};
 inline constexpr NameTable<ProtocolType, 2> kProtocolNames{
     {{"free", ProtocolType::free}, {"direct_shear", ProtocolType::direct_shear}}};
+inline constexpr NameTable<PackingMethod, 2> kPackingNames{
+    {{"growth", PackingMethod::growth}, {"pour", PackingMethod::pour}}};
 inline constexpr NameTable<ContactLaw, 2> kContactLawNames{
     {{"hertz_mindlin", ContactLaw::hertz_mindlin}, {"linear", ContactLaw::linear}}};
 inline constexpr NameTable<RotationScheme, 2> kRotationSchemeNames{

@@ -243,6 +243,15 @@ GrowthStage read_growth(const ValueReader& value) {
   return growth;
 }
 
+PourStage read_pour(const ValueReader& value) {
+  ObjectReader reader(value);
+  PourStage pour;
+  set_if(reader.optional("height_factor").number(interval(1.0, End::open, kMaxPourHeightFactor, End::closed)),
+         pour.height_factor);
+  set_if(reader.optional("duration").number(greater_than(0.0)), pour.duration);
+  return pour;
+}
+
 LoadingStage read_loading(const ValueReader& value) {
   ObjectReader reader(value);
   LoadingStage loading;
@@ -260,8 +269,9 @@ LoadingStage read_loading(const ValueReader& value) {
 
 // The keys of each protocol type; each type refuses the other's.
 constexpr std::array<const char*, 1> kFreeProtocolKeys{"duration"};
-constexpr std::array<const char*, 6> kDirectShearKeys{"normal_load",    "shear_velocity", "shear_displacement",
-                                                      "average_window", "growth",         "loading"};
+constexpr std::array<const char*, 8> kDirectShearKeys{"normal_load",    "shear_velocity", "shear_displacement",
+                                                      "average_window", "packing",        "growth",
+                                                      "pour",           "loading"};
 
 void read_direct_shear(ObjectReader& reader, Protocol& protocol) {
   set_if(reader.required("normal_load").number(at_least(0.0)), protocol.normal_load);
@@ -277,7 +287,16 @@ void read_direct_shear(ObjectReader& reader, Protocol& protocol) {
       window.fail("must satisfy 0 <= from < to <= shear_displacement (" +
                   format_number(protocol.shear_displacement) + ") (got " + quote_value(*window.json()) + ")");
   }
+  const ValueReader packing = reader.optional("packing");
+  const auto method = packing.choice<PackingMethod>(kPackingNames);
+  set_if(method, protocol.packing);
   protocol.growth = read_growth(reader.optional("growth"));
+  // A pour block with a packing that is not "pour" is a key of the other variant; with an
+  // invalid packing (already reported) it is read, so its own issues show too.
+  if (protocol.packing == PackingMethod::pour || (packing.present() && !method))
+    protocol.pour = read_pour(reader.optional("pour"));
+  else
+    reader.refuse("pour", "only used by packing \"pour\" (packing is \"growth\")");
   protocol.loading = read_loading(reader.optional("loading"));
 }
 

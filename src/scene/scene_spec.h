@@ -124,11 +124,30 @@ struct ShearBox {
 
 enum class ProtocolType { free, direct_shear };
 
+// How the direct_shear protocol packs the box before loading (its stage "growth" does either).
+//   growth  particles inserted small inside the closed box grow to full size, then settle
+//   pour    particles inserted at full size in a column over the box fall into it, then settle
+enum class PackingMethod { growth, pour };
+
+// With packing "pour" only settle_time applies (the particles are inserted at full size).
 struct GrowthStage {
   double initial_size_factor = 0.5;  // insertion size / final size, in (0, 1]; default 0.5
   double duration = 0.5;             // s, linear growth from initial to full size; default 0.5
   double settle_time = 0.1;          // s, at full size before loading; default 0.1
   bool operator==(const GrowthStage&) const = default;
+};
+
+// Packing "pour": the column the particles are inserted in stands on the box's footprint, from
+// the bottom of the lower box up to height_factor times the box's interior height (bottom of the
+// lower box to top of the upper box); the upper box's side walls and the plate start at its top.
+// The tallest pour column, in box interior heights: a taller one would only lengthen the fall
+// and raise the impact speed sqrt(2 g h) on the packing.
+inline constexpr double kMaxPourHeightFactor = 20.0;
+
+struct PourStage {
+  double height_factor = 4.0;  // column height / box interior height, in (1, 20]; default 4
+  double duration = 0.3;       // s, the fall before growth.settle_time of settling, > 0; default 0.3
+  bool operator==(const PourStage&) const = default;
 };
 
 struct LoadingStage {
@@ -151,7 +170,9 @@ struct Protocol {
   double shear_velocity = 0.0;      // m/s, of the lower box along +x; required
   double shear_displacement = 0.0;  // m, S; required
   std::array<double, 2> average_window{0.0, 0.0};  // m of shear displacement [from, to]; required
+  PackingMethod packing = PackingMethod::growth;  // default growth
   GrowthStage growth;
+  PourStage pour;  // packing "pour" only
   LoadingStage loading;
   bool operator==(const Protocol&) const = default;
 };

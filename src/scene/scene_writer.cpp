@@ -83,9 +83,12 @@ Json protocol_json(const Protocol& protocol) {
   json["shear_velocity"] = protocol.shear_velocity;
   json["shear_displacement"] = protocol.shear_displacement;
   json["average_window"] = protocol.average_window;
+  json["packing"] = name_json(kPackingNames, protocol.packing);
   json["growth"] = Json{{"initial_size_factor", protocol.growth.initial_size_factor},
                         {"duration", protocol.growth.duration},
                         {"settle_time", protocol.growth.settle_time}};
+  if (protocol.packing == PackingMethod::pour)
+    json["pour"] = Json{{"height_factor", protocol.pour.height_factor}, {"duration", protocol.pour.duration}};
   json["loading"] = Json{{"kinetic_energy_fraction", protocol.loading.kinetic_energy_fraction},
                          {"plate_speed_fraction", protocol.loading.plate_speed_fraction},
                          {"ramp_duration", protocol.loading.ramp_duration},

@@ -31,6 +31,8 @@ void visit_direct_shear_fields(Protocol& protocol, const std::function<void(doub
   for (double& end : protocol.average_window) visit(end, Dimension::length);
   visit(protocol.growth.duration, Dimension::time);
   visit(protocol.growth.settle_time, Dimension::time);
+  // With packing growth the pour block is neither read nor printed: it keeps its defaults.
+  if (protocol.packing == PackingMethod::pour) visit(protocol.pour.duration, Dimension::time);
   visit(protocol.loading.ramp_duration, Dimension::time);
   visit(protocol.loading.min_duration, Dimension::time);
   visit(protocol.loading.max_duration, Dimension::time);
