@@ -43,10 +43,12 @@ double tolerance(const std::string& name, const std::vector<std::pair<std::strin
 TEST(ElementaryCases, DemMeetsTheClosedForms) {
   const auto results = run_on("dem", {});
   ASSERT_EQ(results.size(), 9u);
-  // Restitution 2 % at the default step (measured below 0.5 % for e >= 0.3), oblique 2 %,
-  // incline: sticks within 1e-3 of the foot radius, slides within 2 %; column 0.5 %.
+  // Restitution 4 % at the default step, 0.2 of the critical one (measured 3.2 %, 1.9 %, 0.8 %,
+  // 0.08 % for e = 0.3, 0.5, 0.7, 0.9, in 40 to 23 steps of contact; below 0.5 % at 0.1, the
+  // price of the tradeoff's default), oblique 2 %, incline: sticks within 1e-3 of the foot
+  // radius, slides within 2 %; column 0.5 %.
   const std::vector<std::pair<std::string, double>> table{
-      {"drop", 0.02}, {"oblique", 0.02}, {"incline mu=0.5 tan=0.4", 1e-3}, {"incline", 0.02}, {"column", 0.005}};
+      {"drop", 0.04}, {"oblique", 0.02}, {"incline mu=0.5 tan=0.4", 1e-3}, {"incline", 0.02}, {"column", 0.005}};
   for (const auto& r : results) {
     EXPECT_TRUE(r.finished) << r.name << ": " << r.note;
     EXPECT_LT(r.error, tolerance(r.name, table)) << r.name << " " << r.quantity << ": measured " << r.measured

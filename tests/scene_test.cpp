@@ -165,7 +165,7 @@ TEST(SceneDefaults, FilledIn) {
   EXPECT_EQ(scene.protocol.loading, LoadingStage{});
   const DemNumerics& dem = scene.numerics.dem;
   EXPECT_FALSE(dem.time_step.has_value());
-  EXPECT_EQ(dem.time_step_fraction, 0.1);
+  EXPECT_EQ(dem.time_step_fraction, 0.2);
   EXPECT_EQ(dem.reference_overlap, 0.1);
   EXPECT_EQ(dem.neighbour_skin, 0.5);
   EXPECT_EQ(dem.voxel_resolution, 20.0);
@@ -175,7 +175,7 @@ TEST(SceneDefaults, FilledIn) {
   EXPECT_EQ(scene.output, Output{});
   // The printed scene lists the defaults and reads back equal.
   const std::string printed = print_scene(scene);
-  EXPECT_NE(printed.find("\"time_step_fraction\": 0.1"), std::string::npos);
+  EXPECT_NE(printed.find("\"time_step_fraction\": 0.2"), std::string::npos);
   EXPECT_NE(printed.find("\"settle_time\": 0.1"), std::string::npos);
   EXPECT_EQ(parse_scene(printed), scene);
 }

@@ -191,9 +191,11 @@ TEST(SweepCommand, BadStudyOrMemberSceneIsExitTwoNamingTheField) {
 
 TEST(SweepCommand, SigtermStopsTheMembersAndARerunContinuesThem) {
   TempDirectory temp("sweep_sigterm");
-  // A longer shear (about 4 s a member on an idle machine, 0.4 s before it): the signal arrives
-  // half a second after both members have opened their series, whatever the machine's load.
-  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/shear_displacement": [0.02]})");
+  // A slower shear (3 mm at 1.5 mm/s: about 4 s a member on an idle machine, 0.4 s before it):
+  // the signal arrives half a second after both members have opened their series, whatever the
+  // machine's load.
+  const fs::path study = write_tiny_study(
+      temp.path(), R"({"/protocol/shear_displacement": [0.003], "/protocol/shear_velocity": [0.0015]})");
   const fs::path out = temp.path() / "out";
   const std::string arguments = "sweep '" + study.string() + "' --out '" + out.string() + "' --jobs 2";
   const std::string started = "[ -e '" + (out / "members/p00_seed1/series.csv").string() + "' ] && [ -e '" +

@@ -189,13 +189,13 @@ enum class MassPropertiesMethod { voxel, exact };
 
 // The time step as a fraction of the critical one when the scene gives neither time_step nor
 // time_step_fraction.
-inline constexpr double kDefaultTimeStepFraction = 0.1;
+inline constexpr double kDefaultTimeStepFraction = 0.2;
 
 struct DemNumerics {
   // Exactly one of time_step and time_step_fraction is used; if neither is given,
   // time_step_fraction takes its default.
   std::optional<double> time_step;           // s, > 0
-  std::optional<double> time_step_fraction;  // of the critical step, in (0, 1]; default 0.1
+  std::optional<double> time_step_fraction;  // of the critical step, in (0, 1]; default 0.2 (results/tradeoff)
   bool force_time_step = false;  // allow a time step above the critical one; default false
   // Overlap (fraction of the smaller radius) at which the critical step's stiffness is taken.
   double reference_overlap = 0.1;  // default 0.1
