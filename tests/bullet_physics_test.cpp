@@ -36,10 +36,13 @@ protocol::WorldDefinition base_world(double friction, double restitution) {
 }
 
 // Bullet's own rigid contacts, whose closed forms these tests check (the scene default is soft).
+// Rigid contacts and 20 solver iterations, where these tests' tolerances were measured (the scene
+// defaults, soft and 50, are for loaded packings: docs/bullet.md).
 scene::BulletNumerics numerics(double time_step = 1.0e-4) {
   scene::BulletNumerics n;
   n.time_step = time_step;
   n.contact = scene::BulletContact::rigid;
+  n.solver_iterations = 20;
   return n;
 }
 

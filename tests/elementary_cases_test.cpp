@@ -21,7 +21,8 @@ std::vector<protocol::ElementaryResult> run_on(const std::string& backend, const
       return std::make_unique<dem::DemEngine>(world, numerics);
     }
     scene::BulletNumerics numerics;
-    numerics.contact = scene::BulletContact::rigid;  // the tolerances below are the rigid contact's
+    numerics.contact = scene::BulletContact::rigid;  // the tolerances below are the rigid contact's,
+    numerics.solver_iterations = 20;                 // measured at 20 iterations
     return std::make_unique<bullet::BulletEngine>(world, numerics);
   };
   auto results = protocol::run_elementary_cases(factory, p);

@@ -50,8 +50,10 @@ std::vector<report::TradeoffSetting> all_settings(double reference_fraction, con
     settings.push_back({fmt::format("bullet-dt{:g}", step), "bullet", fmt::format("time_step {:g} s", step),
                         {fmt::format("/numerics/bullet/time_step={:g}", step)}, false});
   }
-  settings.push_back({"bullet-it5", "bullet", "5 solver iterations", {"/numerics/bullet/solver_iterations=5"}, false});
-  settings.push_back({"bullet-it50", "bullet", "50 solver iterations", {"/numerics/bullet/solver_iterations=50"}, false});
+  for (const int iterations : {5, 20, 50, 200})
+    if (iterations != scene.numerics.bullet.solver_iterations)
+      settings.push_back({fmt::format("bullet-it{}", iterations), "bullet", fmt::format("{} solver iterations", iterations),
+                          {fmt::format("/numerics/bullet/solver_iterations={}", iterations)}, false});
   // The other contact model than the scene's.
   if (scene.numerics.bullet.contact == scene::BulletContact::soft)
     settings.push_back({"bullet-rigid", "bullet", "rigid contacts", {"/numerics/bullet/contact=rigid"}, false});

@@ -164,21 +164,25 @@ void write_tradeoff_report(const std::filesystem::path& directory, const Tradeof
   md += "\n![error of mu_b_mean against wall time (bars: spread over the seeds)](pareto_mu_b_mean.png)\n\n"
         "![worst normalised error against wall time](pareto_worst.png)\n\n## Recommendation\n\n";
 
+  const auto setting_of = [&](const SettingAssessment& a) -> const TradeoffSetting& {
+    return std::find_if(inputs.settings.begin(), inputs.settings.end(),
+                        [&](const TradeoffSettingRuns& s) { return s.setting.name == a.name; })
+        ->setting;
+  };
+  // The scene defaults can follow only a scene value: single precision is another executable,
+  // so it is reported beside the recommendation, not as one.
   for (const std::string backend : {"dem", "bullet"}) {
     const SettingAssessment* cheapest = nullptr;
     bool any = false;
     for (const SettingAssessment& a : assessments) {
-      if (a.backend != backend) continue;
+      if (a.backend != backend || setting_of(a).float32) continue;
       any = true;
       if (a.within_tolerance && (!cheapest || a.wall_time_s < cheapest->wall_time_s)) cheapest = &a;
     }
     if (!any) continue;
     if (cheapest) {
-      const auto& setting = std::find_if(inputs.settings.begin(), inputs.settings.end(),
-                                         [&](const TradeoffSettingRuns& s) { return s.setting.name == cheapest->name; })
-                                ->setting;
       md += fmt::format("- **{}**: `{}` ({}), {} s per run, worst error / tolerance {}.\n", backend, cheapest->name,
-                        setting.description, number_text(cheapest->wall_time_s, 3),
+                        setting_of(*cheapest).description, number_text(cheapest->wall_time_s, 3),
                         number_text(cheapest->worst_normalised_error, 3));
       json["recommended"][backend] = cheapest->name;
     } else {
@@ -186,6 +190,12 @@ void write_tradeoff_report(const std::filesystem::path& directory, const Tradeof
       json["recommended"][backend] = nullptr;
     }
   }
+  for (const SettingAssessment& a : assessments)
+    if (setting_of(a).float32)
+      md += fmt::format("- Single precision (`{}`, the scene's numerics in `shearbox-float32`): {}, {} s per run, "
+                        "worst error / tolerance {}.\n",
+                        a.name, a.within_tolerance ? "within tolerance" : "not within tolerance",
+                        number_text(a.wall_time_s, 3), number_text(a.worst_normalised_error, 3));
   write_file_atomically((directory / "report.md").string(), md);
   write_file_atomically((directory / "tradeoff.json").string(), json.dump(2) + "\n");
 }
