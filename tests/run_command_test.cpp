@@ -48,6 +48,20 @@ TEST(RunCommand, NumericalFailureExitsThreeNamingTheStep) {
   EXPECT_NE(result.err.find("body"), std::string::npos) << result.err;
 }
 
+TEST(RunCommand, PlateLeavingTheBoxExitsThreeAndKeepsTheSeries) {
+  const TempDirectory directory("run_plate_escape");
+  // Gravity upwards and no load: once loading frees the plate, it rises past the side walls'
+  // top (the E x 100 stress case on the quick scene did the same, pushed by a stiff packing).
+  const auto out = directory.path() / "out";
+  const auto result = run_shearbox("run " + kTiny + " --out " + quoted(out.string()) +
+                                       " --set '/gravity=[0, 0, 9.81]' --set /protocol/normal_load=0",
+                                   directory.path());
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("(loading): the plate rose to z = "), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("above the top of the side walls (0.01825 m)"), std::string::npos) << result.err;
+  EXPECT_NE(read_text(out / "series.csv").find(",loading,"), std::string::npos) << "what was written is kept";
+}
+
 TEST(RunCommand, StepAboveTheLimitIsBadInput) {
   const TempDirectory directory("run_step");
   const auto result =

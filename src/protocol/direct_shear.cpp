@@ -1,5 +1,7 @@
 #include "protocol/direct_shear.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -55,6 +57,8 @@ class DirectShearRun final : private StepHook {
     const double count = static_cast<double>(built.world.bodies.size());
     mean_diameter_ = diameter_sum / count;
     mean_mass_ = mass_sum / count;
+    const WallDefinition& upper_side = built.world.walls[static_cast<std::size_t>(walls.upper_x_minus)];
+    side_wall_top_ = upper_side.point.z() + upper_side.half_length_v;
   }
 
   // The stages in order. A resumed run skips the stages before the checkpoint's and continues
@@ -143,6 +147,17 @@ class DirectShearRun final : private StepHook {
     if (p_.plate_free) {
       plate_.advance(engine_, p_.load, engine_.time_step());
       p_.plate_velocity = plate_.velocity();
+      // Above the side walls the box is open at the sides: particles escape and meet the walls
+      // from behind. A clear stop (run_steps throws it, outside the engine's step) rather than
+      // the overlap failure that would follow.
+      if (plate_.height(engine_) > side_wall_top_) {
+        plate_escape_ = fmt::format(
+            "numerical failure at t = {:.6g} s ({}): the plate rose to z = {:.6g} m, above the top of the side walls "
+            "({:.6g} m), so particles can leave the box: the packing pushes harder than the load holds it (too stiff, "
+            "overfilled or too lightly loaded)",
+            engine_.time(), stage_name(p_.stage), plate_.height(engine_), side_wall_top_);
+        return false;
+      }
     }
     accumulate();
     if (next_step_) next_step_(p_.stage_step + 1);
@@ -273,6 +288,7 @@ class DirectShearRun final : private StepHook {
     while (p_.stage_step < count) {
       const std::int64_t to_record = record_every_ - p_.stage_step % record_every_;
       engine_.step(std::min(to_record, count - p_.stage_step), this);
+      if (!plate_escape_.empty()) throw NumericalFailure(plate_escape_);
       if (p_.stage_step % record_every_ == 0) {
         record_series();
         observer_.progress(stage_name(p_.stage), static_cast<double>(p_.stage_step) / static_cast<double>(count),
@@ -440,6 +456,8 @@ class DirectShearRun final : private StepHook {
   double particle_volume_ = 0.0;
   double mean_diameter_ = 0.0;
   double mean_mass_ = 0.0;
+  double side_wall_top_ = 0.0;  // m, the top of the upper box's side walls
+  std::string plate_escape_;    // set when the plate rose above them
 
   DirectShearProgress p_;
   std::function<void(std::int64_t)> next_step_;  // the stage's setting for step n, or empty
