@@ -51,14 +51,17 @@ TEST(RunCommand, NumericalFailureExitsThreeNamingTheStep) {
 TEST(RunCommand, PlateLeavingTheBoxExitsThreeAndKeepsTheSeries) {
   const TempDirectory directory("run_plate_escape");
   // Gravity upwards and no load: once loading frees the plate, it rises past the side walls'
-  // top (the E x 100 stress case on the quick scene did the same, pushed by a stiff packing).
+  // top and a particle leaves the box (the E x 100 stress case on the quick scene did the same,
+  // its plate pushed up by a stiff packing); the run stops before the particle meets a wall from
+  // behind.
   const auto out = directory.path() / "out";
   const auto result = run_shearbox("run " + kTiny + " --out " + quoted(out.string()) +
                                        " --set '/gravity=[0, 0, 9.81]' --set /protocol/normal_load=0",
                                    directory.path());
   EXPECT_EQ(result.exit_code, 3) << result.err;
-  EXPECT_NE(result.err.find("(loading): the plate rose to z = "), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("above the top of the side walls (0.01825 m)"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("(loading): 1 particle(s) left the box; the plate is at z = "), std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("the side walls end at 0.01825 m"), std::string::npos) << result.err;
   EXPECT_NE(read_text(out / "series.csv").find(",loading,"), std::string::npos) << "what was written is kept";
 }
 

@@ -147,17 +147,6 @@ class DirectShearRun final : private StepHook {
     if (p_.plate_free) {
       plate_.advance(engine_, p_.load, engine_.time_step());
       p_.plate_velocity = plate_.velocity();
-      // Above the side walls the box is open at the sides: particles escape and meet the walls
-      // from behind. A clear stop (run_steps throws it, outside the engine's step) rather than
-      // the overlap failure that would follow.
-      if (plate_.height(engine_) > side_wall_top_) {
-        plate_escape_ = fmt::format(
-            "numerical failure at t = {:.6g} s ({}): the plate rose to z = {:.6g} m, above the top of the side walls "
-            "({:.6g} m), so particles can leave the box: the packing pushes harder than the load holds it (too stiff, "
-            "overfilled or too lightly loaded)",
-            engine_.time(), stage_name(p_.stage), plate_.height(engine_), side_wall_top_);
-        return false;
-      }
     }
     accumulate();
     if (next_step_) next_step_(p_.stage_step + 1);
@@ -288,9 +277,9 @@ class DirectShearRun final : private StepHook {
     while (p_.stage_step < count) {
       const std::int64_t to_record = record_every_ - p_.stage_step % record_every_;
       engine_.step(std::min(to_record, count - p_.stage_step), this);
-      if (!plate_escape_.empty()) throw NumericalFailure(plate_escape_);
       if (p_.stage_step % record_every_ == 0) {
         record_series();
+        if (p_.stage != ShearStage::growth) stop_if_particles_escaped();
         observer_.progress(stage_name(p_.stage), static_cast<double>(p_.stage_step) / static_cast<double>(count),
                            engine_);
         if (at_record(p_.stage_step)) return;
@@ -424,6 +413,19 @@ class DirectShearRun final : private StepHook {
     result.escaped_particles = escaped_particles();
   }
 
+  // A particle out of the box would next meet a wall from behind, an overlap failure that hides
+  // the cause (seen with E x 100, whose packing pushed the plate above the side walls). Checked
+  // at each record once the plate is free (a pour's column is above the box until then).
+  void stop_if_particles_escaped() const {
+    const std::int64_t escaped = escaped_particles();
+    if (escaped == 0) return;
+    throw NumericalFailure(fmt::format(
+        "numerical failure at t = {:.6g} s ({}): {} particle(s) left the box; the plate is at z = {:.6g} m, the side "
+        "walls end at {:.6g} m (a packing pushing harder than the load holds it: too stiff, overfilled or too lightly "
+        "loaded)",
+        engine_.time(), stage_name(p_.stage), escaped, plate_.height(engine_), side_wall_top_));
+  }
+
   // Particles whose centre of mass is outside the apparatus (both halves, as offset now, and
   // the space under the plate), with half a particle of tolerance.
   std::int64_t escaped_particles() const {
@@ -457,7 +459,6 @@ class DirectShearRun final : private StepHook {
   double mean_diameter_ = 0.0;
   double mean_mass_ = 0.0;
   double side_wall_top_ = 0.0;  // m, the top of the upper box's side walls
-  std::string plate_escape_;    // set when the plate rose above them
 
   DirectShearProgress p_;
   std::function<void(std::int64_t)> next_step_;  // the stage's setting for step n, or empty
