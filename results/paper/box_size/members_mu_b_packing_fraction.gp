@@ -29,4 +29,10 @@ plot 'members_mu_b_packing_fraction.dat' index 0 using 1:2 with points pt 7 ps 1
      'members_mu_b_packing_fraction.dat' index 20 using 1:2 with points pt 7 ps 1 lt 21 title 'friction=0.9 length=0.075 width=0.075 count=633 normal_load=281.25 plate_mass=0.05625 window', \
      'members_mu_b_packing_fraction.dat' index 21 using 1:2 with points pt 7 ps 1 lt 22 title 'friction=0.9 length=0.075 width=0.075 count=633 normal_load=281.25 plate_mass=0.05625 peak', \
      'members_mu_b_packing_fraction.dat' index 22 using 1:2 with points pt 7 ps 1 lt 23 title 'friction=0.9 length=0.1 width=0.1 count=1125 normal_load=500.0 plate_mass=0.1 window', \
-     'members_mu_b_packing_fraction.dat' index 23 using 1:2 with points pt 7 ps 1 lt 24 title 'friction=0.9 length=0.1 width=0.1 count=1125 normal_load=500.0 plate_mass=0.1 peak'
+     'members_mu_b_packing_fraction.dat' index 23 using 1:2 with points pt 7 ps 1 lt 24 title 'friction=0.9 length=0.1 width=0.1 count=1125 normal_load=500.0 plate_mass=0.1 peak', \
+     'members_mu_b_packing_fraction.dat' index 24 using 1:2 with points pt 7 ps 1 lt 25 title 'friction=0.3 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 window', \
+     'members_mu_b_packing_fraction.dat' index 25 using 1:2 with points pt 7 ps 1 lt 26 title 'friction=0.3 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 peak', \
+     'members_mu_b_packing_fraction.dat' index 26 using 1:2 with points pt 7 ps 1 lt 27 title 'friction=0.6 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 window', \
+     'members_mu_b_packing_fraction.dat' index 27 using 1:2 with points pt 7 ps 1 lt 28 title 'friction=0.6 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 peak', \
+     'members_mu_b_packing_fraction.dat' index 28 using 1:2 with points pt 7 ps 1 lt 29 title 'friction=0.9 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 window', \
+     'members_mu_b_packing_fraction.dat' index 29 using 1:2 with points pt 7 ps 1 lt 30 title 'friction=0.9 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 peak'

@@ -17,4 +17,7 @@ plot 'mu_b_x_star.dat' index 0 using 1:2 with lines lw 2 lt 1 title 'friction=0.
      'mu_b_x_star.dat' index 8 using 1:2 with lines lw 2 lt 9 title 'friction=0.9 length=0.03 width=0.03 count=101 normal_load=45.0 plate_mass=0.009 (n=3)', \
      'mu_b_x_star.dat' index 9 using 1:2 with lines lw 2 lt 10 title 'friction=0.9 length=0.05 width=0.05 count=281 normal_load=125.0 plate_mass=0.025 (n=3)', \
      'mu_b_x_star.dat' index 10 using 1:2 with lines lw 2 lt 11 title 'friction=0.9 length=0.075 width=0.075 count=633 normal_load=281.25 plate_mass=0.05625 (n=3)', \
-     'mu_b_x_star.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'friction=0.9 length=0.1 width=0.1 count=1125 normal_load=500.0 plate_mass=0.1 (n=3)'
+     'mu_b_x_star.dat' index 11 using 1:2 with lines lw 2 lt 12 title 'friction=0.9 length=0.1 width=0.1 count=1125 normal_load=500.0 plate_mass=0.1 (n=3)', \
+     'mu_b_x_star.dat' index 12 using 1:2 with lines lw 2 lt 13 title 'friction=0.3 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 (n=3)', \
+     'mu_b_x_star.dat' index 13 using 1:2 with lines lw 2 lt 14 title 'friction=0.6 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 (n=3)', \
+     'mu_b_x_star.dat' index 14 using 1:2 with lines lw 2 lt 15 title 'friction=0.9 length=0.146 width=0.146 count=2398 normal_load=1065.8 plate_mass=0.21316 (n=3)'
