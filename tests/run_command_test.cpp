@@ -28,6 +28,12 @@ TEST(RunCommand, WritesSummaryAndSeriesAndRerunsIntoTheSameFolder) {
                           "packing_fraction", "escaped_particles", "max_overlap_ratio_per_stage", "provenance"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["escaped_particles"], 0);
+  // Force chains at the end of shear: a loaded packing has contacts, some of them above the mean.
+  const auto& chains = summary.at("force_chains");
+  EXPECT_GT(chains.at("contacts").get<int>(), 20);
+  EXPECT_GT(chains.at("strong_fraction").get<double>(), 0.1);
+  EXPECT_LT(chains.at("strong_fraction").get<double>(), 0.6);
+  EXPECT_GT(chains.at("largest_force_ratio").get<double>(), 1.0);
   const std::string series = read_text(directory.path() / "out" / "series.csv");
   EXPECT_EQ(series.rfind("t,stage,shear_displacement,x_star,plate_z,z_star,F_N,F_S,mu_b,contacts,"
                          "max_overlap_ratio,kinetic_energy,",

@@ -1,7 +1,9 @@
 // `shearbox sweep`: the study file (expansion, errors by JSON pointer), the Mohr-Coulomb fit,
 // the mean curve, and the command on tiny members: table and report, resume, failed members,
 // SIGTERM, two MPI ranks.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -134,6 +136,14 @@ TEST(SweepCommand, RunsEveryMemberThenResumesOnlyTheUnfinished) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].rfind("member,point,/protocol/normal_load,seed,mu_b_mean,", 0), 0u) << rows[0];
   for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_NE(rows[r].find(",0,finished"), std::string::npos) << rows[r];
+  // The force-chain columns come from each member's summary.json.
+  EXPECT_NE(rows[0].find(",max_overlap_ratio,strong_fraction,tail_decay_rate,mean_chain_bodies,longest_chain_span,"),
+            std::string::npos)
+      << rows[0];
+  const auto member = nlohmann::json::parse(read_text(out / "members/p00_seed1/summary.json"));
+  EXPECT_NE(rows[1].find(fmt::format(",{:.17g},", member["force_chains"]["strong_fraction"].get<double>())),
+            std::string::npos)
+      << rows[1];
   const std::string report = read_text(out / "report.md");
   EXPECT_NE(report.find("| normal_load=31.25 | 3 |"), std::string::npos) << report;
 
