@@ -28,6 +28,12 @@ inline std::string quoted(const std::string& text) {
   return result;
 }
 
+// The tiny test scene as a quoted command-line argument, and the overrides that cut its shear to
+// half a millimetre (a run of about a second).
+inline const std::string kTiny = quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
+inline const std::string kShort =
+    " --set /protocol/shear_displacement=0.0005 --set '/protocol/average_window=[0.0001,0.0004]'";
+
 inline std::string read_text(const fs::path& path) {
   std::ifstream file(path);
   std::ostringstream text;

@@ -17,10 +17,8 @@ using testing_support::read_text;
 using testing_support::run_shearbox;
 using testing_support::TempDirectory;
 
-const std::string kTiny = quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
-// Half a millimetre of shear: the runs take about a second each.
-const std::string kShort =
-    " --set /protocol/shear_displacement=0.0005 --set '/protocol/average_window=[0.0001,0.0004]'";
+using testing_support::kTiny;
+using testing_support::kShort;
 
 TEST(CompareCommand, SharedPackingReportWithChartsSnapshotAndBothEngines) {
   const TempDirectory directory("compare_shared");

@@ -208,7 +208,7 @@ TEST(Checkpoint, ACorruptCheckpointNamesTheField) {
 
 // ---- The command: folder rules, kill, terminate, resume --------------------------------------
 
-const std::string kTiny = quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
+using testing_support::kTiny;
 // The tiny scene cut to a tenth of a second of simulated time: for the folder rules.
 const std::string kBrief =
     " --set /protocol/growth/duration=0.01 --set /protocol/growth/settle_time=0.005"

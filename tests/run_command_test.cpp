@@ -13,7 +13,7 @@ using testing_support::read_text;
 using testing_support::run_shearbox;
 using testing_support::TempDirectory;
 
-const std::string kTiny = quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
+using testing_support::kTiny;
 
 TEST(RunCommand, WritesSummaryAndSeriesAndRerunsIntoTheSameFolder) {
   const TempDirectory directory("run_tiny");

@@ -400,6 +400,7 @@ class DirectShearRun final : private StepHook {
 
     DirectShearResult& result = p_.result;
     result.dilation_final = (plate_.height(engine_) - p_.plate_z_at_shear_start) / mean_diameter_;
+    if (!result.interrupted) result.force_chains = measure_force_chains(engine_, mean_diameter_);
     if (p_.window_steps > 0) {
       const double n = static_cast<double>(p_.window_steps);
       result.mu_b_mean = p_.window_mu_sum / n;

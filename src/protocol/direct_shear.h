@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "protocol/engine.h"
+#include "protocol/force_chains.h"
 #include "protocol/measurements.h"
 #include "protocol/run_observer.h"
 #include "protocol/shear_box.h"
@@ -62,6 +63,7 @@ struct DirectShearResult {
   double mu_b_peak = 0.0;               // largest record during shear
   double x_star_at_peak = 0.0;
   double dilation_final = 0.0;          // z* at the end
+  ForceChainFigures force_chains;       // at the end of shear (force_chains.h); zero if interrupted
   std::int64_t escaped_particles = 0;
   bool interrupted = false;             // stopped by RunObserver::stop_requested
   double reequilibration_plate_change = 0.0;  // m, plate height after - before (0 if none)

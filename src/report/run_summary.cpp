@@ -4,7 +4,6 @@
 
 #include <cstdio>
 
-#include "protocol/force_chains.h"
 #include "report/atomic_file.h"
 #include "scene/scene_parser.h"
 
@@ -133,7 +132,7 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
   summary["packing_fraction"] = result.packing_fraction;
   summary["coordination_number"] = result.coordination_number;
   if (!result.interrupted) {  // the shear's last step
-    const protocol::ForceChainFigures chains = protocol::measure_force_chains(engine, result.mean_diameter);
+    const protocol::ForceChainFigures& chains = result.force_chains;
     summary["force_chains"] = {{"contacts", chains.contacts},
                                {"mean_force", chains.mean_force},
                                {"strong_fraction", chains.strong_fraction},
