@@ -53,5 +53,34 @@ TEST(CheckCommand, ShippedScenesPassAndPrintTheResolvedScene) {
   }
 }
 
+// Step counts that round to no step, overflow an int64, or an output interval longer than the
+// run: `check` refuses them as `run` does, each naming its pointer, before any step.
+TEST(CheckCommand, StepCountsThatVanishOrOverflowAreRefusedByCheckAndRun) {
+  const TempDirectory directory("check_steps");
+  const std::string tiny = testing_support::kTiny;
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {" --set /protocol/shear_velocity=1e30", "/protocol/shear_displacement: lasts"},
+      {" --set /numerics/dem/time_step_fraction=1e-300", "more than a run can count"},
+      {" --set /output/interval=100", "/output/interval: 100 s is longer than the whole run"}};
+  for (const auto& [set, message] : cases) {
+    const CommandResult check = run_shearbox("check " + tiny + set, directory.path());
+    EXPECT_EQ(check.exit_code, 2) << set << ": " << check.err;
+    EXPECT_NE(check.err.find(message), std::string::npos) << set << ": " << check.err;
+    const fs::path out = directory.path() / "out";
+    const CommandResult run = run_shearbox("run " + tiny + set + " --out '" + out.string() + "'", directory.path());
+    EXPECT_EQ(run.exit_code, 2) << set << ": " << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << set << ": " << run.err;
+    EXPECT_FALSE(fs::exists(out / "series.csv")) << set;
+  }
+}
+
+// /dev/zero as a scene reads without end: refused as not a regular file.
+TEST(CheckCommand, ADeviceAsTheSceneIsRefused) {
+  const TempDirectory directory("check_device");
+  const CommandResult result = run_shearbox("check /dev/zero", directory.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("not a regular file"), std::string::npos) << result.err;
+}
+
 }  // namespace
 }  // namespace shearbox

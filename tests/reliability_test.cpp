@@ -406,9 +406,9 @@ TEST(HostileInput, ParticlesBeyondTheMemoryAreRefusedAtOnceWithTheEstimate) {
                                    directory.path());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err.find("/particles: 1e+12 particles (2e+12 spheres) need an estimated 2.048e+15 bytes"),
-            std::string::npos)
+  EXPECT_NE(result.err.find("/particles: 1e+12 particles (2e+12 spheres) need an estimated "), std::string::npos)
       << result.err;
+  EXPECT_NE(result.err.find("(1024 bytes a sphere"), std::string::npos) << result.err;
   EXPECT_LT(seconds, 5.0);
   // The same count in the tiny box is refused by the fill estimate of scene validation.
   const auto unfit = run_shearbox("check " + kTiny + " --set /particles/count=1e12", directory.path());
@@ -418,9 +418,10 @@ TEST(HostileInput, ParticlesBeyondTheMemoryAreRefusedAtOnceWithTheEstimate) {
 
 TEST(HostileInput, TheMemoryEstimateCountsSpheresAndParticlesGivenByMass) {
   scene::SceneSpec scene = short_tiny();
-  EXPECT_EQ(protocol::estimate_particle_memory(scene).spheres, 76.0);  // 38 pairs
-  EXPECT_NO_THROW(protocol::check_particle_memory(scene, 76.0 * protocol::kBytesPerSphere));
-  EXPECT_THROW(protocol::check_particle_memory(scene, 75.0 * protocol::kBytesPerSphere), scene::SceneError);
+  const protocol::ParticleMemoryEstimate estimate = protocol::estimate_particle_memory(scene);
+  EXPECT_EQ(estimate.spheres, 76.0);  // 38 pairs
+  EXPECT_NO_THROW(protocol::check_particle_memory(scene, estimate.bytes));
+  EXPECT_THROW(protocol::check_particle_memory(scene, estimate.bytes - protocol::kBytesPerSphere), scene::SceneError);
   scene.particles[0].count.reset();
   scene.particles[0].total_mass = 1.0;  // kg: at least 1 / (mass of the largest pair) pairs
   EXPECT_GT(protocol::estimate_particle_memory(scene).particles, 1000.0);
@@ -442,6 +443,222 @@ TEST(HostileInput, TheFuzzCorpusParsesOrIsRefusedCleanly) {
     }
   }
   EXPECT_GE(inputs, 10u);
+}
+
+// A tiny initial size makes insertion's grid of cells a particle wide enormous: the estimate
+// counts it, so the run is refused at once instead of dying of std::bad_alloc.
+TEST(HostileInput, ATinyInitialSizeIsRefusedByTheMemoryEstimate) {
+  const TempDirectory directory("tiny_initial_size");
+  const auto result = run_shearbox("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) +
+                                       " --set /protocol/growth/initial_size_factor=1e-6",
+                                   directory.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("cells of the insertion grid"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(directory.path() / "out" / "series.csv"));
+}
+
+// /dev/zero as the checkpoint (a symlink to it): refused as not a regular file, not read forever.
+TEST(HostileInput, ACheckpointThatIsADeviceIsRefused) {
+  const TempDirectory directory("device_checkpoint");
+  const fs::path out = directory.path() / "out";
+  fs::create_directories(out);
+  write_file(out / "series.csv", "t,stage\n");
+  fs::create_symlink("/dev/zero", out / "checkpoint.json");
+  const auto result = run_shearbox("run " + kTiny + kBrief + " --out " + quoted(out.string()) + " --resume",
+                                   directory.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("not a regular file"), std::string::npos) << result.err;
+}
+
+// ---- One writer per folder -----------------------------------------------------------------
+
+// Runs `shearbox run tiny --out OUT ...` in the background until its series has a few rows;
+// returns its pid (the caller ends it).
+pid_t start_live_run(const fs::path& out, const fs::path& log) {
+  const pid_t pid = spawn_shearbox(run_arguments(out), log);
+  for (int i = 0; i < 60000 && series_rows(out / "series.csv") < 3; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return pid;
+}
+
+// A second run, a --resume and a --force on the folder of a live run are refused naming its pid,
+// and leave its files alone; the live run then finishes as if alone.
+TEST(RunFolder, ALiveRunsFolderIsRefusedToASecondRunAResumeAndAForceNamingItsPid) {
+  const TempDirectory directory("folder_live");
+  const fs::path out = directory.path() / "out";
+  const pid_t pid = start_live_run(out, directory.path() / "live.log");
+  ASSERT_GT(pid, 0);
+  const std::string holder = "pid " + std::to_string(pid);
+  for (const char* option : {"", " --resume", " --force"}) {
+    const auto second = run_shearbox("run " + kTiny + " --threads 1 --out " + quoted(out.string()) + option,
+                                     directory.path());
+    EXPECT_EQ(second.exit_code, 2) << option << ": " << second.err;
+    EXPECT_NE(second.err.find(holder), std::string::npos) << option << ": " << second.err;
+    EXPECT_TRUE(fs::exists(out / "series.csv")) << option;
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << read_text(directory.path() / "live.log");
+  const std::string series = read_text(out / "series.csv");
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\0'), 0);
+  EXPECT_EQ(series.find("t,stage", 1), std::string::npos);  // one header: one writer
+}
+
+// --resume without a checkpoint and --force remove the files the run wrote, not the user's.
+TEST(RunFolder, ResumeAndForceKeepTheUsersOwnFiles) {
+  const TempDirectory directory("folder_user_files");
+  const fs::path out = directory.path() / "out";
+  fs::create_directories(out / "vtk");
+  write_file(out / "series.csv", "t,stage\n0,gro");
+  write_file(out / "vtk" / "mine.pvsm", "<ParaView/>");
+  write_file(out / "vtk" / "particles_00000.vtk", "stale");
+  const auto resumed = run_shearbox("run " + kTiny + kBrief + " --out " + quoted(out.string()) + " --resume",
+                                    directory.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(read_text(out / "vtk" / "mine.pvsm"), "<ParaView/>");
+  EXPECT_FALSE(fs::exists(out / "vtk" / "particles_00000.vtk"));
+  const auto forced = run_shearbox("run " + kTiny + kBrief + " --out " + quoted(out.string()) + " --force",
+                                   directory.path());
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(read_text(out / "vtk" / "mine.pvsm"), "<ParaView/>");
+}
+
+// SIGHUP (a closed terminal, a dropped ssh) stops the run as SIGTERM does: exit 129, an
+// interrupted summary and a checkpoint, and --resume finishes it.
+TEST(RunCommandResume, SighupStopsTheRunLikeSigterm) {
+  const TempDirectory directory("resume_hup");
+  const fs::path out = directory.path() / "out";
+  const pid_t pid = spawn_shearbox(run_arguments(out), directory.path() / "hup.log");
+  ASSERT_GT(pid, 0);
+  const int status = signal_when(pid, SIGHUP, [&] { return series_rows(out / "series.csv") >= 3; });
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal, not stopped";
+  EXPECT_EQ(WEXITSTATUS(status), 129) << read_text(directory.path() / "hup.log");
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "summary.json"))["interrupted"], true);
+  EXPECT_TRUE(fs::exists(out / "checkpoint.json"));
+}
+
+// ---- Checkpoints that vouch for themselves and for the series ------------------------------
+
+// One changed digit anywhere in a checkpoint (here in the engine's state, where every field
+// still reads) is refused by its checksum.
+TEST(Checkpoint, AChangedDigitIsRefusedByTheChecksum) {
+  const TinyRun stopped = run_tiny(short_tiny(), 0.0, 50);
+  ASSERT_EQ(stopped.checkpoints.size(), 1u);
+  nlohmann::ordered_json json = nlohmann::ordered_json::parse(stopped.checkpoints[0].text);  // keys kept in order
+  ASSERT_NO_THROW(report::parse_run_checkpoint(json.dump()));
+  json["engine"]["position"][3][2] = json["engine"]["position"][3][2].get<double>() * (1.0 + 1e-9);
+  try {
+    report::parse_run_checkpoint(json.dump());
+    FAIL() << "a changed checkpoint was read";
+  } catch (const scene::SceneError& error) {
+    EXPECT_NE(std::string(error.what()).find("/checksum"), std::string::npos) << error.what();
+  }
+}
+
+// A series changed within the bytes a checkpoint counted is refused by --resume (exit 2), not
+// continued into a mix of two runs.
+TEST(RunCommandResume, ASeriesChangedBeforeItsCheckpointIsRefused) {
+  const TempDirectory directory("resume_changed_series");
+  const fs::path out = directory.path() / "out";
+  const pid_t pid = spawn_shearbox(run_arguments(out), directory.path() / "terminated.log");
+  ASSERT_GT(pid, 0);
+  const int status = signal_when(pid, SIGTERM, [&] { return series_rows(out / "series.csv") >= 3; });
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 143);
+  std::string series = read_text(out / "series.csv");
+  const std::size_t second_row = series.find('\n', series.find('\n') + 1) + 1;
+  series[second_row] = series[second_row] == '1' ? '2' : '1';  // the time of the second row
+  write_file(out / "series.csv", series);
+  const auto resumed = run_shearbox("run " + kTiny + " --threads 1 --out " + quoted(out.string()) + " --resume",
+                                    directory.path());
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.err;
+  EXPECT_NE(resumed.err.find("not those the checkpoint counted"), std::string::npos) << resumed.err;
+}
+
+// ---- What is checked before the first step --------------------------------------------------
+
+// A packing of another scene (fewer bodies) is refused by --from-state, naming the state file.
+TEST(RunCommand, AStateOfAnotherSceneIsRefused) {
+  const TempDirectory directory("from_state_other");
+  const fs::path state = directory.path() / "state.json";
+  const auto saved = run_shearbox("run " + kTiny + kBrief + " --set /particles/count=20 --out " +
+                                      quoted((directory.path() / "small").string()) + " --save-state " +
+                                      quoted(state.string()),
+                                  directory.path());
+  ASSERT_EQ(saved.exit_code, 0) << saved.err;
+  const auto refused = run_shearbox("run " + kTiny + kBrief + " --out " + quoted((directory.path() / "out").string()) +
+                                        " --from-state " + quoted(state.string()),
+                                    directory.path());
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("/packing_identity"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("20 bodies"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(directory.path() / "out" / "series.csv"));
+  const auto same = run_shearbox("run " + kTiny + kBrief + " --set /particles/count=20 --out " +
+                                     quoted((directory.path() / "same").string()) + " --from-state " +
+                                     quoted(state.string()),
+                                 directory.path());
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+}
+
+// --save-state into a folder that does not exist is refused before growth, not after loading.
+TEST(RunCommand, AnUnwritableSaveStateIsRefusedBeforeTheFirstStep) {
+  const TempDirectory directory("save_state_unwritable");
+  const fs::path out = directory.path() / "out";
+  const auto result = run_shearbox("run " + kTiny + " --out " + quoted(out.string()) + " --save-state " +
+                                       quoted((directory.path() / "no" / "such" / "state.json").string()),
+                                   directory.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("--save-state"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(out / "series.csv"));
+}
+
+TEST(RunCommand, ANanCheckpointIntervalIsRefused) {
+  const TempDirectory directory("checkpoint_nan");
+  const auto result = run_shearbox("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) +
+                                       " --checkpoint-every nan",
+                                   directory.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("--checkpoint-every"), std::string::npos) << result.err;
+}
+
+// The tiny scene's 76 spheres are too few to share out: the summary says 1 thread ran, not the
+// 2 asked for.
+TEST(RunCommand, TheSummaryReportsTheThreadsThatRan) {
+  const TempDirectory directory("threads_used");
+  const fs::path out = directory.path() / "out";
+  const auto result = run_shearbox("run " + kTiny + kBrief + " --threads 2 --out " + quoted(out.string()),
+                                   directory.path());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "summary.json"))["threads"], 1);
+}
+
+// ---- The physics does not depend on the output interval ---------------------------------------
+
+// The escape check and loading's convergence run on their own cadence: a record interval four
+// times coarser writes fewer rows but gives the same run (the figures taken over steps, not
+// over records, bit for bit).
+TEST(DirectShearCadence, TwoOutputIntervalsGiveTheSameRun) {
+  auto run_with_interval = [](const std::string& interval) {
+    scene::SceneSpec scene = scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/tiny.json",
+                                               {{"/protocol/shear_displacement", "0.001"},
+                                                {"/protocol/average_window", "[2e-4, 8e-4]"},
+                                                {"/output/interval", interval}});
+    return run_tiny(scene, 0.0, 0);
+  };
+  const TinyRun fine = run_with_interval("1e-3");
+  const TinyRun coarse = run_with_interval("4e-3");
+  EXPECT_GT(fine.records.size(), coarse.records.size());
+  const auto& a = fine.result;
+  const auto& b = coarse.result;
+  for (std::size_t s = 0; s < a.stages.size(); ++s) EXPECT_EQ(a.stages[s].steps, b.stages[s].steps) << "stage " << s;
+  EXPECT_EQ(a.loading_converged, b.loading_converged);
+  EXPECT_EQ(a.plate_z_after_loading, b.plate_z_after_loading);
+  EXPECT_EQ(a.packing_fraction, b.packing_fraction);
+  EXPECT_EQ(a.coordination_number, b.coordination_number);
+  EXPECT_EQ(a.mu_b_mean, b.mu_b_mean);
+  EXPECT_EQ(a.dilation_final, b.dilation_final);
+  EXPECT_EQ(a.escaped_particles, b.escaped_particles);
 }
 
 }  // namespace

@@ -266,9 +266,36 @@ INSTANTIATE_TEST_SUITE_P(
                  "/numerics/bullet/friction_directions", "must be 1 or 2 (got 3)"},
         BadInput{"BulletContactChoice", {{"/numerics/bullet/contact", "spongy"}}, "/numerics/bullet/contact",
                  "must be one of \"rigid\", \"soft\" (got \"spongy\")"},
+        BadInput{"MasslessPlate", {{"/shear_box/plate_mass", "0"}}, "/shear_box/plate_mass", "must be > 0 (got 0)"},
+        BadInput{"ShearLongerThanTheBox", {{"/protocol/shear_displacement", "0.05"}}, "/protocol/shear_displacement",
+                 "must be shorter than the box, /shear_box/length 0.05 m (got 0.05)"},
+        BadInput{"AlphaUnderflowingEveryLength", {{"/scale/alpha", "5e-324"}}, "/scale/alpha",
+                 "makes the smallest sphere"},
+        BadInput{"AlphaOverflowingTheBox", {{"/scale/alpha", "1e300"}}, "/scale/alpha", "makes the box"},
+        BadInput{"VoxelsBeyondAGigavoxel", {{"/numerics/dem/voxel_resolution", "1e6"}},
+                 "/numerics/dem/voxel_resolution", "must be in [4, 1000]"},
         BadInput{"BulletUnknownKey", {{"/numerics/bullet/iterations", "10"}}, "/numerics/bullet/iterations",
                  "unknown key (accepted keys: time_step, solver_iterations, split_impulse"}),
     [](const testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
+
+// A key given twice in one object is refused naming it, not silently the last one winning.
+TEST(SceneBadInputs, DuplicateKeyIsRefusedNamingIt) {
+  std::string json = kBaseScene;
+  json.replace(json.find("\"count\": 10"), 11, "\"count\": 10, \"count\": 20");
+  expect_issue(json, {}, "/particles/count", "duplicate key \"count\": /particles gives it twice");
+  std::string in_array = kBaseScene;
+  in_array.replace(in_array.find("\"friction\": 0.6"), 15, "\"friction\": 0.6, \"friction\": 0.1");
+  expect_issue(in_array, {}, "/interactions/1/friction", "duplicate key");
+}
+
+// 60,000 nested arrays would exhaust the stack: refused at the depth bound, naming where.
+TEST(SceneBadInputs, DeepNestingIsRefusedAtTheBound) {
+  const std::string json = "{\"seed\": " + std::string(60000, '[') + std::string(60000, ']') + "}";
+  const auto texts = issue_texts(json);
+  ASSERT_EQ(texts.size(), 1u);
+  EXPECT_NE(texts[0].find("nested more than 64"), std::string::npos) << texts[0];
+  EXPECT_EQ(texts[0].rfind("/seed/0/0/", 0), 0u) << texts[0].substr(0, 80);
+}
 
 TEST(SceneBadInputs, RequiredKeyMissing) {
   expect_issue(R"({"protocol": {"type": "free"}})", {}, "/protocol/duration", "is required");

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <thread>
 
 #include "cli_test_support.h"
 #include "report/study_spec.h"
@@ -229,6 +231,54 @@ TEST(SweepCommand, SigtermStopsTheMembersAndARerunContinuesThem) {
   for (const char* name : {"p00_seed1", "p00_seed2", "p00_seed3"})
     EXPECT_TRUE(report::member_finished(out / "members" / name)) << name;
   EXPECT_NE(read_text(out / "logs/p00_seed1.log").find("interrupted"), std::string::npos);
+}
+
+// A rerun after the study's scene changed would mix two scenes in one table: refused naming the
+// members, unless --force, which reruns them afresh.
+TEST(SweepCommand, ARerunAfterTheSceneChangedIsRefusedUnlessForced) {
+  TempDirectory temp("sweep_changed");
+  const fs::path study = write_tiny_study(temp.path(), R"({"/protocol/normal_load": [31.25]})");
+  const fs::path out = temp.path() / "out";
+  const std::string command = "sweep '" + study.string() + "' --out '" + out.string() + "' --jobs 2";
+  ASSERT_EQ(run_shearbox(command, temp.path()).exit_code, 0);
+  std::string scene = read_text(temp.path() / "tiny_scene.json");
+  ASSERT_NE(scene.find("\"restitution\": 0.7"), std::string::npos);
+  scene.replace(scene.find("\"restitution\": 0.7"), 18, "\"restitution\": 0.6");
+  std::ofstream(temp.path() / "tiny_scene.json") << scene;
+  const auto refused = run_shearbox(command, temp.path());
+  EXPECT_EQ(refused.exit_code, 2) << refused.out << refused.err;
+  EXPECT_NE(refused.err.find("p00_seed1, p00_seed2, p00_seed3 changed"), std::string::npos) << refused.err;
+  const auto forced = run_shearbox(command + " --force", temp.path());
+  ASSERT_EQ(forced.exit_code, 0) << forced.out << forced.err;
+  EXPECT_NE(forced.out.find("start p00_seed1"), std::string::npos) << forced.out;
+  EXPECT_EQ(forced.out.find("already finished"), std::string::npos) << forced.out;
+  EXPECT_EQ(run_shearbox(command, temp.path()).exit_code, 0);  // recorded: the same scene now
+}
+
+// kill -9 of a sweep takes its running member with it: no orphan goes on writing the folder a
+// rerun would resume.
+TEST(SweepCommand, AKilledSweepLeavesNoMemberRunning) {
+  TempDirectory temp("sweep_killed");
+  const fs::path study = write_tiny_study(
+      temp.path(), R"({"/protocol/shear_displacement": [0.003], "/protocol/shear_velocity": [0.0015]})");
+  const fs::path out = temp.path() / "out";
+  const fs::path member = out / "members/p00_seed1";
+  const std::string script = std::string("'") + SHEARBOX_EXECUTABLE + "' sweep '" + study.string() + "' --out '" +
+                             out.string() + "' >/dev/null 2>&1 & pid=$!; for i in $(seq 600); do [ -e '" +
+                             (member / "series.csv").string() + "' ] && break; sleep 0.1; done; sleep 0.3; " +
+                             "kill -KILL $pid; wait $pid; exit 0";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const std::string holder = read_text(member / "run.lock");
+  ASSERT_FALSE(holder.empty()) << "the member never locked its folder";
+  const std::string stat = "/proc/" + holder.substr(0, holder.find('\n')) + "/stat";
+  // Gone (or a zombie waiting for init to reap it) within a few seconds.
+  auto alive = [&] {
+    const std::string text = read_text(stat);
+    const std::size_t paren = text.rfind(')');
+    return !text.empty() && paren != std::string::npos && text.compare(paren + 2, 1, "Z") != 0;
+  };
+  for (int i = 0; i < 50 && alive(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_FALSE(alive()) << "member " << holder << " outlived its sweep";
 }
 
 #ifdef SHEARBOX_MPIEXEC

@@ -1,10 +1,15 @@
 // `shearbox check SCENE [--set P=V]...`: validates a scene and prints it resolved (defaults
 // filled in, similarity scale applied). A bad scene throws SceneError, which main turns into
-// exit code 2 with one line per issue on stderr.
+// exit code 2 with one line per issue on stderr. A direct-shear scene is also built on the DEM
+// engine, as `run` builds it, for the checks that need its time step (the step counts), so
+// `check` refuses what `run` refuses.
 #include <iostream>
 #include <memory>
 
+#include "cli/backends.h"
 #include "cli/commands.h"
+#include "protocol/direct_shear_setup.h"
+#include "protocol/step_counts.h"
 
 namespace shearbox::cli {
 
@@ -21,6 +26,10 @@ void add_check_command(CLI::App& app, int& exit_code) {
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] {
     const scene::SceneSpec scene = scene::load_scene(options->scene_path, to_overrides(options->overrides));
+    if (scene.protocol.type == scene::ProtocolType::direct_shear) {
+      const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
+      protocol::check_step_counts(scene, make_engine("dem", world.built.world, scene, 1)->time_step());
+    }
     std::cout << scene::print_scene(scene) << '\n';
     exit_code = kExitOk;
   });

@@ -15,6 +15,9 @@ namespace shearbox::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNumericalFailure = 3;
+// An exception no command expected (out of memory, a logic error): a bug, not bad input (70 is
+// EX_SOFTWARE of sysexits.h).
+inline constexpr int kExitInternalError = 70;
 
 // Adds `--set POINTER=VALUE` (repeatable) to a subcommand.
 void add_override_option(CLI::App& command, std::vector<std::string>& overrides);

@@ -15,6 +15,7 @@ extern "C" void record_signal(int signal_number) { g_signal.store(signal_number)
 const std::atomic<int>& install_interrupt_handlers() {
   std::signal(SIGINT, record_signal);
   std::signal(SIGTERM, record_signal);
+  std::signal(SIGHUP, record_signal);  // a closed terminal or a dropped ssh: stop as for SIGTERM
   return g_signal;
 }
 

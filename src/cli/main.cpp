@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 
 #include "cli/commands.h"
 #include "protocol/engine.h"
@@ -30,9 +31,18 @@ int main(int argc, char** argv) {
   } catch (const shearbox::protocol::NumericalFailure& error) {
     std::fprintf(stderr, "error: %s\n", error.what());
     return shearbox::cli::kExitNumericalFailure;
-  } catch (const std::exception& error) {
+  } catch (const std::invalid_argument& error) {  // a refused option, folder or file
     std::fprintf(stderr, "error: %s\n", error.what());
     return shearbox::cli::kExitBadInput;
+  } catch (const std::runtime_error& error) {  // a file that cannot be read or written (disk full)
+    std::fprintf(stderr, "error: %s\n", error.what());
+    return shearbox::cli::kExitBadInput;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "internal error: %s (a bug in shearbox, not in the input)\n", error.what());
+    return shearbox::cli::kExitInternalError;
+  } catch (...) {
+    std::fprintf(stderr, "internal error: an unknown exception (a bug in shearbox, not in the input)\n");
+    return shearbox::cli::kExitInternalError;
   }
   return exit_code;
 }

@@ -1,9 +1,11 @@
 // shearbox run SCENE [--backend dem] --out DIR: one run of the scene's protocol, with the rules
 // of the output folder (report/run_directory.h) and the checkpoints of a direct-shear run.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "cli/backends.h"
@@ -12,6 +14,7 @@
 #include "protocol/direct_shear_setup.h"
 #include "protocol/free_protocol.h"
 #include "protocol/particle_memory.h"
+#include "protocol/step_counts.h"
 #include "protocol/world_builder.h"
 #include "report/atomic_file.h"
 #include "report/output_writer.h"
@@ -19,6 +22,7 @@
 #include "report/run_directory.h"
 #include "report/run_summary.h"
 #include "scene/json_reader.h"
+#include "scene/packing_state.h"
 #include "scene/scene_error.h"
 
 namespace shearbox::cli {
@@ -45,58 +49,8 @@ std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& regio
           Eigen::Vector3d(region[1][0], region[1][1], region[1][2])};
 }
 
-// Each returns true when an interrupt stopped the run.
-bool run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
-  protocol::check_particle_memory(scene);
-  protocol::BuiltWorld built = protocol::build_world(scene);
-  clump::Random random(scene.seed);
-  for (std::size_t p = 0; p < scene.particles.size(); ++p)
-    protocol::insert_population(scene, p, to_region(*scene.particles[p].insertion_region), 1.0, random, built);
-  const auto engine = make_engine(options.backend, built.world, scene, options.threads);
-  report::OutputWriter writer(options.out_directory, scene, built);
-  writer.set_stop_flag(&install_interrupt_handlers());
-  if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
-  const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
-  writer.finish();
-  report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
-  return result.interrupted;
-}
-
 std::string checkpoint_path(const RunOptions& options) {
   return options.out_directory + "/" + report::kCheckpointFile;
-}
-
-bool run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene,
-                               const report::RunCheckpoint* resume) {
-  std::optional<scene::PackingState> state;
-  if (!options.from_state_path.empty()) state = scene::load_packing_state(options.from_state_path);
-  const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, state ? &*state : nullptr);
-  const auto engine = make_engine(options.backend, world.built.world, scene, options.threads);
-  protocol::DirectShearOptions shear_options = protocol::prepare_engine(*engine, world, scene);
-  if (!options.save_state_path.empty())
-    shear_options.after_loading = [&](const protocol::Engine& loaded, double plate_velocity) {
-      report::write_file_atomically(options.save_state_path,
-                                    scene::print_packing_state(protocol::packing_state(loaded, world, scene, plate_velocity)));
-    };
-  report::OutputWriter writer(options.out_directory, scene, world.built, resume ? &resume->outputs : nullptr);
-  writer.set_stop_flag(&install_interrupt_handlers());
-  if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
-  const std::string hash = scene::scene_hash(scene);
-  shear_options.checkpoint_every = options.checkpoint_every;
-  shear_options.write_checkpoint = [&](const protocol::DirectShearCheckpoint& shear) {
-    const report::RunCheckpoint checkpoint{hash, engine->backend_name(), state.has_value(), writer.mark(), shear};
-    report::write_file_atomically(checkpoint_path(options), report::print_run_checkpoint(checkpoint));
-  };
-  if (resume) shear_options.resume = &resume->shear;
-  const protocol::DirectShearResult result =
-      protocol::run_direct_shear(*engine, world.built, world.walls, scene, shear_options, writer);
-  writer.finish();
-  report::write_summary(options.out_directory, report::direct_shear_summary(result, *engine, scene));
-  if (result.interrupted)
-    std::fprintf(stderr, "interrupted: %s written; continue with --resume\n", checkpoint_path(options).c_str());
-  else
-    std::filesystem::remove(checkpoint_path(options));  // a finished run needs none
-  return result.interrupted;
 }
 
 // The checkpoint of an unfinished run in the folder, checked against this run; nullopt (the run
@@ -137,16 +91,19 @@ std::optional<report::RunCheckpoint> checkpoint_to_resume(const RunOptions& opti
   return checkpoint;
 }
 
-// What the folder holds decides whether the run goes ahead, continues, or is refused.
-// Returns false when there is nothing to do (--resume on a finished run).
-bool prepare_out_directory(const RunOptions& options, const scene::SceneSpec& scene,
-                           std::optional<report::RunCheckpoint>& resume) {
+// Locks the folder (one writer per folder, to the process's end: a second run, --resume or
+// --force on a live run's folder is refused naming the holder), then what it holds decides
+// whether the run goes ahead, continues, or is refused. Returns the lock, or nullptr when there
+// is nothing to do (--resume on a finished run).
+std::unique_ptr<report::RunFolderLock> prepare_out_directory(const RunOptions& options, const scene::SceneSpec& scene,
+                                                             std::optional<report::RunCheckpoint>& resume) {
   const std::string& out = options.out_directory;
+  auto lock = std::make_unique<report::RunFolderLock>(out, "--out");
   switch (report::run_folder_state(out)) {
     case report::RunFolderState::finished:
       if (options.resume) {
         std::fprintf(stderr, "--resume: %s holds a finished run; nothing to do\n", out.c_str());
-        return false;
+        return nullptr;
       }
       if (!options.force)
         throw std::invalid_argument("--out " + out + ": holds a finished run (summary.json); pass --force to overwrite it");
@@ -167,8 +124,64 @@ bool prepare_out_directory(const RunOptions& options, const scene::SceneSpec& sc
       if (options.resume) std::fprintf(stderr, "--resume: %s holds no run: starting one\n", out.c_str());
       break;
   }
-  std::filesystem::create_directories(out);
-  return true;
+  return lock;
+}
+
+// Each builds the world and the engine (every check that needs the time step is done), then
+// prepares the folder, runs and writes; returns the exit code.
+int run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
+  protocol::check_particle_memory(scene);
+  protocol::BuiltWorld built = protocol::build_world(scene);
+  clump::Random random(scene.seed);
+  for (std::size_t p = 0; p < scene.particles.size(); ++p)
+    protocol::insert_population(scene, p, to_region(*scene.particles[p].insertion_region), 1.0, random, built);
+  const auto engine = make_engine(options.backend, built.world, scene, options.threads);
+  std::optional<report::RunCheckpoint> no_checkpoint;
+  const auto lock = prepare_out_directory(options, scene, no_checkpoint);
+  if (!lock) return kExitOk;
+  report::OutputWriter writer(options.out_directory, scene, built);
+  writer.set_stop_flag(&install_interrupt_handlers());
+  if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
+  const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
+  writer.finish();
+  report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
+  return result.interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
+}
+
+int run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene,
+                              const std::optional<scene::PackingState>& state) {
+  const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, state ? &*state : nullptr);
+  const auto engine = make_engine(options.backend, world.built.world, scene, options.threads);
+  protocol::check_step_counts(scene, engine->time_step());
+  protocol::DirectShearOptions shear_options = protocol::prepare_engine(*engine, world, scene);
+  std::optional<report::RunCheckpoint> resumed;
+  const auto lock = prepare_out_directory(options, scene, resumed);
+  if (!lock) return kExitOk;
+  const report::RunCheckpoint* resume = resumed ? &*resumed : nullptr;
+  if (!options.save_state_path.empty())
+    shear_options.after_loading = [&](const protocol::Engine& loaded, double plate_velocity) {
+      report::write_file_atomically(options.save_state_path,
+                                    scene::print_packing_state(protocol::packing_state(loaded, world, scene, plate_velocity)));
+    };
+  report::OutputWriter writer(options.out_directory, scene, world.built, resume ? &resume->outputs : nullptr);
+  writer.set_stop_flag(&install_interrupt_handlers());
+  if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
+  const std::string hash = scene::scene_hash(scene);
+  shear_options.checkpoint_every = options.checkpoint_every;
+  shear_options.write_checkpoint = [&](const protocol::DirectShearCheckpoint& shear) {
+    const report::RunCheckpoint checkpoint{hash, engine->backend_name(), state.has_value(), writer.mark(), shear};
+    report::write_file_atomically(checkpoint_path(options), report::print_run_checkpoint(checkpoint));
+  };
+  if (resume) shear_options.resume = &resume->shear;
+  const protocol::DirectShearResult result =
+      protocol::run_direct_shear(*engine, world.built, world.walls, scene, shear_options, writer);
+  writer.finish();
+  report::write_summary(options.out_directory, report::direct_shear_summary(result, *engine, scene));
+  if (result.interrupted)
+    std::fprintf(stderr, "interrupted: %s written; continue with --resume\n", checkpoint_path(options).c_str());
+  else
+    std::filesystem::remove(checkpoint_path(options));  // a finished run needs none
+  return result.interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
 }
 
 // The exit code.
@@ -181,11 +194,13 @@ int run(const RunOptions& options) {
     throw std::invalid_argument("--save-state/--from-state: only the direct_shear protocol has a loaded packing");
   if (options.checkpoint_every > 0.0 && free)
     throw std::invalid_argument("--checkpoint-every: only the direct_shear protocol writes checkpoints");
-  std::optional<report::RunCheckpoint> resume;
-  if (!prepare_out_directory(options, scene, resume)) return kExitOk;
-  const bool interrupted = free ? run_free_protocol(options, scene)
-                                : run_direct_shear_protocol(options, scene, resume ? &*resume : nullptr);
-  return interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
+  if (!options.save_state_path.empty()) report::check_writable(options.save_state_path, "--save-state");
+  std::optional<scene::PackingState> state;
+  if (!options.from_state_path.empty()) {
+    state = scene::load_packing_state(options.from_state_path);
+    scene::check_packing_identity(*state, scene, options.from_state_path);
+  }
+  return free ? run_free_protocol(options, scene) : run_direct_shear_protocol(options, scene, state);
 }
 
 }  // namespace
@@ -214,7 +229,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_option("--checkpoint-every", options->checkpoint_every,
                       "Write DIR/checkpoint.json every T simulated seconds (direct_shear; one is also written "
                       "on an interrupt)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            double seconds = 0.0;
+            const bool positive = CLI::detail::lexical_cast(text, seconds) && std::isfinite(seconds) && seconds > 0.0;
+            return positive ? std::string() : "must be a finite number of seconds > 0 (got " + text + ")";
+          },
+          "POSITIVE"));
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] { exit_code = run(*options); });
 }

@@ -25,6 +25,7 @@
 #include "cli/commands.h"
 #include "cli/interrupts.h"
 #include "report/atomic_file.h"
+#include "report/run_directory.h"
 #include "report/study_spec.h"
 #include "report/subprocess.h"
 #include "report/sweep_report.h"
@@ -52,12 +53,14 @@ struct SweepOptions {
   std::string study_path;
   std::string out_directory;
   int jobs = 1;
+  bool force = false;  // rerun the members whose scene changed since they ran
 };
 
 // What a member's figures need from its resolved scene.
 struct MemberScene {
   std::array<double, 2> average_window{};  // m
   double box_area = 0.0;                   // m^2
+  std::string hash;                        // scene::scene_hash of the resolved scene
 };
 
 // Loads every member's scene (base + overrides) so a bad override stops the sweep before any run.
@@ -70,7 +73,8 @@ std::vector<MemberScene> check_member_scenes(const report::StudySpec& study,
       const scene::SceneSpec spec = scene::load_scene(study.scene_path.string(), to_overrides(member.set_arguments));
       if (spec.protocol.type != scene::ProtocolType::direct_shear || !spec.shear_box)
         throw scene::SceneError(std::vector<scene::SceneIssue>{{"/scene", "a sweep's figures need a direct_shear scene"}});
-      scenes.push_back({spec.protocol.average_window, spec.shear_box->length * spec.shear_box->width});
+      scenes.push_back(
+          {spec.protocol.average_window, spec.shear_box->length * spec.shear_box->width, scene::scene_hash(spec)});
     } catch (const scene::SceneError& error) {
       for (const auto& issue : error.issues())
         issues.push_back({issue.pointer, issue.reason + " (member " + member.name + ", scene " +
@@ -82,16 +86,25 @@ std::vector<MemberScene> check_member_scenes(const report::StudySpec& study,
   return scenes;
 }
 
-// The members' arguments as JSON: what makes two sweeps into one DIR the same sweep.
-nlohmann::json describe_sweep(const report::StudySpec& study, const std::vector<report::StudyMember>& members) {
+// The members' arguments as JSON: what makes two sweeps into one DIR the same sweep; and, under
+// "scene_hashes", each member's resolved scene, which tells a changed scene file from the same.
+nlohmann::json describe_sweep(const report::StudySpec& study, const std::vector<report::StudyMember>& members,
+                              const std::vector<MemberScene>& scenes) {
   nlohmann::json description{
       {"scene", study.scene_path.string()}, {"backend", study.backend}, {"run_arguments", study.run_arguments}};
-  for (const auto& member : members) description["members"][member.name] = member.set_arguments;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    description["members"][members[m].name] = members[m].set_arguments;
+    description["scene_hashes"][members[m].name] = scenes[m].hash;
+  }
   return description;
 }
 
-void claim_directory(const fs::path& directory, const nlohmann::json& description, bool write) {
+// Claims DIR for this sweep (refusing another sweep's) and returns the members whose scene hash
+// differs from the one recorded when they ran: refused unless `force`, then rerun afresh.
+std::vector<std::string> claim_directory(const fs::path& directory, const nlohmann::json& description, bool force,
+                                         bool write) {
   const fs::path record = directory / "sweep.json";
+  std::vector<std::string> changed;
   if (fs::exists(record)) {
     nlohmann::json existing;
     try {
@@ -99,13 +112,29 @@ void claim_directory(const fs::path& directory, const nlohmann::json& descriptio
     } catch (const nlohmann::json::exception&) {
       // An unreadable record is not this sweep's: refused below like another one.
     }
-    if (existing != description)
+    nlohmann::json recorded_hashes = existing.is_object() ? existing["scene_hashes"] : nlohmann::json();
+    if (existing.is_object()) existing.erase("scene_hashes");
+    nlohmann::json arguments = description;
+    arguments.erase("scene_hashes");
+    if (existing != arguments)
       throw std::invalid_argument("--out: " + directory.string() +
                                   " holds another sweep (its sweep.json lists other members or arguments); "
                                   "choose another folder");
-    return;
+    // A record without hashes (an older shearbox) vouches for nothing: it is completed below.
+    for (const auto& [name, hash] : description["scene_hashes"].items())
+      if (recorded_hashes.is_object() && recorded_hashes.contains(name) && recorded_hashes[name] != hash)
+        changed.push_back(name);
+    if (!changed.empty() && !force)
+      throw std::invalid_argument(fmt::format(
+          "--out: {}: the scene of member{} {} changed since {} ran (scene_hash {} recorded, {} now); "
+          "pass --force to rerun {}, or choose another folder",
+          directory.string(), changed.size() > 1 ? "s" : "", fmt::join(changed, ", "),
+          changed.size() > 1 ? "they" : "it", recorded_hashes[changed.front()].dump(),
+          description["scene_hashes"][changed.front()].dump(), changed.size() > 1 ? "them" : "it"));
+    if (recorded_hashes == description["scene_hashes"]) return changed;
   }
   if (write) report::write_file_atomically(record.string(), description.dump(2) + "\n");
+  return changed;
 }
 
 // One member running as a child process.
@@ -124,14 +153,17 @@ std::string expand_placeholders(std::string text, const std::vector<std::pair<st
 }
 
 // Starts `shearbox run` for the member; an unfinished run in its folder is continued (--resume)
-// and its log appended to.
-pid_t spawn_member(const report::StudySpec& study, const report::StudyMember& member, const fs::path& directory) {
+// and its log appended to, unless `afresh` (its scene changed: --force). The member dies with
+// the sweep, so no orphan writes on after a `kill -9` of the sweep.
+pid_t spawn_member(const report::StudySpec& study, const report::StudyMember& member, const fs::path& directory,
+                   bool afresh) {
   const fs::path out = directory / "members" / member.name;
   const fs::path log = directory / "logs" / (member.name + ".log");
-  const bool resume = fs::exists(out);
+  const bool resume = fs::exists(out) && !afresh;
   std::vector<std::string> argv{"/proc/self/exe", "run", study.scene_path.string(), "--out", out.string(),
                                 "--backend", study.backend};
   if (resume) argv.push_back("--resume");
+  if (afresh) argv.push_back("--force");
   for (const std::string& argument : study.run_arguments)
     argv.push_back(expand_placeholders(argument, {{"{seed}", std::to_string(member.seed)},
                                                   {"{dir}", directory.string()},
@@ -145,6 +177,7 @@ pid_t spawn_member(const report::StudySpec& study, const report::StudyMember& me
   options.append_output = resume;
   options.stderr_to_stdout = true;
   options.stdin_from_null = true;
+  options.die_with_parent = true;
   try {
     return report::spawn_process(argv, options);
   } catch (const std::runtime_error& error) {
@@ -159,7 +192,7 @@ MemberOutcome outcome_of(int status, double wall_time_s) {
   if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
   if (outcome.exit_code == kExitOk) {
     outcome.status = MemberStatus::finished;
-  } else if (outcome.exit_code == 130 || outcome.exit_code == 143 || WIFSIGNALED(status)) {
+  } else if (outcome.exit_code == 129 || outcome.exit_code == 130 || outcome.exit_code == 143 || WIFSIGNALED(status)) {
     outcome.status = MemberStatus::interrupted;
   } else {
     outcome.status = MemberStatus::failed;
@@ -171,7 +204,8 @@ MemberOutcome outcome_of(int status, double wall_time_s) {
 // running members, waits for them, starts no other. `on_done(member)` follows each member's end.
 template <typename OnDone>
 void run_members(const report::StudySpec& study, const std::vector<report::StudyMember>& members,
-                 const std::vector<std::size_t>& mine, const fs::path& directory, int jobs, const std::string& rank_tag,
+                 const std::vector<std::size_t>& mine, const std::vector<bool>& afresh, const fs::path& directory,
+                 int jobs, const std::string& rank_tag,
                  std::vector<MemberOutcome>& outcomes, const std::atomic<int>& stop, OnDone&& on_done) {
   std::vector<RunningMember> running;
   std::size_t next = 0;
@@ -186,7 +220,7 @@ void run_members(const report::StudySpec& study, const std::vector<report::Study
       std::cout << fmt::format("sweep{}: start {} ({})", rank_tag, members[m].name,
                                study.points[members[m].point].label())
                 << std::endl;
-      running.push_back({m, spawn_member(study, members[m], directory), Clock::now()});
+      running.push_back({m, spawn_member(study, members[m], directory, afresh[m]), Clock::now()});
       continue;
     }
     if (stop.load() != 0 && running.empty()) break;
@@ -304,7 +338,19 @@ int sweep(const SweepOptions& options) {
   const fs::path directory = options.out_directory;
   fs::create_directories(directory / "members");
   fs::create_directories(directory / "logs");
-  claim_directory(directory, describe_sweep(study, members), ranks.rank() == 0);
+  const std::vector<std::string> changed =
+      claim_directory(directory, describe_sweep(study, members, scenes), options.force, ranks.rank() == 0);
+  std::vector<bool> afresh(members.size(), false);
+  std::vector<std::string> live;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    afresh[m] = std::find(changed.begin(), changed.end(), members[m].name) != changed.end();
+    if (report::run_folder_locked((directory / "members" / members[m].name).string())) live.push_back(members[m].name);
+  }
+  if (!live.empty())
+    throw std::invalid_argument(fmt::format("--out: {}: member{} {} still running (another sweep's process holds {}); "
+                                            "wait for it to end or stop it, then rerun",
+                                            directory.string(), live.size() > 1 ? "s are" : " is",
+                                            fmt::join(live, ", "), report::kLockFile));
 
   // This rank's members; finished ones are kept as they are.
   std::vector<MemberOutcome> outcomes(members.size());
@@ -312,7 +358,7 @@ int sweep(const SweepOptions& options) {
   for (std::size_t m = 0; m < members.size(); ++m) {
     if (static_cast<int>(m % static_cast<std::size_t>(ranks.size())) != ranks.rank()) continue;
     mine.push_back(m);
-    if (report::member_finished(directory / "members" / members[m].name)) {
+    if (!afresh[m] && report::member_finished(directory / "members" / members[m].name)) {
       outcomes[m] = report::read_exit_record(directory / "logs" / (members[m].name + ".json")).value_or(MemberOutcome{});
       outcomes[m].status = MemberStatus::finished;
       outcomes[m].exit_code = kExitOk;
@@ -333,7 +379,7 @@ int sweep(const SweepOptions& options) {
     report::write_sweep_table(directory / "table.csv", study, members, outcomes);
   };
   const std::string rank_tag = ranks.size() > 1 ? fmt::format(" [rank {}]", ranks.rank()) : std::string();
-  run_members(study, members, to_run, directory, options.jobs, rank_tag, outcomes, stop, [&](std::size_t) {
+  run_members(study, members, to_run, afresh, directory, options.jobs, rank_tag, outcomes, stop, [&](std::size_t) {
     if (ranks.size() == 1) publish();  // the table follows the sweep as it goes
   });
 
@@ -361,6 +407,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   command->add_option("--out", options->out_directory, "Output folder (rerun into it to resume)")->required();
   command->add_option("--jobs", options->jobs, "Members run at the same time (per MPI rank), default 1")
       ->check(CLI::PositiveNumber);
+  command->add_flag("--force", options->force,
+                    "Rerun afresh the members whose scene changed since they ran (refused without it)");
   command->callback([options, &exit_code] { exit_code = sweep(*options); });
 }
 

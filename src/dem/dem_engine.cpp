@@ -411,10 +411,12 @@ std::string DemEngine::fault() const {
   return {};
 }
 
+int DemEngine::team_size() const { return model_.sphere_count() > kParallelMinimum ? threads_ : 1; }
+
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
 // parts (neighbour rebuilds, wall sums, checks) run in `omp single` blocks.
 void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
-  const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
+  const int team = team_size();
   std::string failure;
   bool stop = false;
   in_step_ = true;

@@ -27,6 +27,11 @@ const char* stage_name(ShearStage stage) {
 
 namespace {
 
+// Steps between two checks (particles out of the box, loading's convergence): fixed, so that
+// output.interval changes what is written, not what happens; counted in steps, so that the
+// similarity scale (which scales the time step with the time) leaves the checks where they are.
+constexpr std::int64_t kCheckEvery = 100;
+
 // The run's fixed quantities and its progress (direct_shear.h). As the engine's step hook it
 // applies the plate's law and takes the measurements after every step.
 class DirectShearRun final : private StepHook {
@@ -220,7 +225,6 @@ class DirectShearRun final : private StepHook {
     r.contacts = engine_.contact_statistics().contact_count;
     r.max_overlap_ratio = sums.max_overlap_ratio;
     r.kinetic_energy = mechanical_energy(engine_, built_.world).kinetic();
-    p_.last_kinetic_energy = r.kinetic_energy;
     for (std::size_t i = 0; i < r.shear_force_parts.size(); ++i) r.shear_force_parts[i] = sums.shear_force_parts[i] / n;
     r.plate_force_z = sums.plate_force_z / n;
     r.bottom_force_z = sums.bottom_force_z / n;
@@ -267,22 +271,31 @@ class DirectShearRun final : private StepHook {
     figures.overlap_ratio_p99 = p_.overlaps.percentile(0.99);
   }
 
-  // Steps until the stage has taken `count` steps, in chunks that end at the records;
-  // `at_record(stage_step)` may end the stage early. An interrupt stops the stage after the
+  // Steps until the stage has taken `count` steps, in chunks that end at the records and at the
+  // checks; at each check (every kCheckEvery steps of the stage, whatever output.interval is, so
+  // the physics does not depend on it) the escape check runs and `at_check(stage_step)` may end
+  // the stage early (loading's convergence). An interrupt stops the stage after the
   // step under way and writes a checkpoint, after the record if one fell due at that step (the
   // record reads the engine's contact statistics of the step, which a restored engine lacks);
   // if that record ends the stage, the next stage stops after its first step instead.
-  template <class AtRecord>
-  void run_steps(std::int64_t count, AtRecord at_record) {
+  template <class AtCheck>
+  void run_steps(std::int64_t count, AtCheck at_check) {
     while (p_.stage_step < count) {
       const std::int64_t to_record = record_every_ - p_.stage_step % record_every_;
-      engine_.step(std::min(to_record, count - p_.stage_step), this);
-      if (p_.stage_step % record_every_ == 0) {
+      const std::int64_t to_check = kCheckEvery - p_.stage_step % kCheckEvery;
+      engine_.step(std::min({to_record, to_check, count - p_.stage_step}), this);
+      const bool at_record = p_.stage_step % record_every_ == 0;
+      if (at_record) {
         record_series();
-        if (p_.stage != ShearStage::growth) stop_if_particles_escaped();
         observer_.progress(stage_name(p_.stage), static_cast<double>(p_.stage_step) / static_cast<double>(count),
                            engine_);
-        if (at_record(p_.stage_step)) return;
+      }
+      if (p_.stage_step % kCheckEvery == 0) {
+        if (p_.stage != ShearStage::growth) stop_if_particles_escaped();
+        p_.last_kinetic_energy = mechanical_energy(engine_, built_.world).kinetic();
+        if (at_check(p_.stage_step)) return;
+      }
+      if (at_record) {
         if (!p_.result.interrupted && options_.checkpoint_every > 0.0 && p_.stage_step < count &&
             engine_.time() >= next_checkpoint_time_)
           write_checkpoint();

@@ -80,6 +80,7 @@ scene::PackingState packing_state(const Engine& engine, const DirectShearWorld& 
                                   double plate_velocity) {
   scene::PackingState state;
   state.scene_hash = scene::scene_hash(scene);
+  state.packing_identity = scene::packing_identity(scene);
   state.bodies = scene_bodies(engine, world.built);
   state.plate_z = engine.wall_point(world.walls.plate).z();
   state.plate_velocity = plate_velocity;

@@ -13,10 +13,16 @@ namespace shearbox::protocol {
 
 inline constexpr double kBytesPerSphere = 1024.0;
 
+// Bytes of one cell of the grid that insertion buckets the placed spheres on (world_builder.cpp:
+// a std::vector per cell, cells about a particle wide at the insertion size, so a tiny
+// growth.initial_size_factor makes many).
+inline constexpr double kBytesPerInsertionCell = 24.0;
+
 struct ParticleMemoryEstimate {
   double particles = 0.0;  // count, or for a population given by mass at least total_mass / largest particle mass
   double spheres = 0.0;
-  double bytes = 0.0;      // spheres x kBytesPerSphere
+  double insertion_cells = 0.0;  // at most, over the populations (each is inserted with its own grid)
+  double bytes = 0.0;      // spheres x kBytesPerSphere + insertion_cells x kBytesPerInsertionCell
 };
 
 ParticleMemoryEstimate estimate_particle_memory(const scene::SceneSpec& scene);

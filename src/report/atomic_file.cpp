@@ -51,4 +51,19 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
+void check_writable(const std::string& path, const std::string& option) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw std::invalid_argument(option + " " + path + ": is a folder, not a file");
+  const std::string temporary = path + ".tmp";
+  const int file = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (file < 0 && errno != EEXIST)
+    throw std::invalid_argument(option + " " + path + ": cannot be written (" + temporary + ": " +
+                                std::strerror(errno) + ")");
+  if (file >= 0) {
+    ::close(file);
+    ::unlink(temporary.c_str());
+  }
+}
+
 }  // namespace shearbox::report

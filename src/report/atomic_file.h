@@ -10,4 +10,9 @@ namespace shearbox::report {
 // Throws std::runtime_error naming the path on failure.
 void write_file_atomically(const std::string& path, const std::string& content);
 
+// Checks, before any work, that write_file_atomically(path, ...) can create its PATH.tmp (the
+// folder exists and is writable, PATH is not a folder): creates it and removes it again. Throws
+// std::invalid_argument naming `option` and the reason.
+void check_writable(const std::string& path, const std::string& option);
+
 }  // namespace shearbox::report

@@ -15,14 +15,19 @@ OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec&
     : directory_(directory), built_(built), terminal_(isatty(STDERR_FILENO) != 0) {
   // A new file, or the resumed run's file cut back to its mark.
   auto open = [&](const std::string& name, std::vector<std::string> columns) {
-    file_names_.push_back(name);
     const std::string path = directory + "/" + name;
-    if (!resume) return std::make_unique<CsvWriter>(path, columns);
-    const auto kept = std::find_if(resume->file_bytes.begin(), resume->file_bytes.end(),
-                                   [&](const auto& entry) { return entry.first == name; });
-    if (kept == resume->file_bytes.end())
-      throw std::runtime_error("cannot continue " + path + ": the checkpoint does not count it");
-    return std::make_unique<CsvWriter>(path, columns, kept->second);
+    std::unique_ptr<CsvWriter> writer;
+    if (resume) {
+      const auto kept = std::find_if(resume->files.begin(), resume->files.end(),
+                                     [&](const OutputMark::File& file) { return file.name == name; });
+      if (kept == resume->files.end())
+        throw std::runtime_error("cannot continue " + path + ": the checkpoint does not count it");
+      writer = std::make_unique<CsvWriter>(path, columns, kept->bytes, kept->hash);
+    } else {
+      writer = std::make_unique<CsvWriter>(path, columns);
+    }
+    files_.emplace_back(name, writer.get());
+    return writer;
   };
   if (resume) records_ = resume->records;
   const scene::Output& output = scene.output;
@@ -37,11 +42,13 @@ OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec&
   if (output.walls) walls_ = open("walls.csv", {"t", "wall", "fx", "fy", "fz"});
 }
 
-OutputMark OutputWriter::mark() const {
+OutputMark OutputWriter::mark() {
   OutputMark mark;
   mark.records = records_;
-  for (const auto& name : file_names_)
-    mark.file_bytes.emplace_back(name, std::filesystem::file_size(directory_ + "/" + name));
+  for (const auto& [name, writer] : files_) {
+    writer->sync();
+    mark.files.push_back({name, writer->bytes(), writer->hash()});
+  }
   return mark;
 }
 

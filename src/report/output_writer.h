@@ -21,7 +21,12 @@ namespace shearbox::report {
 // appends, so its files end up as those of a run never stopped.
 struct OutputMark {
   std::int64_t records = 0;  // engine records written (bodies.csv, walls.csv rows, VTK numbering)
-  std::vector<std::pair<std::string, std::uintmax_t>> file_bytes;  // file name in the folder -> size
+  struct File {
+    std::string name;          // in the folder
+    std::uintmax_t bytes = 0;  // its length
+    std::uint64_t hash = 0;    // scene::ContentHash of those bytes
+  };
+  std::vector<File> files;
 };
 
 class OutputWriter final : public protocol::RunObserver {
@@ -30,8 +35,9 @@ class OutputWriter final : public protocol::RunObserver {
   OutputWriter(const std::string& directory, const scene::SceneSpec& scene, const protocol::BuiltWorld& built,
                const OutputMark* resume = nullptr);
 
-  // The files' sizes now (every row is flushed as it is written).
-  OutputMark mark() const;
+  // The files' lengths and hashes now, synced to disk first (every row is flushed as it is
+  // written; a checkpoint must not count bytes a power cut could lose).
+  OutputMark mark();
 
   void record(const protocol::Engine& engine) override;
   void progress(const std::string& stage, double fraction_done, const protocol::Engine& engine) override;
@@ -47,7 +53,7 @@ class OutputWriter final : public protocol::RunObserver {
  private:
   std::string directory_;
   const protocol::BuiltWorld& built_;
-  std::vector<std::string> file_names_;  // the CSV files this run writes
+  std::vector<std::pair<std::string, CsvWriter*>> files_;  // the CSV files this run writes, by name
   std::unique_ptr<CsvWriter> series_;
   std::unique_ptr<CsvWriter> bodies_;
   std::unique_ptr<CsvWriter> walls_;

@@ -1,10 +1,14 @@
 #include "report/run_checkpoint.h"
 
+#include <fmt/format.h>
+
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
 
+#include "scene/content_hash.h"
 #include "scene/exact_state_json.h"
 #include "scene/json_reader.h"
 
@@ -13,10 +17,12 @@ namespace {
 
 using scene::Json;
 using scene::ObjectReader;
+using scene::quote_value;
 using scene::ValueReader;
 
 constexpr const char* kFormat = "shearbox-checkpoint";
-constexpr std::int64_t kVersion = 1;
+// 2: "checksum", and each output file's "hash" beside its "bytes".
+constexpr std::int64_t kVersion = 2;
 
 // Every scalar field of the progress once, named as in the file: printing and reading both go
 // through this list, so the two cannot drift apart. `Progress` is const for printing.
@@ -171,11 +177,30 @@ void read_progress(const ValueReader& value, protocol::DirectShearProgress& p) {
   }
 }
 
+// The checksum of a checkpoint: the ContentHash of its compact JSON text without the "checksum"
+// member. Reading back and dumping again gives the same text (numbers print round-trip exact,
+// keys keep their order), so any changed value, key or count changes it.
+std::string checksum_of(Json document) {
+  document.erase("checksum");
+  return scene::ContentHash().add(document.dump()).hex();
+}
+
+std::optional<std::uint64_t> parse_hash(const ValueReader& value) {
+  const auto text = value.string();
+  if (!text) return std::nullopt;
+  if (text->size() != 16 || text->find_first_not_of("0123456789abcdef") != std::string::npos) {
+    value.fail("must be 16 hexadecimal digits (got " + quote_value(*value.json()) + ")");
+    return std::nullopt;
+  }
+  return std::stoull(*text, nullptr, 16);
+}
+
 }  // namespace
 
 std::string print_run_checkpoint(const RunCheckpoint& c) {
   Json files = Json::object();
-  for (const auto& [name, bytes] : c.outputs.file_bytes) files[name] = bytes;
+  for (const auto& file : c.outputs.files)
+    files[file.name] = Json{{"bytes", file.bytes}, {"hash", fmt::format("{:016x}", file.hash)}};
   Json walls = Json::array();
   for (const auto& point : c.shear.wall_points) walls.push_back(vector_json(point));
   Json json{{"format", kFormat},
@@ -187,6 +212,7 @@ std::string print_run_checkpoint(const RunCheckpoint& c) {
             {"progress", progress_json(c.shear.progress)},
             {"wall_points", walls},
             {"engine", scene::exact_state_json(c.shear.engine)}};
+  json["checksum"] = checksum_of(json);
   return json.dump() + "\n";  // compact: 1e5 bodies take about 25 MB
 }
 
@@ -204,8 +230,12 @@ RunCheckpoint parse_run_checkpoint(const std::string& json_text) {
       ObjectReader outputs(root.required("outputs"));
       if (auto records = outputs.required("records").integer(0)) c.outputs.records = *records;
       ObjectReader files(outputs.required("file_bytes"));
-      for (auto& [name, value] : files.members())
-        if (auto bytes = value.integer(0)) c.outputs.file_bytes.emplace_back(name, static_cast<std::uintmax_t>(*bytes));
+      for (auto& [name, value] : files.members()) {
+        ObjectReader file(value);
+        const auto bytes = file.required("bytes").integer(0);
+        const auto hash = parse_hash(file.required("hash"));
+        if (bytes && hash) c.outputs.files.push_back({name, static_cast<std::uintmax_t>(*bytes), *hash});
+      }
     }
     read_progress(root.required("progress"), c.shear.progress);
     for (const ValueReader& element : root.required("wall_points").elements())
@@ -216,6 +246,11 @@ RunCheckpoint parse_run_checkpoint(const std::string& json_text) {
                                 : nullptr;
     const std::size_t bodies = positions && positions->is_array() ? positions->size() : 0;
     c.shear.engine = scene::read_exact_state(engine, bodies);
+    // Last: a file whose fields all read may still have a changed digit.
+    const ValueReader checksum = root.required("checksum");
+    if (auto stored = checksum.string(); stored && issues.empty() && *stored != checksum_of(document))
+      checksum.fail("does not match the content (" + checksum_of(document) +
+                    "): the checkpoint was changed or corrupted after it was written; pass --force to start afresh");
   }
   if (!issues.empty()) throw scene::SceneError(issues.issues());
   return c;

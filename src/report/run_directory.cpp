@@ -1,10 +1,18 @@
 #include "report/run_directory.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
+#include <stdexcept>
 
 namespace shearbox::report {
 namespace {
@@ -14,6 +22,35 @@ namespace fs = std::filesystem;
 // Every name a run writes into its folder (vtk/ is a folder).
 constexpr std::array<const char*, 6> kRunFiles{kSummaryFile, "series.csv", "bodies.csv", "walls.csv",
                                                kCheckpointFile, "vtk"};
+
+// The names the VTK writer gives its files in vtk/ (report/vtk_writer.cpp), and their .tmp.
+bool written_by_vtk_writer(const std::string& name) {
+  static const std::regex kNames(R"(((particles|walls|contacts)_[0-9]{5}\.vtk|run\.pvd)(\.tmp)?)");
+  return std::regex_match(name, kNames);
+}
+
+// Removes vtk/'s run files, then vtk/ if nothing else is in it (a user's own file keeps it).
+void clear_vtk_folder(const fs::path& vtk) {
+  if (!fs::is_directory(vtk)) {
+    fs::remove(vtk);
+    return;
+  }
+  std::vector<fs::path> written;
+  for (const auto& entry : fs::directory_iterator(vtk))
+    if (entry.is_regular_file() && written_by_vtk_writer(entry.path().filename().string())) written.push_back(entry.path());
+  for (const auto& path : written) fs::remove(path);
+  if (fs::is_empty(vtk)) fs::remove(vtk);
+}
+
+// The pid written into a lock file by its holder ("unknown" if unreadable).
+std::string holder_pid(int file) {
+  char text[32] = {};
+  const ssize_t n = ::pread(file, text, sizeof(text) - 1, 0);
+  std::string pid(text, n > 0 ? static_cast<std::size_t>(n) : 0);
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  return pid.empty() ? std::string("unknown") : pid;
+}
+
 
 // summary.json says the run finished; an unreadable one (cut, not JSON, no such key) does not.
 bool summary_says_finished(const fs::path& path) {
@@ -40,9 +77,49 @@ RunFolderState run_folder_state(const std::string& directory) {
 void clear_run_files(const std::string& directory) {
   const fs::path folder(directory);
   for (const char* name : kRunFiles) {
-    fs::remove_all(folder / name);
+    if (std::string(name) == "vtk")
+      clear_vtk_folder(folder / name);
+    else
+      fs::remove(folder / name);
     fs::remove(folder / (std::string(name) + ".tmp"));
   }
+}
+
+RunFolderLock::RunFolderLock(const std::string& directory, const std::string& what) {
+  fs::create_directories(directory);
+  const std::string path = (fs::path(directory) / kLockFile).string();
+  file_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (file_ < 0)
+    throw std::invalid_argument(what + " " + directory + ": cannot open " + path + ": " + std::strerror(errno));
+  if (::flock(file_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    const std::string pid = holder_pid(file_);
+    ::close(file_);
+    file_ = -1;
+    if (error == EWOULDBLOCK)
+      throw std::invalid_argument(what + " " + directory + ": another shearbox (pid " + pid +
+                                  ") is writing into it; wait for it to end or stop it, then rerun");
+    throw std::invalid_argument(what + " " + directory + ": cannot lock " + path + ": " + std::strerror(error));
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(file_, 0) != 0 || ::pwrite(file_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    const std::string reason = std::strerror(errno);
+    ::close(file_);
+    throw std::invalid_argument(what + " " + directory + ": cannot write " + path + ": " + reason);
+  }
+}
+
+RunFolderLock::~RunFolderLock() {
+  if (file_ >= 0) ::close(file_);  // closing the last descriptor releases the lock
+}
+
+bool run_folder_locked(const std::string& directory) {
+  const std::string path = (fs::path(directory) / kLockFile).string();
+  const int file = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (file < 0) return false;
+  const bool locked = ::flock(file, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(file);
+  return locked;
 }
 
 }  // namespace shearbox::report

@@ -11,12 +11,35 @@
 
 namespace shearbox::report {
 
+// One writer per run folder: an exclusive flock(2) on DIR/run.lock, held while the object lives
+// (the kernel drops it when the process ends, however it ends). The holder writes its pid into
+// the file so a refused second run can name it. The file itself stays: removing it would let a
+// third process lock a new inode while the second still holds the old one.
+class RunFolderLock {
+ public:
+  // Creates `directory` if needed and takes the lock; throws std::invalid_argument naming the
+  // folder and the holder's pid when another process holds it (`what` names the option, "--out").
+  RunFolderLock(const std::string& directory, const std::string& what);
+  ~RunFolderLock();
+  RunFolderLock(const RunFolderLock&) = delete;
+  RunFolderLock& operator=(const RunFolderLock&) = delete;
+
+ private:
+  int file_ = -1;
+};
+
+// True when a live process holds the folder's lock (a sweep's member still running).
+bool run_folder_locked(const std::string& directory);
+
+inline constexpr const char* kLockFile = "run.lock";
+
 enum class RunFolderState { empty, unfinished, finished };
 
 RunFolderState run_folder_state(const std::string& directory);
 
-// Removes the files a run writes into `directory` (the names above and their .tmp files);
-// other files stay.
+// Removes the files a run writes into `directory` (the names above and their .tmp files; in vtk/
+// only the files the VTK writer names, and vtk/ itself only when that leaves it empty); other
+// files stay.
 void clear_run_files(const std::string& directory);
 
 inline constexpr const char* kCheckpointFile = "checkpoint.json";

@@ -1,13 +1,15 @@
 #include "report/subprocess.h"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
@@ -23,48 +25,57 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// posix_spawn's file actions, released on every path out.
-class FileActions {
- public:
-  FileActions() { posix_spawn_file_actions_init(&actions_); }
-  ~FileActions() { posix_spawn_file_actions_destroy(&actions_); }
-  FileActions(const FileActions&) = delete;
-  FileActions& operator=(const FileActions&) = delete;
-  posix_spawn_file_actions_t* get() { return &actions_; }
+// argv[0] as a path: itself if it holds a '/', else the first executable of that name in PATH
+// (looked up here, in the parent, so the child only execs).
+std::string resolve_program(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  const char* path = std::getenv("PATH");
+  std::string folders = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  for (std::size_t begin = 0; begin <= folders.size();) {
+    const std::size_t end = std::min(folders.find(':', begin), folders.size());
+    const std::string folder = end > begin ? folders.substr(begin, end - begin) : std::string(".");
+    const std::string candidate = folder + "/" + program;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    begin = end + 1;
+  }
+  throw std::runtime_error("cannot start " + program + ": not found in PATH (is it installed? see scripts/setup.sh)");
+}
 
- private:
-  posix_spawn_file_actions_t actions_;
-};
+// The child's side of a fork: only async-signal-safe calls until exec (the parent may have
+// threads). Exits 127 when it cannot start, as posix_spawn's children do.
+[[noreturn]] void exec_in_child(char* const* arguments, const ProcessOptions& options, pid_t parent) {
+  // Asked first, then checked: a parent that died before the request leaves us to init.
+  if (options.die_with_parent && (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent)) ::_exit(127);
+  if (!options.working_directory.empty() && ::chdir(options.working_directory.c_str()) != 0) ::_exit(127);
+  const auto redirect = [](int target, const char* path, int flags) {
+    const int file = ::open(path, flags, 0644);
+    if (file < 0 || ::dup2(file, target) < 0) ::_exit(127);
+    ::close(file);
+  };
+  if (options.stdin_from_null) redirect(STDIN_FILENO, "/dev/null", O_RDONLY);
+  const int output_flags = O_WRONLY | O_CREAT | (options.append_output ? O_APPEND : O_TRUNC);
+  if (!options.stdout_path.empty()) redirect(STDOUT_FILENO, options.stdout_path.c_str(), output_flags);
+  if (options.stderr_to_stdout) {
+    if (::dup2(STDOUT_FILENO, STDERR_FILENO) < 0) ::_exit(127);
+  } else if (!options.stderr_path.empty()) {
+    redirect(STDERR_FILENO, options.stderr_path.c_str(), output_flags);
+  }
+  ::execve(arguments[0], arguments, environ);
+  ::_exit(127);
+}
 
 }  // namespace
 
 pid_t spawn_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
   if (argv.empty()) throw std::invalid_argument("spawn_process: no program given");
-  const std::string& program = argv.front();
-  FileActions actions;
-  if (!options.working_directory.empty())
-    posix_spawn_file_actions_addchdir_np(actions.get(), options.working_directory.c_str());
-  if (options.stdin_from_null) posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  const int output_flags = O_WRONLY | O_CREAT | (options.append_output ? O_APPEND : O_TRUNC);
-  if (!options.stdout_path.empty())
-    posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, options.stdout_path.c_str(), output_flags, 0644);
-  if (options.stderr_to_stdout)
-    posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
-  else if (!options.stderr_path.empty())
-    posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, options.stderr_path.c_str(), output_flags, 0644);
-
-  std::vector<char*> arguments;
-  for (const std::string& argument : argv) arguments.push_back(const_cast<char*>(argument.c_str()));
+  const std::string program = resolve_program(argv.front());
+  std::vector<char*> arguments{const_cast<char*>(program.c_str())};
+  for (std::size_t i = 1; i < argv.size(); ++i) arguments.push_back(const_cast<char*>(argv[i].c_str()));
   arguments.push_back(nullptr);
-
-  pid_t child = 0;
-  const bool use_path = program.find('/') == std::string::npos;
-  const int spawn_error = use_path
-                              ? posix_spawnp(&child, program.c_str(), actions.get(), nullptr, arguments.data(), environ)
-                              : posix_spawn(&child, program.c_str(), actions.get(), nullptr, arguments.data(), environ);
-  if (spawn_error != 0)
-    throw std::runtime_error("cannot start " + program + ": " + std::strerror(spawn_error) +
-                             (spawn_error == ENOENT ? " (is it installed? see scripts/setup.sh)" : ""));
+  const pid_t parent = ::getpid();
+  const pid_t child = ::fork();
+  if (child < 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(errno));
+  if (child == 0) exec_in_child(arguments.data(), options, parent);
   return child;
 }
 

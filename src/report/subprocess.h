@@ -1,5 +1,5 @@
 // Child processes for the commands that drive other programs (gnuplot, POV-Ray, and shearbox
-// itself for compare / tradeoff / stress): posix_spawn, wait, an optional time limit.
+// itself for compare / tradeoff / stress): fork and exec, wait, an optional time limit.
 #pragma once
 
 #include <sys/types.h>
@@ -18,6 +18,9 @@ struct ProcessOptions {
   bool stderr_to_stdout = false;   // stderr goes where stdout goes (stderr_path ignored)
   bool stdin_from_null = false;    // stdin reads /dev/null
   double time_limit_s = 0.0;  // 0 = none; past it SIGTERM, then SIGKILL 10 s later
+  // The child gets SIGKILL when this process ends, however it ends (a sweep killed with -9
+  // leaves no member writing on): prctl(PR_SET_PDEATHSIG) between fork and exec.
+  bool die_with_parent = false;
 };
 
 struct ProcessResult {

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <set>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -235,9 +237,76 @@ std::string describe_parse_error(const std::string& text, const Json::parse_erro
 
 }  // namespace
 
+namespace {
+
+// Where the parser is, as the JSON pointer of the value it reads: one frame per open object or
+// array, with the keys an object has had (a duplicate is refused, not silently the last winning).
+class DocumentPosition {
+ public:
+  // A value starts (a scalar, or an object or array opening).
+  void value_starts() {
+    if (!frames_.empty() && frames_.back().array) frames_.back().token = std::to_string(frames_.back().elements++);
+  }
+  void open(bool array) { frames_.push_back({array, 0, "", {}}); }
+  void close() { frames_.pop_back(); }
+  // A key of the innermost object; throws SceneError when the object had it already.
+  void key(const std::string& name) {
+    Frame& frame = frames_.back();
+    const std::string object = pointer(frames_.size() - 1);
+    if (!frame.keys.insert(name).second)
+      throw SceneError({SceneIssue{child_pointer(object, name),
+                                   "duplicate key \"" + name + "\": " + (object.empty() ? "the root" : object) +
+                                       " gives it twice; a JSON reader would silently keep the last, so give it once"}});
+    frame.token = name;
+  }
+  // The pointer of the first `depth` frames' current tokens.
+  std::string pointer(std::size_t depth) const {
+    std::string result;
+    for (std::size_t i = 0; i < depth; ++i)
+      result = frames_[i].array ? child_pointer(result, frames_[i].elements - 1) : child_pointer(result, frames_[i].token);
+    return result;
+  }
+  std::string pointer() const { return pointer(frames_.size()); }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t elements = 0;  // arrays: elements so far
+    std::string token;         // the current key or index
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 Json parse_json_document(const std::string& text) {
+  DocumentPosition position;
+  const auto check = [&position](int depth, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        position.value_starts();
+        if (depth >= kMaxJsonDepth)
+          throw SceneError({SceneIssue{position.pointer(), fmt::format("nested more than {} objects or arrays deep: "
+                                                                       "no shearbox file is", kMaxJsonDepth)}});
+        position.open(event == Json::parse_event_t::array_start);
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        position.close();
+        break;
+      case Json::parse_event_t::key:
+        position.key(parsed.get<std::string>());
+        break;
+      case Json::parse_event_t::value:
+        position.value_starts();
+        break;
+    }
+    return true;
+  };
   try {
-    return Json::parse(text);
+    return Json::parse(text, check);
   } catch (const Json::parse_error& error) {
     throw SceneError({SceneIssue{"", describe_parse_error(text, error)}});
   } catch (const Json::out_of_range& error) {
@@ -249,10 +318,25 @@ Json parse_json_document(const std::string& text) {
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
+  // A regular file (a symlink to one is fine): /dev/zero, a FIFO or a folder would read forever
+  // or not at all.
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (!error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw SceneError({SceneIssue{"", "cannot read " + what + " \"" + path + "\": not a regular file"}});
   std::ifstream file(path, std::ios::binary);
-  if (!file || std::filesystem::is_directory(path))
-    throw SceneError({SceneIssue{"", "cannot read " + what + " \"" + path + "\""}});
-  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  if (!file) throw SceneError({SceneIssue{"", "cannot read " + what + " \"" + path + "\""}});
+  // At most kMaxFileBytes, and one more to tell a file that is longer.
+  std::string text;
+  std::array<char, 1 << 16> block{};
+  while (file && text.size() <= kMaxFileBytes) {
+    file.read(block.data(), static_cast<std::streamsize>(std::min<std::size_t>(block.size(), kMaxFileBytes + 1 - text.size())));
+    text.append(block.data(), static_cast<std::size_t>(file.gcount()));
+  }
+  if (text.size() > kMaxFileBytes)
+    throw SceneError({SceneIssue{"", fmt::format("cannot read {} \"{}\": longer than {} bytes, more than any shearbox "
+                                                 "file needs", what, path, kMaxFileBytes)}});
+  return text;
 }
 
 void read_file_format(ObjectReader& root, std::string_view format, std::int64_t version) {

@@ -26,9 +26,16 @@ namespace shearbox::scene {
 // Keys keep the order of the file, so the printed scene and the issues follow the document.
 using Json = nlohmann::ordered_json;
 
-// Parses JSON text; malformed JSON is a SceneError "line L, column C: REASON".
+// Bounds on what shearbox reads: no scene or state file nests deeper than a few levels (a
+// 60,000-deep one would exhaust the stack), and a checkpoint of 1e6 bodies is about 250 MB.
+inline constexpr int kMaxJsonDepth = 64;
+inline constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
+
+// Parses JSON text; malformed JSON is a SceneError "line L, column C: REASON"; so are a document
+// nested deeper than kMaxJsonDepth and a key given twice in one object (named by its pointer).
 Json parse_json_document(const std::string& text);
-// The whole file; an unreadable one is a SceneError naming `what` and the path.
+// The whole file; an unreadable one, one that is not a regular file (a device, a FIFO) or one
+// longer than kMaxFileBytes is a SceneError naming `what` and the path.
 std::string read_text_file(const std::string& path, const std::string& what);
 
 class IssueList {

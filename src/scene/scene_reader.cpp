@@ -227,7 +227,8 @@ ShearBox read_shear_box(const ValueReader& value) {
   set_if(reader.required("upper_height").number(greater_than(0.0)), box.upper_height);
   set_if(reader.required("lower_height").number(greater_than(0.0)), box.lower_height);
   set_if(reader.required("gap").number(at_least(0.0)), box.gap);
-  set_if(reader.required("plate_mass").number(at_least(0.0)), box.plate_mass);
+  // A massless plate has no dynamics (its law divides by the mass): refused, not a NaN plate.
+  set_if(reader.required("plate_mass").number(greater_than(0.0)), box.plate_mass);
   set_if(reader.required("side_wall_material").string(), box.side_wall_material);
   set_if(reader.required("cover_material").string(), box.cover_material);
   return box;
@@ -342,7 +343,9 @@ DemNumerics read_dem(const ValueReader& value) {
   }
   set_if(reader.optional("mass_properties").choice<MassPropertiesMethod>(kMassPropertiesNames),
          dem.mass_properties);
-  set_if(reader.optional("voxel_resolution").number(at_least(4.0)), dem.voxel_resolution);
+  // At most 1000^3 = 1e9 voxels for a clump's mass properties.
+  set_if(reader.optional("voxel_resolution").number(interval(4.0, End::closed, 1000.0, End::closed)),
+         dem.voxel_resolution);
   return dem;
 }
 

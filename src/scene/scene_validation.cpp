@@ -225,6 +225,29 @@ void check_fill(double solid_volume, double container_volume, const std::string&
                           "; give fewer particles or a larger " + container);
 }
 
+// Sizes the similarity scale (and growth's initial size) make too small or too large for a
+// double and the neighbour grids: scale.alpha = 5e-324 makes every length 0, and a grid of cells
+// of zero size never ends. Below a nanometre a grain is not a DEM grain.
+void check_scaled_sizes(const SceneSpec& scene, double smallest_sphere, double box_length, IssueList& issues) {
+  constexpr double kSmallestSphere = 1e-9;  // m, after scaling, at insertion
+  constexpr double kLargestBox = 1e6;       // m, after scaling
+  const double alpha = scene.scale.alpha;
+  const bool grows = scene.protocol.packing == PackingMethod::growth;
+  const double insertion = grows ? scene.protocol.growth.initial_size_factor : 1.0;
+  const std::string pointer = alpha != 1.0 ? "/scale/alpha"
+                              : grows      ? "/protocol/growth/initial_size_factor"
+                                           : "/particles";
+  if (smallest_sphere > 0.0 && !(smallest_sphere * alpha * insertion >= kSmallestSphere))
+    issues.add(pointer, fmt::format("makes the smallest sphere {:.3g} m at insertion (diameter {:.3g} m x alpha {:.3g}"
+                                    " x initial size {:.3g}), below {:g} m: no grain, and no neighbour grid, is "
+                                    "that small",
+                                    smallest_sphere * alpha * insertion, smallest_sphere, alpha, insertion,
+                                    kSmallestSphere));
+  if (!(box_length * alpha <= kLargestBox))
+    issues.add("/scale/alpha", fmt::format("makes the box {:.3g} m long, more than {:g} m", box_length * alpha,
+                                           kLargestBox));
+}
+
 void check_box(const SceneSpec& scene, const ScenePointers& pointers, IssueList& issues) {
   const bool direct_shear = scene.protocol.type == ProtocolType::direct_shear;
   if (direct_shear && scene.shear_box) {
@@ -243,6 +266,12 @@ void check_box(const SceneSpec& scene, const ScenePointers& pointers, IssueList&
     if (smallest_sphere > 0.0 && box.gap >= smallest_sphere)
       issues.add("/shear_box/gap", "must be smaller than the smallest sphere diameter of the particles, " +
                                        format_estimate(smallest_sphere) + " m (got " + format_number(box.gap) + ")");
+    // Past the box's length the halves no longer face each other: the run would end in a failure.
+    if (scene.protocol.shear_displacement >= box.length)
+      issues.add("/protocol/shear_displacement", "must be shorter than the box, /shear_box/length " +
+                                                     format_number(box.length) + " m (got " +
+                                                     format_number(scene.protocol.shear_displacement) + ")");
+    check_scaled_sizes(scene, smallest_sphere, box.length, issues);
     const double box_volume = box.length * box.width * (box.upper_height + box.lower_height + box.gap);
     check_fill(solid_volume, box_volume, "shear box", "/particles", issues);
     return;

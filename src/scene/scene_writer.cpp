@@ -2,6 +2,7 @@
 // scene is the complete record of a run and reads back equal.
 #include <fmt/format.h>
 
+#include "scene/content_hash.h"
 #include "scene/json_reader.h"
 #include "scene/scene_names.h"
 #include "scene/scene_parser.h"
@@ -182,16 +183,6 @@ std::string print_scene(const SceneSpec& scene) {
   return json.dump(2);
 }
 
-std::string scene_hash(const SceneSpec& scene) {
-  // FNV-1a, 64 bits.
-  constexpr std::uint64_t kOffsetBasis = 14695981039346656037ULL;
-  constexpr std::uint64_t kPrime = 1099511628211ULL;
-  std::uint64_t hash = kOffsetBasis;
-  for (const char c : print_scene(scene)) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= kPrime;
-  }
-  return fmt::format("{:016x}", hash);
-}
+std::string scene_hash(const SceneSpec& scene) { return ContentHash().add(print_scene(scene)).hex(); }
 
 }  // namespace shearbox::scene
