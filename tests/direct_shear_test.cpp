@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "dem/dem_engine.h"
@@ -147,6 +148,88 @@ TEST(DirectShear, AlphaFourGivesTheSameDimensionlessSummary) {
   expect_close(base.result.dilation_final, scaled.result.dilation_final, "dilation_final");
   expect_close(base.result.packing_fraction, scaled.result.packing_fraction, "packing_fraction");
   EXPECT_EQ(base.result.stages[2].steps, scaled.result.stages[2].steps);  // steps do not depend on alpha
+}
+
+// The normal controls of the shear stage (normal_control.h) on the tiny scene.
+scene::SceneSpec tiny_control(const std::string& control, const std::string& stiffness = "") {
+  std::vector<scene::Override> overrides{{"/protocol/normal_control", control}};
+  if (!stiffness.empty()) overrides.push_back({"/protocol/normal_stiffness", stiffness});
+  return tiny(overrides);
+}
+
+struct NormalForceRange {
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+  double mean = 0.0;
+  double max_plate_travel = 0.0;  // m, max |z - z0|
+};
+
+NormalForceRange shear_normal_force(const ShearRun& run) {
+  NormalForceRange range;
+  const auto rows = shear_rows(run.records);
+  for (const auto& r : rows) {
+    range.min = std::min(range.min, r.normal_force);
+    range.max = std::max(range.max, r.normal_force);
+    range.mean += r.normal_force / static_cast<double>(rows.size());
+    range.max_plate_travel = std::max(range.max_plate_travel, std::abs(r.plate_z - run.result.plate_z_after_loading));
+  }
+  return range;
+}
+
+TEST(NormalControl, ConstantVolumeHoldsThePlateAndMeasuresAVaryingNormalForce) {
+  const auto scene = tiny_control("constant_volume");
+  const ShearRun run = run_scene(scene, 1);
+  const auto rows = shear_rows(run.records);
+  ASSERT_GT(rows.size(), 100u);
+  const double z0 = run.result.plate_z_after_loading;
+  double particle_weight = 0.0;
+  for (const auto& body : protocol::build_direct_shear_world(scene, nullptr).built.world.bodies)
+    particle_weight += body.mass * 9.81;
+  for (const auto& r : rows) {
+    ASSERT_NEAR(r.plate_z, z0, 1e-9) << "t = " << r.time;
+    // F_N is the plate's measured force plus W_M, the weight of the particles above the shear plane.
+    ASSERT_GE(r.normal_force - r.plate_force_z, 0.0) << "t = " << r.time;
+    ASSERT_LE(r.normal_force - r.plate_force_z, particle_weight) << "t = " << r.time;
+  }
+  const NormalForceRange range = shear_normal_force(run);
+  const double load = scene.protocol.normal_load;
+  std::printf("CV: F_N %.3f .. %.3f N (P = %.3f N), mean %.3f\n", range.min, range.max, load, range.mean);
+  // Held at its height, the sample presses the plate as it tends to dilate or contract: F_N ranges
+  // over more than 5 % of P (a constant load keeps F_N within the change of W_M of P + W_P).
+  EXPECT_GT(range.max - range.min, 0.05 * load);
+}
+
+TEST(NormalControl, ZeroStiffnessIsConstantLoadBitForBit) {
+  const ShearRun load = run_scene(tiny_control("constant_load"), 1);
+  const ShearRun spring = run_scene(tiny_control("constant_stiffness", "0"), 1);
+  expect_same_series(load.records, spring.records);
+  EXPECT_EQ(load.result.mu_b_mean, spring.result.mu_b_mean);
+  EXPECT_EQ(load.result.dilation_final, spring.result.dilation_final);
+}
+
+TEST(NormalControl, LargeStiffnessTendsToConstantVolume) {
+  const double load = tiny().protocol.normal_load;
+  const NormalForceRange cv = shear_normal_force(run_scene(tiny_control("constant_volume"), 1));
+  const NormalForceRange cnl = shear_normal_force(run_scene(tiny_control("constant_load"), 1));
+  const NormalForceRange stiff = shear_normal_force(run_scene(tiny_control("constant_stiffness", "1e7"), 1));
+  const NormalForceRange stiffer = shear_normal_force(run_scene(tiny_control("constant_stiffness", "1e9"), 1));
+  std::printf("F_N min / mean / max (N): CV %.3f / %.3f / %.3f, k 1e9 %.3f / %.3f / %.3f, CNL %.3f / %.3f / %.3f; "
+              "plate travel (m): CNL %.3g, k 1e7 %.3g, k 1e9 %.3g\n",
+              cv.min, cv.mean, cv.max, stiffer.min, stiffer.mean, stiffer.max, cnl.min, cnl.mean, cnl.max,
+              cnl.max_plate_travel,
+              stiff.max_plate_travel, stiffer.max_plate_travel);
+  // The spring carries the departure of the particles' force from the load, at most about CV's
+  // range of F_N: the plate's travel is that over k, and falls as 1/k.
+  const double force_range = cv.max - cv.min;
+  EXPECT_LT(stiff.max_plate_travel, 2.0 * force_range / 1e7);
+  EXPECT_LT(stiffer.max_plate_travel, 2.0 * force_range / 1e9);
+  EXPECT_GT(stiff.max_plate_travel / stiffer.max_plate_travel, 30.0);
+  EXPECT_LT(stiffer.max_plate_travel, 1e-3 * cnl.max_plate_travel);
+  // With the plate all but held, F_N follows CV's (a different realisation after the first nm of
+  // travel, so within a few % of P rather than bit for bit).
+  EXPECT_NEAR(stiffer.mean, cv.mean, 0.02 * load);
+  EXPECT_NEAR(stiffer.min, cv.min, 0.03 * load);
+  EXPECT_NEAR(stiffer.max, cv.max, 0.03 * load);
 }
 
 }  // namespace

@@ -469,5 +469,47 @@ TEST(SceneOverrides, PathThroughANumberIsAnIssue) {
   expect_issue(kBaseScene, {{"/bodies/5/radius", "1"}}, "/bodies/5/radius", "/bodies has no element \"5\"");
 }
 
+// protocol.normal_control and its fields (normal_control.h).
+TEST(SceneNormalControl, DefaultsToConstantLoadAndRoundTrips) {
+  const SceneSpec scene = parse_scene(kBaseScene);
+  EXPECT_EQ(scene.protocol.normal_control, NormalControl::constant_load);
+  EXPECT_EQ(scene.protocol.normal_stiffness, 0.0);
+  EXPECT_EQ(scene.protocol.residual_fraction, 0.2);
+  const SceneSpec cns = parse_scene(
+      kBaseScene, {{"/protocol/normal_control", "constant_stiffness"}, {"/protocol/normal_stiffness", "2.5e5"},
+                   {"/protocol/residual_fraction", "0.3"}});
+  EXPECT_EQ(cns.protocol.normal_control, NormalControl::constant_stiffness);
+  EXPECT_EQ(cns.protocol.normal_stiffness, 2.5e5);
+  EXPECT_EQ(cns.protocol.residual_fraction, 0.3);
+  EXPECT_EQ(parse_scene(print_scene(cns)), cns);
+  const SceneSpec cv = parse_scene(kBaseScene, {{"/protocol/normal_control", "constant_volume"}});
+  EXPECT_EQ(parse_scene(print_scene(cv)), cv);
+}
+
+TEST(SceneNormalControl, BadInputsNameThePointer) {
+  expect_issue(kBaseScene, {{"/protocol/normal_control", "servo"}}, "/protocol/normal_control",
+               "must be one of \"constant_load\", \"constant_volume\", \"constant_stiffness\" (got \"servo\")");
+  expect_issue(kBaseScene, {{"/protocol/normal_control", "constant_stiffness"}}, "/protocol/normal_stiffness",
+               "is required");
+  expect_issue(kBaseScene, {{"/protocol/normal_control", "constant_stiffness"}, {"/protocol/normal_stiffness", "-1"}},
+               "/protocol/normal_stiffness", "must be >= 0 (got -1)");
+  expect_issue(kBaseScene, {{"/protocol/normal_stiffness", "1e6"}}, "/protocol/normal_stiffness",
+               "only used by normal_control \"constant_stiffness\" (normal_control is \"constant_load\")");
+  expect_issue(kBaseScene, {{"/protocol/normal_control", "constant_volume"}, {"/protocol/normal_stiffness", "1e6"}},
+               "/protocol/normal_stiffness", "(normal_control is \"constant_volume\")");
+  expect_issue(kBaseScene, {{"/protocol/residual_fraction", "0"}}, "/protocol/residual_fraction",
+               "must be in (0, 1] (got 0)");
+}
+
+TEST(SceneNormalControl, StiffnessScalesAsForcePerLength) {
+  // k (z - z0) is a force (alpha^3) over a length (alpha): k ~ alpha^2, 16 at alpha = 4.
+  const std::vector<Override> cns{{"/protocol/normal_control", "constant_stiffness"},
+                                  {"/protocol/normal_stiffness", "1000"}};
+  std::vector<Override> alpha4 = cns;
+  alpha4.push_back({"/scale/alpha", "4"});
+  EXPECT_EQ(parse_scene(kDirectShearEveryField, alpha4).protocol.normal_stiffness,
+            parse_scene(kDirectShearEveryField, cns).protocol.normal_stiffness * 16.0);
+}
+
 }  // namespace
 }  // namespace shearbox::scene

@@ -10,6 +10,7 @@
 
 #include "protocol/free_protocol.h"
 #include "protocol/measurements.h"
+#include "protocol/normal_control.h"
 
 namespace shearbox::protocol {
 
@@ -40,6 +41,7 @@ class DirectShearRun final : private StepHook {
         options_(options),
         observer_(observer),
         plate_(walls.plate, scene.shear_box->plate_mass, built.world.gravity.z()),
+        control_(scene.protocol),
         gravity_(-built.world.gravity.z()),
         record_every_(steps_between_records(scene.output.interval, engine.time_step())) {
     double diameter_sum = 0.0;
@@ -167,7 +169,9 @@ class DirectShearRun final : private StepHook {
     }
     double lower_x = 0.0;
     for (const int wall : walls_.lower_box()) lower_x += x_force(wall);
-    const double normal_force = p_.load + plate_.weight() + upper_particle_weight();  // Eq. 14
+    const double plate_load =
+        p_.stage == ShearStage::shear ? control_.plate_load(plate_, engine_, p_.load) : p_.load + plate_.weight();
+    const double normal_force = plate_load + upper_particle_weight();  // Eq. 14, normal_control.h
     sums.shear_force += shear_force;
     sums.normal_force += normal_force;
     sums.plate_force_z += engine_.wall_force(walls_.plate).z();
@@ -185,6 +189,7 @@ class DirectShearRun final : private StepHook {
         p_.window_plate_force_sum += engine_.wall_force(walls_.plate).z();
         p_.window_shear_sum += shear_force;
         p_.window_lower_sum += lower_x;
+        p_.window_plate_load_sum += plate_load;
         ++p_.window_steps;
       }
     }
@@ -228,11 +233,23 @@ class DirectShearRun final : private StepHook {
     observer_.series(r);
     observer_.record(engine_);
     p_.overlaps.sample(engine_);
+    if (p_.stage == ShearStage::shear) record_shear_path(r);
     if (p_.stage == ShearStage::shear && r.mu_b > p_.result.mu_b_peak) {
       p_.result.mu_b_peak = r.mu_b;
       p_.result.x_star_at_peak = r.x_star;
     }
     p_.sums = ForceSums{};
+  }
+
+  // The lab's point of a shear record (lab_figures.h), and the fabric when tau reaches a new peak.
+  void record_shear_path(const ShearSeriesRecord& r) {
+    std::vector<ShearPathPoint>& path = p_.result.shear_path;
+    const double area = scene_.shear_box->length * scene_.shear_box->width;
+    const ShearPathPoint point{r.shear_displacement, r.plate_z - p_.plate_z_at_shear_start, r.normal_force / area,
+                               r.shear_force / area};
+    const bool peak = std::none_of(path.begin(), path.end(), [&](const ShearPathPoint& q) { return q.tau >= point.tau; });
+    path.push_back(point);
+    if (peak) p_.result.fabric_at_peak = measure_fabric(engine_);
   }
 
   // Starts a stage afresh (`enter`), or only sets the clock when it continues from a checkpoint.
@@ -384,14 +401,18 @@ class DirectShearRun final : private StepHook {
     p_.result.packing_fraction = particle_volume_ / (box.length * box.width * height);
     p_.result.coordination_number = 2.0 * static_cast<double>(engine_.contact_statistics().particle_contact_count) /
                                     static_cast<double>(built_.world.bodies.size());
+    p_.result.fabric_after_loading = measure_fabric(engine_);
+    p_.result.kinetic_energy_after_loading = p_.last_kinetic_energy;
   }
 
   void shear(bool enter) {
-    begin_stage(ShearStage::shear, true, enter);
+    begin_stage(ShearStage::shear, control_.plate_free(), enter);
     if (enter) {
       p_.plate_z_at_shear_start = plate_.height(engine_);
       set_lower_box_velocity(scene_.protocol.shear_velocity);
     }
+    control_.begin_shear(plate_, engine_, p_.plate_z_at_shear_start);
+    p_.plate_velocity = plate_.velocity();
     const std::int64_t steps =
         std::llround(scene_.protocol.shear_displacement / (scene_.protocol.shear_velocity * engine_.time_step()));
     run_steps(steps);
@@ -400,13 +421,18 @@ class DirectShearRun final : private StepHook {
 
     DirectShearResult& result = p_.result;
     result.dilation_final = (plate_.height(engine_) - p_.plate_z_at_shear_start) / mean_diameter_;
-    if (!result.interrupted) result.force_chains = measure_force_chains(engine_, mean_diameter_);
+    if (!result.interrupted) {
+      result.force_chains = measure_force_chains(engine_, mean_diameter_);
+      result.fabric_final = measure_fabric(engine_);
+    }
+    result.lab = lab_figures(result.shear_path, scene_.protocol.shear_displacement, scene_.protocol.residual_fraction);
+    result.kinetic_energy_final = p_.last_kinetic_energy;
     if (p_.window_steps > 0) {
       const double n = static_cast<double>(p_.window_steps);
       result.mu_b_mean = p_.window_mu_sum / n;
       result.plate_force_mean = p_.window_plate_force_sum / n;
-      // At rest the particles carry the load and the plate's weight.
-      const double plate_load = scene_.protocol.normal_load + plate_.weight();
+      // At rest the particles carry what presses the plate down (normal_control.h).
+      const double plate_load = p_.window_plate_load_sum / n;
       result.plate_force_error = std::abs(result.plate_force_mean - plate_load) / plate_load;
       result.lower_box_force_x_mean = p_.window_lower_sum / n;
       result.shear_balance_error = std::abs(p_.window_shear_sum + p_.window_lower_sum) / std::abs(p_.window_shear_sum);
@@ -453,6 +479,7 @@ class DirectShearRun final : private StepHook {
   const DirectShearOptions& options_;
   RunObserver& observer_;
   TopPlate plate_;
+  ShearNormalControl control_;
   double gravity_;  // m/s^2, |g|
   std::int64_t record_every_;
   std::vector<double> body_reach_;

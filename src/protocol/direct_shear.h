@@ -16,7 +16,9 @@
 // is above the shear plane z = 0), F_S = the x-forces of the particles on the upper box (its four
 // side walls, the plate and the upper flange, each also reported), mu_b = F_S / F_N, x* = x / D,
 // z* = (plate height - plate height when shear starts) / D. Records average the forces over the
-// output interval.
+// output interval. The shear stage holds the plate as protocol.normal_control says
+// (normal_control.h): in constant stiffness P becomes P + k (z_plate - z0); in constant volume
+// the plate is held and F_N is measured: F_N = F_z(particles on plate) + W_M.
 //
 // Checkpoints: the run's mutable state between two steps is one struct, DirectShearProgress;
 // with the engine's exact state and the wall points it is a DirectShearCheckpoint, from which a
@@ -31,7 +33,9 @@
 #include <vector>
 
 #include "protocol/engine.h"
+#include "protocol/fabric.h"
 #include "protocol/force_chains.h"
+#include "protocol/lab_figures.h"
 #include "protocol/measurements.h"
 #include "protocol/run_observer.h"
 #include "protocol/shear_box.h"
@@ -64,13 +68,21 @@ struct DirectShearResult {
   double x_star_at_peak = 0.0;
   double dilation_final = 0.0;          // z* at the end
   ForceChainFigures force_chains;       // at the end of shear (force_chains.h); zero if interrupted
+  // The lab's figures (lab_figures.h, normal_control.h), set at the end of shear from shear_path.
+  LabFigures lab;
+  std::vector<ShearPathPoint> shear_path;  // one point per record of the shear stage
+  FabricFigures fabric_after_loading;      // fabric.h
+  FabricFigures fabric_at_peak;            // at the record of tau_peak
+  FabricFigures fabric_final;              // at the end of shear; zero if interrupted
+  double kinetic_energy_after_loading = 0.0;  // J, of the rigid clumps (translation and rotation)
+  double kinetic_energy_final = 0.0;          // J, idem at the end of shear
   std::int64_t escaped_particles = 0;
   bool interrupted = false;             // stopped by RunObserver::stop_requested
   double reequilibration_plate_change = 0.0;  // m, plate height after - before (0 if none)
   // Checks over the averaging window: the plate's particle force against the load P, and F_S
   // against the x-force on the lower box (Newton's third law through the sample), relative.
   double plate_force_mean = 0.0;        // N
-  double plate_force_error = 0.0;       // |plate force - (P + W_P)| / (P + W_P)
+  double plate_force_error = 0.0;       // |plate force - (P + k dz + W_P)| / (P + k dz + W_P); CV: 0
   double lower_box_force_x_mean = 0.0;  // N
   double shear_balance_error = 0.0;     // |F_S + F_lower_x| / |F_S|
 };
@@ -111,6 +123,7 @@ struct DirectShearProgress {
   double window_plate_force_sum = 0.0;  // N x steps
   double window_shear_sum = 0.0;        // N x steps
   double window_lower_sum = 0.0;        // N x steps
+  double window_plate_load_sum = 0.0;   // N x steps, what presses the plate down: P + k dz + W_P (CV: its force)
   std::int64_t window_steps = 0;
   DirectShearResult result;  // the figures of the stages done so far
 };

@@ -39,6 +39,7 @@ void visit_progress(Progress& p, Visit&& visit) {
   visit("window_shear_sum", p.window_shear_sum);
   visit("window_lower_sum", p.window_lower_sum);
   visit("window_steps", p.window_steps);
+  visit("window_plate_load_sum", p.window_plate_load_sum);
 }
 
 template <class Sums, class Visit>
@@ -53,6 +54,16 @@ void visit_sums(Sums& s, Visit&& visit) {
   visit("max_overlap_ratio", s.max_overlap_ratio);
 }
 
+template <class Fabric, class Visit>
+void visit_fabric(Fabric& f, Visit&& visit) {
+  visit("contacts", f.contacts);
+  visit("coordination", f.coordination);
+  visit("tensor", f.tensor);
+  visit("anisotropy", f.anisotropy);
+  visit("principal_direction", f.principal_direction);
+  visit("principal_value", f.principal_value);
+}
+
 // The figures a run has once some stages are done (the rest are set at the end of shear).
 template <class Result, class Visit>
 void visit_result(Result& r, Visit&& visit) {
@@ -63,7 +74,12 @@ void visit_result(Result& r, Visit&& visit) {
   visit("mu_b_peak", r.mu_b_peak);
   visit("x_star_at_peak", r.x_star_at_peak);
   visit("reequilibration_plate_change", r.reequilibration_plate_change);
+  visit("fabric_after_loading", r.fabric_after_loading);
+  visit("fabric_at_peak", r.fabric_at_peak);
+  visit("kinetic_energy_after_loading", r.kinetic_energy_after_loading);
+  visit("shear_path", r.shear_path);
 }
+
 
 template <class Figures, class Visit>
 void visit_stage(Figures& f, Visit&& visit) {
@@ -80,6 +96,17 @@ struct Printer {
   template <class T>
   void operator()(const char* key, const T& value) const {
     json[key] = value;
+  }
+  void operator()(const char* key, const protocol::FabricFigures& fabric) const {
+    Json object;
+    visit_fabric(fabric, Printer{object});
+    json[key] = object;
+  }
+  // One [x, dz, sigma, tau] per point.
+  void operator()(const char* key, const std::vector<protocol::ShearPathPoint>& path) const {
+    Json points = Json::array();
+    for (const auto& p : path) points.push_back(Json::array({p.shear_displacement, p.dilation, p.sigma, p.tau}));
+    json[key] = points;
   }
 };
 
@@ -99,6 +126,15 @@ struct Reader {
   void operator()(const char* key, std::array<double, N>& value) const {
     if (auto numbers = object.required(key).numbers(N))
       for (std::size_t i = 0; i < N; ++i) value[i] = (*numbers)[i];
+  }
+  void operator()(const char* key, protocol::FabricFigures& fabric) const {
+    ObjectReader member(object.required(key));
+    visit_fabric(fabric, Reader{member});
+  }
+  void operator()(const char* key, std::vector<protocol::ShearPathPoint>& path) const {
+    path.clear();
+    for (const ValueReader& point : object.required(key).elements())
+      if (auto n = point.numbers(4)) path.push_back({(*n)[0], (*n)[1], (*n)[2], (*n)[3]});
   }
 };
 

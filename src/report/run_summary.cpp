@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "report/atomic_file.h"
+#include "scene/scene_names.h"
 #include "scene/scene_parser.h"
 
 namespace shearbox::report {
@@ -96,6 +97,48 @@ nlohmann::json free_run_summary(const protocol::FreeRunResult& result, const pro
   return summary;
 }
 
+namespace {
+
+// The lab's figures (lab_figures.h) and, where sigma varies (CV, CNS), the stress path.
+nlohmann::json lab_json(const protocol::DirectShearResult& result, const scene::Protocol& protocol) {
+  const protocol::LabFigures& lab = result.lab;
+  nlohmann::json json{{"normal_control", std::string(scene::name_of(scene::kNormalControlNames, protocol.normal_control))},
+                      {"tau_peak", lab.tau_peak},
+                      {"sigma_peak", lab.sigma_peak},
+                      {"phi_peak_deg", lab.phi_peak_deg},
+                      {"shear_displacement_at_peak", lab.shear_displacement_at_peak},
+                      {"residual_fraction", protocol.residual_fraction},
+                      {"tau_residual", lab.tau_residual},
+                      {"sigma_residual", lab.sigma_residual},
+                      {"phi_residual_deg", lab.phi_residual_deg},
+                      {"psi_max_deg", lab.psi_max_deg},
+                      {"shear_displacement_at_psi_max", lab.shear_displacement_at_psi_max},
+                      {"psi_smoothing_half_width", protocol::kDilationSmoothingFraction * protocol.shear_displacement}};
+  if (protocol.normal_control == scene::NormalControl::constant_stiffness)
+    json["normal_stiffness"] = protocol.normal_stiffness;
+  if (protocol.normal_control != scene::NormalControl::constant_load) {
+    nlohmann::json sigma = nlohmann::json::array();
+    nlohmann::json tau = nlohmann::json::array();
+    for (const protocol::ShearPathPoint& point : result.shear_path) {
+      sigma.push_back(point.sigma);
+      tau.push_back(point.tau);
+    }
+    json["stress_path"] = {{"sigma", sigma}, {"tau", tau}};
+  }
+  return json;
+}
+
+nlohmann::json fabric_json(const protocol::FabricFigures& fabric) {
+  return {{"contacts", fabric.contacts},
+          {"coordination_per_clump", fabric.coordination},
+          {"tensor", fabric.tensor},
+          {"anisotropy", fabric.anisotropy},
+          {"principal_direction", fabric.principal_direction},
+          {"principal_value", fabric.principal_value}};
+}
+
+}  // namespace
+
 nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, const protocol::Engine& engine,
                                     const scene::SceneSpec& scene) {
   std::int64_t steps = 0;
@@ -145,6 +188,12 @@ nlohmann::json direct_shear_summary(const protocol::DirectShearResult& result, c
                                {"mean_chain_span", chains.mean_chain_span},
                                {"longest_chain_span", chains.longest_chain_span}};
   }
+  summary["lab"] = lab_json(result, scene.protocol);
+  summary["fabric"] = {{"after_loading", fabric_json(result.fabric_after_loading)},
+                       {"at_peak", fabric_json(result.fabric_at_peak)}};
+  if (!result.interrupted) summary["fabric"]["final"] = fabric_json(result.fabric_final);
+  summary["kinetic_energy"] = {{"after_loading", result.kinetic_energy_after_loading},
+                               {"final", result.kinetic_energy_final}};
   summary["escaped_particles"] = result.escaped_particles;
   summary["loading_converged"] = result.loading_converged;
   summary["mean_diameter"] = result.mean_diameter;

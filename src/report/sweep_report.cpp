@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <array>
+#include <cmath>
 #include <map>
+#include <numbers>
 
 #include "report/atomic_file.h"
 #include "report/plot.h"
@@ -137,25 +140,64 @@ std::string mean_and_deviation(const PointAggregate& point, std::size_t figure) 
   return fmt::format("{:.4g} ± {:.2g}", point.mean[figure], point.deviation[figure]);
 }
 
-std::string mohr_coulomb_section(const std::vector<MemberOutcome>& outcomes) {
-  std::vector<double> sigma, tau_window, tau_peak;
+// The envelope tau = c + sigma tan(phi) over the finished members for three readings of the
+// shear stress (window, peak, residual: summary.json "lab"), a table and a plot of the points
+// and the fitted lines.
+std::string mohr_coulomb_section(const fs::path& directory, const std::vector<MemberOutcome>& outcomes) {
+  struct Reading {
+    const char* name;
+    std::vector<double> sigma, tau;
+  };
+  std::array<Reading, 3> readings{Reading{"window", {}, {}}, Reading{"peak", {}, {}}, Reading{"residual", {}, {}}};
   for (const auto& outcome : outcomes)
     if (outcome.figures) {
-      sigma.push_back(outcome.figures->normal_stress);
-      tau_window.push_back(outcome.figures->mu_b_mean * outcome.figures->normal_stress);
-      tau_peak.push_back(outcome.figures->mu_b_peak * outcome.figures->normal_stress);
+      const MemberFigures& f = *outcome.figures;
+      readings[0].sigma.push_back(f.normal_stress);
+      readings[0].tau.push_back(f.mu_b_mean * f.normal_stress);
+      readings[1].sigma.push_back(f.sigma_peak);
+      readings[1].tau.push_back(f.tau_peak);
+      readings[2].sigma.push_back(f.sigma_residual);
+      readings[2].tau.push_back(f.tau_residual);
     }
   std::string text =
       "\n## Mohr-Coulomb envelope\n\n"
-      "Least squares tau = c + sigma tan(phi) over the finished members, sigma the mean F_N over the "
-      "averaging window / box area, tau = mu_b sigma (window: mu_b_mean; peak: mu_b_peak).\n\n";
-  const auto window_fit = fit_mohr_coulomb(sigma, tau_window);
-  const auto peak_fit = fit_mohr_coulomb(sigma, tau_peak);
-  if (!window_fit || !peak_fit) return text + "Not fitted: fewer than two distinct normal stresses.\n";
+      "Least squares tau = c + sigma tan(phi) over the finished members. window: sigma the mean F_N over the "
+      "averaging window / box area, tau = mu_b_mean sigma; peak: tau_peak and the sigma of its record; residual: "
+      "tau and sigma averaged over the last residual_fraction of the shear (summary.json `lab`).\n\n";
   text += "| shear stress | friction angle phi (deg) | cohesion c (kPa) | R^2 | members |\n| --- | --- | --- | --- | --- |\n";
-  for (const auto& [name, fit] : {std::pair{"window", *window_fit}, std::pair{"peak", *peak_fit}})
-    text += fmt::format("| {} | {:.2f} | {:.4g} | {:.4f} | {} |\n", name, fit.friction_angle_deg, fit.cohesion / 1e3,
-                        fit.r_squared, fit.samples);
+  PlotSpec plot{"Mohr-Coulomb envelope", "sigma (kPa)", "tau (kPa)", {}, false, false};
+  for (const Reading& reading : readings) {
+    const auto fit = fit_mohr_coulomb(reading.sigma, reading.tau);
+    if (!fit) {
+      text += fmt::format("| {} | not fitted: fewer than two distinct normal stresses | | | |\n", reading.name);
+      continue;
+    }
+    text += fmt::format("| {} | {:.2f} | {:.4g} | {:.4f} | {} |\n", reading.name, fit->friction_angle_deg,
+                        fit->cohesion / 1e3, fit->r_squared, fit->samples);
+    PlotCurve points{std::string(reading.name), {}, {}, {}, true};
+    PlotCurve line{fmt::format("{}: c = {:.3g} kPa, phi = {:.1f} deg", reading.name, fit->cohesion / 1e3,
+                               fit->friction_angle_deg),
+                     {}, {}, {}, false};
+    for (std::size_t i = 0; i < reading.sigma.size(); ++i) {
+      points.x.push_back(reading.sigma[i] / 1e3);
+      points.y.push_back(reading.tau[i] / 1e3);
+    }
+    const double top = *std::max_element(reading.sigma.begin(), reading.sigma.end());
+    const double slope = std::tan(fit->friction_angle_deg * std::numbers::pi / 180.0);
+    for (const double sigma : {0.0, top}) {
+      line.x.push_back(sigma / 1e3);
+      line.y.push_back((fit->cohesion + sigma * slope) / 1e3);
+    }
+    plot.curves.push_back(points);
+    plot.curves.push_back(line);
+  }
+  if (plot.curves.empty()) return text;
+  try {
+    write_plot_png(directory / "mohr_coulomb.png", plot);
+    text += "\n![Mohr-Coulomb envelopes: the members' points and the fitted lines](mohr_coulomb.png)\n";
+  } catch (const std::exception& error) {
+    text += fmt::format("\nEnvelope not drawn: {}\n", error.what());
+  }
   return text;
 }
 
@@ -200,8 +242,11 @@ void write_sweep_report(const fs::path& directory, const std::string& command, c
   }
   text += "## Per point (mean ± standard deviation over the finished packings)\n\n"
           "| point | n | mu_b_mean | mu_b_peak | x*_at_peak | z*_final | packing fraction | max overlap ratio | "
-          "strong fraction | tail decay rate | mean chain (bodies) | longest chain (D) | sigma_n (kPa) |\n"
-          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+          "strong fraction | tail decay rate | mean chain (bodies) | longest chain (D) | tau_peak (Pa) | "
+          "sigma_peak (Pa) | phi_peak (deg) | x at peak (m) | tau_residual (Pa) | sigma_residual (Pa) | "
+          "phi_residual (deg) | psi_max (deg) | fabric anisotropy | coordination per clump | sigma_n (kPa) |\n"
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- "
+          "| --- | --- | --- | --- | --- |\n";
   for (std::size_t p = 0; p < study.points.size(); ++p) {
     const PointAggregate& point = aggregates[p];
     text += fmt::format("| {} | {}{} |", point_label(study, p), point.finished,
@@ -210,7 +255,7 @@ void write_sweep_report(const fs::path& directory, const std::string& command, c
       text += fmt::format(" {} |", point.finished ? mean_and_deviation(point, f) : std::string("-"));
     text += fmt::format(" {:.4g} |\n", point.normal_stress / 1e3);
   }
-  if (study.mohr_coulomb) text += mohr_coulomb_section(outcomes);
+  if (study.mohr_coulomb) text += mohr_coulomb_section(directory, outcomes);
 
   std::string failures;
   for (std::size_t m = 0; m < members.size(); ++m)

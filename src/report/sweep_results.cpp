@@ -66,7 +66,9 @@ std::string csv_cell(const std::string& text) {
 
 std::array<double, kFigureCount> figure_values(const MemberFigures& f) {
   return {f.mu_b_mean,       f.mu_b_peak,       f.x_star_at_peak,    f.dilation_final,   f.packing_fraction,
-          f.max_overlap_ratio, f.strong_fraction, f.tail_decay_rate, f.mean_chain_bodies, f.longest_chain_span};
+          f.max_overlap_ratio, f.strong_fraction, f.tail_decay_rate, f.mean_chain_bodies, f.longest_chain_span,
+          f.tau_peak, f.sigma_peak, f.phi_peak_deg, f.shear_displacement_at_peak, f.tau_residual, f.sigma_residual,
+          f.phi_residual_deg, f.psi_max_deg, f.fabric_anisotropy, f.coordination_per_clump};
 }
 
 const char* status_name(MemberStatus status) {
@@ -108,6 +110,21 @@ MemberFigures read_member_figures(const fs::path& member_directory, const std::a
   figures.tail_decay_rate = chain_figure("tail_decay_rate");
   figures.mean_chain_bodies = chain_figure("mean_chain_bodies");
   figures.longest_chain_span = chain_figure("longest_chain_span");
+  const nlohmann::json& lab = summary.at("lab");
+  figures.tau_peak = lab.at("tau_peak").get<double>();
+  figures.sigma_peak = lab.at("sigma_peak").get<double>();
+  figures.phi_peak_deg = lab.at("phi_peak_deg").get<double>();
+  figures.shear_displacement_at_peak = lab.at("shear_displacement_at_peak").get<double>();
+  figures.tau_residual = lab.at("tau_residual").get<double>();
+  figures.sigma_residual = lab.at("sigma_residual").get<double>();
+  figures.phi_residual_deg = lab.at("phi_residual_deg").get<double>();
+  figures.psi_max_deg = lab.at("psi_max_deg").get<double>();
+  const auto final_fabric = [&](const char* key) {
+    const nlohmann::json& fabric = summary.at("fabric");
+    return fabric.contains("final") ? fabric["final"].at(key).get<double>() : std::numeric_limits<double>::quiet_NaN();
+  };
+  figures.fabric_anisotropy = final_fabric("anisotropy");
+  figures.coordination_per_clump = final_fabric("coordination_per_clump");
   double force_sum = 0.0;
   std::size_t records = 0;
   for_each_shear_row(member_directory / "series.csv", {"shear_displacement", "F_N"}, [&](const std::vector<double>& v) {

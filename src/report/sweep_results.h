@@ -18,12 +18,19 @@ struct MemberFigures {
   double packing_fraction = 0.0, max_overlap_ratio = 0.0;
   // Force chains at the end of shear (protocol/force_chains.h); NaN when the summary has none.
   double strong_fraction = 0.0, tail_decay_rate = 0.0, mean_chain_bodies = 0.0, longest_chain_span = 0.0;
+  // The lab's figures (summary.json "lab", protocol/lab_figures.h): Pa, degrees, m.
+  double tau_peak = 0.0, sigma_peak = 0.0, phi_peak_deg = 0.0, shear_displacement_at_peak = 0.0;
+  double tau_residual = 0.0, sigma_residual = 0.0, phi_residual_deg = 0.0, psi_max_deg = 0.0;
+  // The fabric at the end of shear (summary.json "fabric"/"final"); NaN when the summary has none.
+  double fabric_anisotropy = 0.0, coordination_per_clump = 0.0;
   double normal_stress = 0.0;  // Pa: mean F_N over the averaging window / (length * width)
 };
-inline constexpr std::size_t kFigureCount = 10;  // the fields but normal_stress, the table's columns
+inline constexpr std::size_t kFigureCount = 20;  // the fields but normal_stress, the table's columns
 inline constexpr std::array<const char*, kFigureCount> kFigureNames{
     "mu_b_mean",       "mu_b_peak",       "x_star_at_peak",    "dilation_final",   "packing_fraction",
-    "max_overlap_ratio", "strong_fraction", "tail_decay_rate", "mean_chain_bodies", "longest_chain_span"};
+    "max_overlap_ratio", "strong_fraction", "tail_decay_rate", "mean_chain_bodies", "longest_chain_span",
+    "tau_peak", "sigma_peak", "phi_peak_deg", "shear_displacement_at_peak", "tau_residual", "sigma_residual",
+    "phi_residual_deg", "psi_max_deg", "fabric_anisotropy", "coordination_per_clump"};
 std::array<double, kFigureCount> figure_values(const MemberFigures& figures);
 
 enum class MemberStatus { finished, failed, interrupted, not_run };

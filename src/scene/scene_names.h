@@ -18,6 +18,10 @@ inline constexpr NameTable<ProtocolType, 2> kProtocolNames{
     {{"free", ProtocolType::free}, {"direct_shear", ProtocolType::direct_shear}}};
 inline constexpr NameTable<PackingMethod, 2> kPackingNames{
     {{"growth", PackingMethod::growth}, {"pour", PackingMethod::pour}}};
+inline constexpr NameTable<NormalControl, 3> kNormalControlNames{
+    {{"constant_load", NormalControl::constant_load},
+     {"constant_volume", NormalControl::constant_volume},
+     {"constant_stiffness", NormalControl::constant_stiffness}}};
 inline constexpr NameTable<ContactLaw, 2> kContactLawNames{
     {{"hertz_mindlin", ContactLaw::hertz_mindlin}, {"linear", ContactLaw::linear}}};
 inline constexpr NameTable<RotationScheme, 2> kRotationSchemeNames{

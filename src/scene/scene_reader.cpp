@@ -269,9 +269,25 @@ LoadingStage read_loading(const ValueReader& value) {
 
 // The keys of each protocol type; each type refuses the other's.
 constexpr std::array<const char*, 1> kFreeProtocolKeys{"duration"};
-constexpr std::array<const char*, 8> kDirectShearKeys{"normal_load",    "shear_velocity", "shear_displacement",
-                                                      "average_window", "packing",        "growth",
-                                                      "pour",           "loading"};
+constexpr std::array<const char*, 11> kDirectShearKeys{
+    "normal_load", "shear_velocity", "shear_displacement", "average_window",   "packing",          "growth",
+    "pour",        "loading",        "normal_control",     "normal_stiffness", "residual_fraction"};
+
+// The normal control of the shear stage; normal_stiffness belongs to constant_stiffness only.
+void read_normal_control(ObjectReader& reader, Protocol& protocol) {
+  const ValueReader control = reader.optional("normal_control");
+  const auto mode = control.choice<NormalControl>(kNormalControlNames);
+  set_if(mode, protocol.normal_control);
+  if (protocol.normal_control == NormalControl::constant_stiffness)
+    set_if(reader.required("normal_stiffness").number(at_least(0.0)), protocol.normal_stiffness);
+  else if (control.present() && !mode)  // an invalid mode (already reported): the stiffness shows its own issues
+    reader.optional("normal_stiffness").number(at_least(0.0));
+  else
+    reader.refuse("normal_stiffness", std::string("only used by normal_control \"constant_stiffness\" (normal_control is \"") +
+                                          std::string(name_of(kNormalControlNames, protocol.normal_control)) + "\")");
+  set_if(reader.optional("residual_fraction").number(interval(0.0, End::open, 1.0, End::closed)),
+         protocol.residual_fraction);
+}
 
 void read_direct_shear(ObjectReader& reader, Protocol& protocol) {
   set_if(reader.required("normal_load").number(at_least(0.0)), protocol.normal_load);
@@ -298,6 +314,7 @@ void read_direct_shear(ObjectReader& reader, Protocol& protocol) {
   else
     reader.refuse("pour", "only used by packing \"pour\" (packing is \"growth\")");
   protocol.loading = read_loading(reader.optional("loading"));
+  read_normal_control(reader, protocol);
 }
 
 Protocol read_protocol(const ValueReader& value) {

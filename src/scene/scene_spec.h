@@ -162,6 +162,13 @@ struct LoadingStage {
   bool operator==(const LoadingStage&) const = default;
 };
 
+// How the plate holds the sample during shear (loading is always under the constant load P):
+//   constant_load       (CNL, ASTM D3080) the plate floats under P (top_plate.h)
+//   constant_volume     (CV) the plate is held at its height after loading; F_N is measured
+//   constant_stiffness  (CNS) the plate floats under P + k (z_plate - z0), z0 its height when
+//                       shear starts: a spring of stiffness k between plate and a fixed frame
+enum class NormalControl { constant_load, constant_volume, constant_stiffness };
+
 struct Protocol {
   ProtocolType type = ProtocolType::free;
   double duration = 0.0;  // s; free protocol only; required there
@@ -174,6 +181,10 @@ struct Protocol {
   GrowthStage growth;
   PourStage pour;  // packing "pour" only
   LoadingStage loading;
+  NormalControl normal_control = NormalControl::constant_load;  // default constant_load
+  double normal_stiffness = 0.0;  // N/m, k of constant_stiffness, >= 0; required there, refused otherwise
+  // The residual figures average the records of the last residual_fraction of S, in (0, 1]; default 0.2.
+  double residual_fraction = 0.2;
   bool operator==(const Protocol&) const = default;
 };
 

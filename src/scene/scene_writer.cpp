@@ -94,6 +94,9 @@ Json protocol_json(const Protocol& protocol) {
                          {"ramp_duration", protocol.loading.ramp_duration},
                          {"min_duration", protocol.loading.min_duration},
                          {"max_duration", protocol.loading.max_duration}};
+  json["normal_control"] = name_json(kNormalControlNames, protocol.normal_control);
+  if (protocol.normal_control == NormalControl::constant_stiffness) json["normal_stiffness"] = protocol.normal_stiffness;
+  json["residual_fraction"] = protocol.residual_fraction;
   return json;
 }
 

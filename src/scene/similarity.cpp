@@ -14,6 +14,7 @@ double similarity_factor(Dimension dimension, double alpha) {
     case Dimension::mass:
     case Dimension::force: return alpha * alpha * alpha;  // mass ~ alpha^3; force = mass g
     case Dimension::stress: return alpha;                 // force / area = alpha^3 / alpha^2
+    case Dimension::stiffness: return alpha * alpha;      // force / length = alpha^3 / alpha
   }
   return 1.0;
 }
@@ -36,6 +37,8 @@ void visit_direct_shear_fields(Protocol& protocol, const std::function<void(doub
   visit(protocol.loading.ramp_duration, Dimension::time);
   visit(protocol.loading.min_duration, Dimension::time);
   visit(protocol.loading.max_duration, Dimension::time);
+  // k (z_plate - z0) is a force: k ~ alpha^3 / alpha, so k D / P stays constant.
+  visit(protocol.normal_stiffness, Dimension::stiffness);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 
 namespace shearbox::scene {
 
-enum class Dimension { length, time, velocity, angular_velocity, mass, force, stress };
+enum class Dimension { length, time, velocity, angular_velocity, mass, force, stress, stiffness };
 
 // The factor a quantity of `dimension` is multiplied by at scale `alpha`. The time factor is
 // std::sqrt(alpha), so alpha = 4 gives exactly 2 (and every factor of a power of 4 is exact).
