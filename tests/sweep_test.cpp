@@ -144,6 +144,16 @@ TEST(SweepCommand, RunsEveryMemberThenResumesOnlyTheUnfinished) {
   EXPECT_NE(rows[1].find(fmt::format(",{:.17g},", member["force_chains"]["strong_fraction"].get<double>())),
             std::string::npos)
       << rows[1];
+  // So do the lab's columns (summary.json "lab", "fabric").
+  EXPECT_NE(rows[0].find(",tau_peak,sigma_peak,phi_peak_deg,shear_displacement_at_peak,tau_residual,sigma_residual,"
+                         "phi_residual_deg,psi_max_deg,fabric_anisotropy,coordination_per_clump,"),
+            std::string::npos)
+      << rows[0];
+  EXPECT_NE(rows[1].find(fmt::format(",{:.17g},", member["lab"]["tau_peak"].get<double>())), std::string::npos)
+      << rows[1];
+  EXPECT_NE(rows[1].find(fmt::format(",{:.17g},", member["fabric"]["final"]["anisotropy"].get<double>())),
+            std::string::npos)
+      << rows[1];
   const std::string report = read_text(out / "report.md");
   EXPECT_NE(report.find("| normal_load=31.25 | 3 |"), std::string::npos) << report;
 

@@ -102,26 +102,27 @@ MemberFigures read_member_figures(const fs::path& member_directory, const std::a
   figures.dilation_final = summary.at("dilation_final").get<double>();
   figures.packing_fraction = summary.at("packing_fraction").get<double>();
   figures.max_overlap_ratio = summary.at("max_overlap_ratio").get<double>();
-  const auto chain_figure = [&](const char* key) {
-    return summary.contains("force_chains") ? summary["force_chains"].at(key).get<double>()
-                                            : std::numeric_limits<double>::quiet_NaN();
+  // A figure of a block the summary may lack (force chains of an interrupted run; every block
+  // the lab figures added in a summary written before them): NaN then.
+  const auto block_figure = [&](const char* block, const char* key) {
+    return summary.contains(block) ? summary[block].at(key).get<double>() : std::numeric_limits<double>::quiet_NaN();
   };
-  figures.strong_fraction = chain_figure("strong_fraction");
-  figures.tail_decay_rate = chain_figure("tail_decay_rate");
-  figures.mean_chain_bodies = chain_figure("mean_chain_bodies");
-  figures.longest_chain_span = chain_figure("longest_chain_span");
-  const nlohmann::json& lab = summary.at("lab");
-  figures.tau_peak = lab.at("tau_peak").get<double>();
-  figures.sigma_peak = lab.at("sigma_peak").get<double>();
-  figures.phi_peak_deg = lab.at("phi_peak_deg").get<double>();
-  figures.shear_displacement_at_peak = lab.at("shear_displacement_at_peak").get<double>();
-  figures.tau_residual = lab.at("tau_residual").get<double>();
-  figures.sigma_residual = lab.at("sigma_residual").get<double>();
-  figures.phi_residual_deg = lab.at("phi_residual_deg").get<double>();
-  figures.psi_max_deg = lab.at("psi_max_deg").get<double>();
+  figures.strong_fraction = block_figure("force_chains", "strong_fraction");
+  figures.tail_decay_rate = block_figure("force_chains", "tail_decay_rate");
+  figures.mean_chain_bodies = block_figure("force_chains", "mean_chain_bodies");
+  figures.longest_chain_span = block_figure("force_chains", "longest_chain_span");
+  figures.tau_peak = block_figure("lab", "tau_peak");
+  figures.sigma_peak = block_figure("lab", "sigma_peak");
+  figures.phi_peak_deg = block_figure("lab", "phi_peak_deg");
+  figures.shear_displacement_at_peak = block_figure("lab", "shear_displacement_at_peak");
+  figures.tau_residual = block_figure("lab", "tau_residual");
+  figures.sigma_residual = block_figure("lab", "sigma_residual");
+  figures.phi_residual_deg = block_figure("lab", "phi_residual_deg");
+  figures.psi_max_deg = block_figure("lab", "psi_max_deg");
   const auto final_fabric = [&](const char* key) {
-    const nlohmann::json& fabric = summary.at("fabric");
-    return fabric.contains("final") ? fabric["final"].at(key).get<double>() : std::numeric_limits<double>::quiet_NaN();
+    return summary.contains("fabric") && summary["fabric"].contains("final")
+               ? summary["fabric"]["final"].at(key).get<double>()
+               : std::numeric_limits<double>::quiet_NaN();
   };
   figures.fabric_anisotropy = final_fabric("anisotropy");
   figures.coordination_per_clump = final_fabric("coordination_per_clump");

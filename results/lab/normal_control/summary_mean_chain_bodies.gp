@@ -1,0 +1,10 @@
+set terminal pngcairo noenhanced size 800,560 font 'sans,11'
+set output 'summary_mean_chain_bodies.png'
+set datafile missing 'NaN'
+set title 'force chains at the end of shear: mean bodies per chain'
+set xlabel 'normal_control'
+set ylabel 'mean_chain_bodies'
+set grid
+set key outside right top box
+plot 'summary_mean_chain_bodies.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 1 lt 1 notitle, \
+     'summary_mean_chain_bodies.dat' index 1 using 1:2:3 with yerrorbars pt 7 ps 1 lt 2 title 'normal_stiffness=125000.0'
