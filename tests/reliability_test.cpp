@@ -167,6 +167,37 @@ TEST(Checkpoint, ResumingFromACheckpointOfEachStageGivesTheUninterruptedRun) {
   }
 }
 
+// The normal controls continue exactly too: from a checkpoint in shear under constant volume and
+// under constant stiffness, with the lab figures, which come from the shear path and the fabric
+// the checkpoint carries.
+TEST(Checkpoint, ConstantVolumeAndStiffnessResumeMidShearExactly) {
+  const std::vector<std::vector<scene::Override>> controls{
+      {{"/protocol/normal_control", "constant_volume"}},
+      {{"/protocol/normal_control", "constant_stiffness"}, {"/protocol/normal_stiffness", "1e5"}}};
+  for (const auto& control : controls) {
+    SCOPED_TRACE(control[0].value);
+    std::vector<scene::Override> overrides{{"/protocol/shear_displacement", "0.001"},
+                                           {"/protocol/average_window", "[2e-4, 8e-4]"}};
+    overrides.insert(overrides.end(), control.begin(), control.end());
+    const scene::SceneSpec scene = scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/tiny.json", overrides);
+    const TinyRun whole = run_tiny(scene, 0.02, 0);
+    ASSERT_FALSE(whole.checkpoints.empty());
+    const SavedCheckpoint& last = whole.checkpoints.back();
+    ASSERT_EQ(stage_of(last.text), "shear");
+    const TinyRun resumed = run_tiny(scene, 0.02, 0, &last.text);
+    expect_same_rows(whole.records, last.rows, resumed.records);
+    expect_same_result(whole.result, resumed.result);
+    EXPECT_EQ(whole.result.lab.tau_peak, resumed.result.lab.tau_peak);
+    EXPECT_EQ(whole.result.lab.sigma_residual, resumed.result.lab.sigma_residual);
+    EXPECT_EQ(whole.result.lab.psi_max_deg, resumed.result.lab.psi_max_deg);
+    EXPECT_EQ(whole.result.shear_path.size(), resumed.result.shear_path.size());
+    EXPECT_EQ(whole.result.fabric_after_loading.tensor, resumed.result.fabric_after_loading.tensor);
+    EXPECT_EQ(whole.result.fabric_at_peak.tensor, resumed.result.fabric_at_peak.tensor);
+    EXPECT_EQ(whole.result.fabric_final.tensor, resumed.result.fabric_final.tensor);
+    EXPECT_EQ(whole.result.kinetic_energy_after_loading, resumed.result.kinetic_energy_after_loading);
+  }
+}
+
 // An interrupt stops the run between any two steps, mid-interval or just before a record is
 // taken; the checkpoint it writes continues the run exactly. Step counts from the whole run.
 TEST(Checkpoint, InterruptCheckpointsMidLoadingAndMidShearContinueExactly) {
