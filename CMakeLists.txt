@@ -96,6 +96,10 @@ if(SHEARBOX_BENCH_SOURCES)
   target_link_libraries(shearbox_bench PRIVATE shearbox_core shearbox_bullet benchmark::benchmark)
   target_compile_definitions(shearbox_bench PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+# The speed figures of issue 17 against LIGGGHTS, a plain program (bench/README.md).
+add_executable(shearbox_speed bench/speed/speed_bench.cpp)
+target_link_libraries(shearbox_speed PRIVATE shearbox_core)
+target_compile_definitions(shearbox_speed PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # ---- MPI for `shearbox sweep` under mpirun (issue 7): optional; without it a sweep runs on one machine. ----
 find_package(MPI COMPONENTS CXX QUIET)

@@ -188,5 +188,55 @@ TEST(DemNeighbourList, ListsASphereBehindAndBesideAPanelBeforeItRisesPastThePlan
   EXPECT_EQ(data.neighbour_builds, 1) << "the rise past the plane must not trigger a rebuild, or it tests nothing";
 }
 
+// The rebuild test bounds how far two spheres have closed on each other by the two largest
+// moves since the build: one sphere travelling alone at 0.5 m/s keeps the lists for 0.75 skin
+// (twice the largest move, the test before, rebuilt at 0.5 skin) and rebuilds once it has moved
+// the skin. Two spheres heading for each other, listed apart by 1.1 skin at the build, close the
+// skin when each has moved half of it: they are rebuilt into the list before they touch, and
+// their contact then pushes them apart.
+TEST(DemNeighbourList, RebuildsWhenTheTwoLargestMovesReachTheSkinNotTwiceTheLargest) {
+  constexpr double kRadius = 0.5 * kSize;
+  constexpr double kSpeed = 0.5;  // m/s
+  protocol::WorldDefinition world;
+  world.gravity = Eigen::Vector3d::Zero();
+  world.materials = {testing::elastic_material(1.0e7)};
+  world.interactions = {testing::interaction(0, 0, 0.3, 0.8)};
+  protocol::BodyDefinition mover = testing::sphere(kRadius, 2500.0, 0, Eigen::Vector3d::Zero());
+  mover.velocity = Eigen::Vector3d(kSpeed, 0.0, 0.0);
+  world.bodies = {mover, testing::sphere(kRadius, 2500.0, 0, Eigen::Vector3d(0.0, 10.0 * kSize, 0.0))};
+  {
+    DemEngine engine(world, packing_numerics(0.5));
+    const double skin = engine.model().skin;
+    const double travel_per_step = kSpeed * engine.time_step();
+    engine.step(static_cast<std::int64_t>(0.75 * skin / travel_per_step));
+    EXPECT_EQ(engine.data().neighbour_builds, 1) << "one sphere moving 0.75 skin cannot close the skin of any pair";
+    engine.step(static_cast<std::int64_t>(0.3 * skin / travel_per_step) + 1);
+    EXPECT_EQ(engine.data().neighbour_builds, 2) << "a sphere moved past the skin: the lists must be rebuilt";
+  }
+  // Head-on: the gap at the build is 1.1 skin beyond r_a + r_b (not listed).
+  DemEngine probe(world, packing_numerics(0.5));
+  const double gap = 1.1 * probe.model().skin;
+  protocol::BodyDefinition left = testing::sphere(kRadius, 2500.0, 0, Eigen::Vector3d::Zero());
+  protocol::BodyDefinition right =
+      testing::sphere(kRadius, 2500.0, 0, Eigen::Vector3d(2.0 * kRadius + gap, 0.0, 0.0));
+  left.velocity = Eigen::Vector3d(kSpeed, 0.0, 0.0);
+  right.velocity = Eigen::Vector3d(-kSpeed, 0.0, 0.0);
+  world.bodies = {left, right};
+  DemEngine engine(world, packing_numerics(0.5));
+  ASSERT_TRUE(engine.data().pairs.empty()) << "the spheres must start out of the list, or this tests nothing";
+  bool touched = false;
+  for (int step = 0; step < 20000 && !touched; ++step) {
+    engine.step(1);
+    const double distance = (engine.data().sphere_position[1] - engine.data().sphere_position[0]).norm();
+    if (distance >= 2.0 * kRadius) continue;
+    touched = true;
+    ASSERT_EQ(engine.data().pairs.size(), 1u) << "step " << step << ": the spheres touch unlisted";
+    EXPECT_TRUE(engine.data().pairs[0].touching) << "step " << step;
+  }
+  ASSERT_TRUE(touched) << "the spheres must meet within 20000 steps";
+  engine.step(2000);
+  EXPECT_LT(engine.bodies().velocity[0].x(), 0.0) << "the contact must have pushed the left sphere back";
+}
+
 }  // namespace
 }  // namespace shearbox::dem

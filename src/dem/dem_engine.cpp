@@ -20,26 +20,55 @@ constexpr std::int64_t kParallelMinimum = 512;
 
 // ---- stage 3: forces, specialised on the contact law and friction, chosen once. ----
 
-// Adds one thread's contact count and largest overlap to the step's statistics. Both are exact
-// and order-free (an integer sum, a maximum), so the result does not depend on the threads.
+// This thread's partial sums (outside a parallel region: the only one).
+ThreadPartials& partials_of_this_thread(DemData& data) {
+  return data.thread_partials[static_cast<std::size_t>(omp_get_thread_num())];
+}
+
+// Adds one thread's contact count and largest overlap to its partials; combine_statistics sums
+// them once every thread has passed a barrier.
 void add_statistics(DemData& data, std::int64_t contacts, std::int64_t particle_contacts, double max_ratio) {
-#pragma omp atomic
-  data.contact_count += contacts;
-#pragma omp atomic
-  data.particle_contact_count += particle_contacts;
-#pragma omp critical(shearbox_dem_max_overlap)
-  data.max_overlap_ratio = std::max(data.max_overlap_ratio, max_ratio);
+  ThreadPartials& partials = partials_of_this_thread(data);
+  partials.contacts += contacts;
+  partials.particle_contacts += particle_contacts;
+  partials.max_overlap_ratio = std::max(partials.max_overlap_ratio, max_ratio);
+}
+
+// The step's statistics from the threads' partials: exact and order-free (an integer sum, a
+// maximum), so the result does not depend on the team.
+void combine_statistics(DemData& data) {
+  data.contact_count = 0;
+  data.particle_contact_count = 0;
+  data.max_overlap_ratio = 0.0;
+  for (ThreadPartials& partials : data.thread_partials) {
+    data.contact_count += partials.contacts;
+    data.particle_contact_count += partials.particle_contacts;
+    data.max_overlap_ratio = std::max(data.max_overlap_ratio, partials.max_overlap_ratio);
+    partials.contacts = 0;
+    partials.particle_contacts = 0;
+    partials.max_overlap_ratio = 0.0;
+  }
+}
+
+// The force on each wall: serial, in slot order, the same sum for any team.
+void sum_wall_forces(DemData& data) {
+  for (auto& f : data.wall_force) f.setZero();
+  for (std::size_t c = 0; c < data.wall_contacts.size(); ++c)
+    data.wall_force[data.wall_contacts[c].a] -= data.wall_contact_force[c];
 }
 
 // The stages below are called by every thread of the step's team (or outside any parallel
 // region, by one): their loops are `omp for` work-sharing loops with static schedules.
+// A slot out of contact holds zeros (outputs and spring); it is written only when it leaves
+// contact, so the untouched candidates of a Verlet list cost a distance test and no stores.
 template <scene::ContactLaw kLaw, bool kFriction>
 void pair_forces(const DemModel& model, DemData& data) {
   const double dt = model.time_step;
   const auto pair_count = static_cast<std::int64_t>(data.pairs.size());
   std::int64_t contacts = 0;
   double max_ratio = 0.0;
-#pragma omp for schedule(static)
+  // nowait: the wall loop writes other arrays; the gather waits for both at the wall loop's barrier.
+#pragma omp for schedule(static) nowait
   for (std::int64_t p = 0; p < pair_count; ++p) {
     ContactSlot& slot = data.pairs[p];
     const Eigen::Vector3d between = data.sphere_position[slot.b] - data.sphere_position[slot.a];
@@ -48,11 +77,13 @@ void pair_forces(const DemModel& model, DemData& data) {
     const double reach = radius_a + radius_b;
     const double distance_squared = between.squaredNorm();
     if (distance_squared >= reach * reach) {
-      slot.touching = false;
-      if constexpr (kFriction) slot.tangential_spring.setZero();
-      data.pair_force[p].setZero();
-      data.pair_torque_a[p].setZero();
-      data.pair_torque_b[p].setZero();
+      if (slot.touching) {
+        slot.touching = false;
+        if constexpr (kFriction) slot.tangential_spring.setZero();
+        data.pair_force[p].setZero();
+        data.pair_torque_a[p].setZero();
+        data.pair_torque_b[p].setZero();
+      }
       continue;
     }
     const double distance = std::sqrt(distance_squared);
@@ -99,10 +130,12 @@ void wall_forces(const DemModel& model, DemData& data) {
     WallProximity proximity;
     if (!wall_proximity(model.wall_geometry[wall], data.sphere_position[sphere] - data.wall_point[wall], radius,
                         proximity)) {
-      slot.touching = false;
-      if constexpr (kFriction) slot.tangential_spring.setZero();
-      data.wall_contact_force[c].setZero();
-      data.wall_contact_torque[c].setZero();
+      if (slot.touching) {
+        slot.touching = false;
+        if constexpr (kFriction) slot.tangential_spring.setZero();
+        data.wall_contact_force[c].setZero();
+        data.wall_contact_torque[c].setZero();
+      }
       continue;
     }
     ContactKinematics k;
@@ -126,13 +159,6 @@ void wall_forces(const DemModel& model, DemData& data) {
     max_ratio = std::max(max_ratio, slot.overlap_ratio);
   }
   add_statistics(data, contacts, 0, max_ratio);
-  // Serial, in slot order: the same sum for any thread count (the loop's barrier has passed).
-#pragma omp single
-  {
-    for (auto& f : data.wall_force) f.setZero();
-    for (std::size_t c = 0; c < data.wall_contacts.size(); ++c)
-      data.wall_force[data.wall_contacts[c].a] -= data.wall_contact_force[c];
-  }
 }
 
 // Every body sums the slots of its spheres in CSR order (fixed whatever the threads).
@@ -167,16 +193,14 @@ void gather_body_forces(const DemModel& model, DemData& data) {
 
 template <scene::ContactLaw kLaw, bool kFriction>
 void all_forces(const DemModel& model, DemData& data) {
-#pragma omp single
-  {
-    data.contact_count = 0;
-    data.particle_contact_count = 0;
-    data.max_overlap_ratio = 0.0;
-  }
-  // Each loop ends with a barrier, so the gather sees every slot; the statistics are read only
-  // after the kick's barrier.
+  // The pair loop has no barrier of its own: the wall loop's (or this one, without walls) makes
+  // every slot visible to the gather. The statistics and the wall sums are combined after the
+  // kick's barrier (DemEngine::step), or by compute_forces outside a step.
   pair_forces<kLaw, kFriction>(model, data);
   if (model.features.walls) wall_forces<kLaw, kFriction>(model, data);
+  else {
+#pragma omp barrier
+  }
   gather_body_forces(model, data);
 }
 
@@ -299,7 +323,13 @@ void DemEngine::set_size_scale(double factor) {
   compute_forces();
 }
 
-void DemEngine::compute_forces() { force_stage_(model_, data_); }
+// Outside a step (construction, new sizes): one thread computes the forces and their sums.
+void DemEngine::compute_forces() {
+  data_.thread_partials.assign(1, ThreadPartials{});
+  force_stage_(model_, data_);
+  combine_statistics(data_);
+  sum_wall_forces(data_);
+}
 
 void DemEngine::update_sphere_positions() {
   const std::int64_t sphere_count = model_.sphere_count();
@@ -313,6 +343,30 @@ void DemEngine::update_sphere_positions() {
     const std::int32_t b = model_.sphere_body[s];
     data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * model_.sphere_offset[s];
   }
+}
+
+// Inside a step: the sphere positions as update_sphere_positions, and, in the same pass, each
+// thread's two largest moves since the last neighbour build (for neighbour_lists_expired).
+template <bool kClumps>
+void DemEngine::place_spheres_and_track_moves() {
+  const std::int64_t sphere_count = model_.sphere_count();
+  double largest[2] = {0.0, 0.0};
+#pragma omp for schedule(static)
+  for (std::int64_t s = 0; s < sphere_count; ++s) {
+    const std::int32_t b = model_.sphere_body[s];
+    if constexpr (kClumps)
+      data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * model_.sphere_offset[s];
+    else
+      data_.sphere_position[s] = data_.position[b];
+    const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
+    if (move_squared > largest[1]) {
+      largest[1] = std::min(move_squared, largest[0]);
+      largest[0] = std::max(move_squared, largest[0]);
+    }
+  }
+  ThreadPartials& partials = partials_of_this_thread(data_);
+  partials.largest_move_squared[0] = largest[0];
+  partials.largest_move_squared[1] = largest[1];
 }
 
 // Stage 1: the first half kick and the drift.
@@ -349,7 +403,10 @@ void DemEngine::kick_drift() {
   }
 #pragma omp single nowait
   for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
-  update_sphere_positions();
+  if (clumps)
+    place_spheres_and_track_moves<true>();
+  else
+    place_spheres_and_track_moves<false>();
 }
 
 // Stage 4: the second half kick; finds the first body that ran away.
@@ -359,7 +416,7 @@ void DemEngine::kick() {
   const bool clumps = model_.features.clumps;
   const bool splitting = model_.rotation_scheme == scene::RotationScheme::splitting;
   std::int64_t failed_body = body_count;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (std::int64_t b = 0; b < body_count; ++b) {
     data_.velocity[b] += 0.5 * dt * model_.body_inverse_mass[b] * data_.force[b];
     if (!clumps) {
@@ -377,17 +434,18 @@ void DemEngine::kick() {
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
       failed_body = std::min(failed_body, b);
   }
-#pragma omp critical(shearbox_dem_failed_body)
-  failed_body_ = std::min(failed_body_, failed_body);
+  partials_of_this_thread(data_).failed_body = failed_body;
 }
 
 // After a step: the message of the first fault (a runaway body, an overlap beyond the bound), or "".
 std::string DemEngine::fault() const {
   const double dt = model_.time_step;
-  if (failed_body_ < model_.body_count()) {
+  std::int64_t failed_body = model_.body_count();
+  for (const ThreadPartials& partials : data_.thread_partials) failed_body = std::min(failed_body, partials.failed_body);
+  if (failed_body < model_.body_count()) {
     std::ostringstream what;
-    what << "body " << failed_body_ << " has velocity (" << data_.velocity[failed_body_].transpose()
-         << ") m/s, angular velocity (" << data_.angular_velocity[failed_body_].transpose()
+    what << "body " << failed_body << " has velocity (" << data_.velocity[failed_body].transpose()
+         << ") m/s, angular velocity (" << data_.angular_velocity[failed_body].transpose()
          << ") rad/s: NaN or runaway (moves more than its radius in one step of " << dt << " s)";
     return failure_message(data_.steps, what.str());
   }
@@ -412,31 +470,50 @@ std::string DemEngine::fault() const {
 }
 
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
-// parts (neighbour rebuilds, wall sums, checks) run in `omp single` blocks.
+// parts (neighbour rebuilds; the wall sums, statistics and checks) run in two `omp single`
+// blocks. Barriers per step: drift, sphere placement, the rebuild's single, the wall loop (or
+// an explicit one), the gather, the kick, the closing single.
 void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
   std::string failure;
   bool stop = false;
   in_step_ = true;
 #pragma omp parallel num_threads(team)
-  for (std::int64_t i = 0; i < count; ++i) {
-    kick_drift();
+  {
 #pragma omp single
     {
-      if (neighbour_lists_expired(model_, data_)) rebuild_neighbour_lists();
-      failed_body_ = model_.body_count();
+      // The runtime may give fewer threads than asked: the partials follow the actual team.
+      team_size_ = omp_get_num_threads();
+      data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
     }
-    compute_forces();
-    kick();
+    for (std::int64_t i = 0; i < count; ++i) {
+      kick_drift();
+#pragma omp single
+      {
+        double largest[2] = {0.0, 0.0};  // the two largest moves over all threads' two largest
+        for (const ThreadPartials& partials : data_.thread_partials)
+          for (const double move_squared : partials.largest_move_squared)
+            if (move_squared > largest[1]) {
+              largest[1] = std::min(move_squared, largest[0]);
+              largest[0] = std::max(move_squared, largest[0]);
+            }
+        if (neighbour_lists_expired(model_, data_, std::sqrt(largest[0]), std::sqrt(largest[1])))
+          rebuild_neighbour_lists();
+      }
+      force_stage_(model_, data_);
+      kick();
 #pragma omp barrier
 #pragma omp single
-    {
-      failure = fault();
-      ++data_.steps;
-      data_.time = static_cast<double>(data_.steps) * model_.time_step;
-      stop = !failure.empty() || (hook && !hook->after_step(*this));
+      {
+        combine_statistics(data_);
+        if (model_.features.walls) sum_wall_forces(data_);
+        failure = fault();
+        ++data_.steps;
+        data_.time = static_cast<double>(data_.steps) * model_.time_step;
+        stop = !failure.empty() || (hook && !hook->after_step(*this));
+      }
+      if (stop) break;
     }
-    if (stop) break;
   }
   in_step_ = false;
   if (!failure.empty()) throw protocol::NumericalFailure(failure);

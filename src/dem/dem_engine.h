@@ -56,6 +56,7 @@ class DemEngine final : public protocol::Engine {
   const DemData& data() const { return data_; }
   const CriticalTimeStep& critical_step() const { return critical_step_; }
   int thread_count() const { return threads_; }
+  int team_size() const { return team_size_; }  // threads the last step() ran on
   void set_threads(int threads) { threads_ = threads; }
 
  public:
@@ -68,6 +69,8 @@ class DemEngine final : public protocol::Engine {
   void kick();
   std::string fault() const;
   void update_sphere_positions();
+  template <bool kClumps>
+  void place_spheres_and_track_moves();  // in a step: also the threads' largest moves since the build
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
   void rebuild_neighbour_lists();  // and notes the size scale they were built at
 
@@ -81,8 +84,8 @@ class DemEngine final : public protocol::Engine {
   CriticalTimeStep critical_step_;
   ForceStage force_stage_ = nullptr;  // chosen once from the features
   int threads_ = 1;
+  int team_size_ = 1;
   bool in_step_ = false;  // inside step(): size changes wait for the next drift
-  std::int64_t failed_body_ = 0;  // first runaway body of the step, body_count if none
 };
 
 }  // namespace shearbox::dem

@@ -66,6 +66,15 @@ struct ContactSlot {
   Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane
 };
 
+// One thread's share of a step's reductions, a cache line of its own (no false sharing).
+struct alignas(64) ThreadPartials {
+  std::int64_t contacts = 0;            // contacts in force (pairs and walls)
+  std::int64_t particle_contacts = 0;   // sphere-sphere contacts in force
+  double max_overlap_ratio = 0.0;
+  double largest_move_squared[2] = {0.0, 0.0};  // m^2, the two largest sphere moves since the build
+  std::int64_t failed_body = INT64_MAX;  // first runaway body (none: above any body)
+};
+
 struct DemData {
   double time = 0.0;        // s
   std::int64_t steps = 0;
@@ -115,6 +124,11 @@ struct DemData {
   std::int64_t contact_count = 0;           // all contacts in force
   std::int64_t particle_contact_count = 0;  // sphere-sphere contacts in force
   double max_overlap_ratio = 0.0;
+
+  // What each thread of the step's team found in its share of a loop [team]; combined by one
+  // thread after a barrier. Every combination is order-free (integer sums, maxima, minima), so
+  // the totals do not depend on the team.
+  std::vector<ThreadPartials> thread_partials;
 };
 
 }  // namespace shearbox::dem

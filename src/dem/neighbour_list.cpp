@@ -152,19 +152,19 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
   ++data.neighbour_builds;
 }
 
-bool neighbour_lists_expired(const DemModel& model, const DemData& data) {
-  double largest_sphere_move_squared = 0.0;
-  for (std::size_t s = 0; s < data.sphere_position.size(); ++s)
-    largest_sphere_move_squared = std::max(
-        largest_sphere_move_squared, (data.sphere_position[s] - data.sphere_position_at_build[s]).squaredNorm());
-  const double sphere_move = std::sqrt(largest_sphere_move_squared);
+bool neighbour_lists_expired(const DemModel& model, const DemData& data, double largest_move,
+                             double second_largest_move) {
   double wall_move = 0.0;
   for (std::size_t w = 0; w < data.wall_point.size(); ++w)
     wall_move = std::max(wall_move, (data.wall_point[w] - data.wall_point_at_build[w]).norm());
   // Sizes scale uniformly, so no radius grew by more than the largest one did.
   const double growth = std::max(
       0.0, *std::max_element(model.sphere_radius.begin(), model.sphere_radius.end()) - data.largest_radius_at_build);
-  return 2.0 * (sphere_move + growth) >= model.skin || sphere_move + growth + wall_move >= model.skin;
+  // A pair left out at the build was at least r_a + r_b + skin apart: it can touch only once
+  // move_a + move_b plus both growths reach the skin, and move_a + move_b is at most the two
+  // largest moves. A sphere left out for a wall: its move, its growth and the wall's.
+  return largest_move + second_largest_move + 2.0 * growth >= model.skin ||
+         largest_move + growth + wall_move >= model.skin;
 }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const DemData& data) {

@@ -1,0 +1,349 @@
+// shearbox_speed: the DEM engine's speed figures of issue 17, printed (never a timed test).
+//
+//   shearbox_speed [--liggghts PATH|none] [--runs 3] [--sizes 2000,20000,200000] [--large 20000]
+//                  [--threads 2]
+//
+// 1. Settled pour, one core: scenes/pour.json (993 pair clumps, Hertz-Mindlin with history,
+//    dt = 1e-5 s) poured and settled for 0.5 s, then `runs` timed runs of 10,000 steps; Debian's
+//    LIGGGHTS runs the equivalent deck bench/liggghts/settled_pour.in (same pour, settled, three
+//    timed runs of 10,000 steps) as a subprocess in the same sitting; the medians and their ratio.
+// 2. Cost per sphere-step at each size, dense and dilute, one thread, and the bytes per sphere
+//    (peak resident set of a process that builds and runs only that scene / spheres).
+// 3. The speed-up on `threads` threads against one on the dense scene of `large` spheres, with
+//    the team size the engine actually used.
+// Every measurement runs in its own child process (this program with --case), so that peak
+// memory is per scene. `--case pour|dense|dilute [--spheres N] [--case-threads T] [--steps S]
+// [--runs R]` runs one child alone (for a profiler: callgrind, bench/README.md). Figures are
+// medians of `runs` runs; on a machine others are using they are noisy, ratios taken in one
+// sitting less so (bench/README.md).
+//
+// Scenes of size N (`--case dense|dilute --spheres N`): N/2 pair clumps of D = 7.31 mm (the pour's
+// material and walls) on a simple lattice, the pair axes along x, bodies numbered in a random
+// order (a pour's insertion order says nothing of where a body ends up). Dense: neighbours
+// overlap by 0.2 % of D, about five contacts a sphere; dilute: 1.5 times the clump's extent apart,
+// falling freely, no contacts.
+#include <omp.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/dem_engine.h"
+#include "protocol/world_builder.h"
+#include "scene/scene_parser.h"
+
+namespace {
+
+using shearbox::dem::DemEngine;
+
+constexpr std::int64_t kPourSteps = 10'000;
+constexpr double kDiameter = 7.31e-3;         // m, the pour's mean D
+constexpr double kPairLength = 1.75;          // clump extent along its axis, in D (overlap 0.25)
+constexpr double kDenseSpacing = 0.998;       // lattice pitch / extent: overlap 0.2 % of D
+constexpr double kDiluteSpacing = 1.5;
+constexpr double kSphereStepBudget = 4e7;     // sphere-steps of one timed run (scaling scenes)
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+std::array<Eigen::Vector3d, 2> region_of(const shearbox::scene::ParticlePopulation& population) {
+  const auto& r = *population.insertion_region;
+  return {Eigen::Vector3d(r[0][0], r[0][1], r[0][2]), Eigen::Vector3d(r[1][0], r[1][1], r[1][2])};
+}
+
+// The pour scene's world with its particles inserted, as the `free` protocol would start it.
+shearbox::protocol::BuiltWorld pour_world(const shearbox::scene::SceneSpec& scene) {
+  shearbox::protocol::BuiltWorld built = shearbox::protocol::build_world(scene);
+  shearbox::clump::Random random(scene.seed);
+  shearbox::protocol::insert_population(scene, 0, region_of(scene.particles[0]), 1.0, random, built);
+  return built;
+}
+
+// N/2 pair clumps on a lattice of pitch `spacing` x extent, in a box of the pour's walls moved to
+// enclose it, bodies in a shuffled order.
+shearbox::protocol::BuiltWorld lattice_world(const shearbox::scene::SceneSpec& scene, std::int64_t spheres,
+                                             double spacing) {
+  shearbox::protocol::BuiltWorld built = shearbox::protocol::build_world(scene);
+  const std::int64_t clumps = spheres / 2;
+  const double pitch_x = kPairLength * kDiameter * spacing;
+  const double pitch_yz = kDiameter * spacing;
+  // A square footprint: nx pitch_x ~ ny pitch_yz, layers as needed.
+  const auto per_side = static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(clumps))));
+  const std::int64_t nx = per_side;
+  const auto ny = static_cast<std::int64_t>(std::ceil(static_cast<double>(per_side) * kPairLength));
+  std::vector<shearbox::scene::Body> bodies;
+  bodies.reserve(static_cast<std::size_t>(clumps));
+  for (std::int64_t i = 0; i < clumps; ++i) {
+    const std::int64_t x = i % nx, y = (i / nx) % ny, z = i / (nx * ny);
+    shearbox::scene::Body clump;
+    clump.shape = shearbox::scene::BodyShape::clump;
+    clump.template_name = "pair25";
+    clump.diameter = kDiameter;
+    clump.material = "particle";
+    clump.position = {(static_cast<double>(x) + 0.5) * pitch_x, (static_cast<double>(y) + 0.5) * pitch_yz,
+                      (static_cast<double>(z) + 0.5) * pitch_yz};
+    bodies.push_back(clump);
+  }
+  std::mt19937_64 shuffle_random(12345);  // the order only: any fixed permutation does
+  std::shuffle(bodies.begin(), bodies.end(), shuffle_random);
+  shearbox::protocol::add_bodies(scene, bodies, built);
+  const double length_x = static_cast<double>(nx) * pitch_x, length_y = static_cast<double>(ny) * pitch_yz;
+  for (auto& wall : built.world.walls) {  // floor, x_minus, x_plus, y_minus, y_plus of pour.json
+    if (wall.name == "x_minus") wall.point = {0.0, 0.0, 0.0};
+    if (wall.name == "x_plus") wall.point = {length_x, 0.0, 0.0};
+    if (wall.name == "y_minus") wall.point = {0.0, 0.0, 0.0};
+    if (wall.name == "y_plus") wall.point = {0.0, length_y, 0.0};
+  }
+  return built;
+}
+
+long peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss * 1024L;  // Linux: kilobytes
+}
+
+struct Options {
+  std::string liggghts = "/usr/bin/liggghts";
+  int runs = 3;
+  std::vector<std::int64_t> sizes = {2'000, 20'000, 200'000};
+  std::int64_t large = 20'000;
+  int threads = 2;
+  // child mode
+  std::string scene_case;
+  std::int64_t spheres = 0;
+  int case_threads = 1;
+  std::int64_t steps = 0;  // of a timed run; 0: the case's own (10,000 for the pour, else a budget)
+};
+
+// Child: builds one scene, runs it `runs` times and prints one line:
+// "result spheres S team T steps N seconds t1,t2,... peak_rss B contacts C".
+int run_case(const Options& options) {
+  const auto pour = shearbox::scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/pour.json");
+  std::unique_ptr<DemEngine> engine;
+  std::int64_t steps = 0;
+  if (options.scene_case == "pour") {
+    const auto built = pour_world(pour);
+    engine = std::make_unique<DemEngine>(built.world, pour.numerics.dem);
+    engine->set_threads(omp_get_max_threads());  // the settling is the same on any team
+    engine->step(std::llround(pour.protocol.duration / engine->time_step()));
+    steps = kPourSteps;
+  } else if (options.scene_case == "dense" || options.scene_case == "dilute") {
+    const double spacing = options.scene_case == "dense" ? kDenseSpacing : kDiluteSpacing;
+    const auto built = lattice_world(pour, options.spheres, spacing);
+    engine = std::make_unique<DemEngine>(built.world, pour.numerics.dem);
+    steps = std::clamp<std::int64_t>(std::llround(kSphereStepBudget / static_cast<double>(engine->sphere_count())),
+                                     100, 10'000);
+    engine->set_threads(options.case_threads);
+    engine->step(20);  // first rebuilds and page faults out of the timing
+  } else {
+    std::fprintf(stderr, "--case: '%s' is not pour, dense or dilute\n", options.scene_case.c_str());
+    return 2;
+  }
+  engine->set_threads(options.case_threads);
+  if (options.steps > 0) steps = options.steps;
+  std::ostringstream seconds;
+  for (int r = 0; r < options.runs; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    engine->step(steps);
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    seconds << (r ? "," : "") << elapsed.count();
+  }
+  std::printf("result spheres %lld team %d steps %lld seconds %s peak_rss %ld contacts %lld\n",
+              static_cast<long long>(engine->sphere_count()), engine->team_size(), static_cast<long long>(steps),
+              seconds.str().c_str(), peak_resident_bytes(),
+              static_cast<long long>(engine->contact_statistics().contact_count));
+  return 0;
+}
+
+struct CaseResult {
+  std::int64_t spheres = 0;
+  int team = 0;
+  std::int64_t steps = 0;
+  std::vector<double> seconds;
+  long peak_rss = 0;
+  std::int64_t contacts = 0;
+  double median_rate() const {  // sphere-steps/s
+    return static_cast<double>(spheres * steps) / median(seconds);
+  }
+};
+
+std::string self_path() {
+  std::vector<char> buffer(4096);
+  const ssize_t n = readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
+  if (n <= 0) throw std::runtime_error("cannot read /proc/self/exe");
+  return std::string(buffer.data(), static_cast<std::size_t>(n));
+}
+
+std::string run_command(const std::string& command) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run: " + command);
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  if (pclose(pipe) != 0) throw std::runtime_error("failed: " + command + "\n" + output);
+  return output;
+}
+
+CaseResult child_case(const Options& options, const std::string& scene_case, std::int64_t spheres, int threads) {
+  std::ostringstream command;
+  command << "'" << self_path() << "' --case " << scene_case << " --spheres " << spheres << " --case-threads "
+          << threads << " --runs " << options.runs;
+  const std::string output = run_command(command.str());
+  const auto at = output.find("result ");
+  if (at == std::string::npos) throw std::runtime_error("no result line from: " + command.str() + "\n" + output);
+  std::istringstream line(output.substr(at));
+  std::string word, seconds;
+  CaseResult result;
+  long long s = 0, n = 0, c = 0;
+  line >> word >> word >> s >> word >> result.team >> word >> n >> word >> seconds >> word >> result.peak_rss >>
+      word >> c;
+  result.spheres = s;
+  result.steps = n;
+  result.contacts = c;
+  std::istringstream list(seconds);
+  for (std::string t; std::getline(list, t, ',');) result.seconds.push_back(std::stod(t));
+  return result;
+}
+
+// LIGGGHTS on the equivalent deck: the sphere-steps/s of each timed run (every "Loop time" line
+// after the settling one).
+std::vector<double> liggghts_rates(const std::string& liggghts) {
+  char folder[] = "/tmp/shearbox_speed_liggghtsXXXXXX";
+  if (!mkdtemp(folder)) throw std::runtime_error("cannot make a temporary folder");
+  const std::string output = run_command("cd '" + std::string(folder) + "' && OMP_NUM_THREADS=1 '" + liggghts +
+                                         "' -in '" SHEARBOX_SOURCE_DIR "/bench/liggghts/settled_pour.in' -log none");
+  std::system(("rm -rf '" + std::string(folder) + "'").c_str());
+  std::vector<double> rates;
+  std::istringstream lines(output);
+  bool settling = true;
+  for (std::string l; std::getline(lines, l);) {
+    double seconds = 0;
+    long long steps = 0, atoms = 0;
+    if (std::sscanf(l.c_str(), "Loop time of %lf on %*d procs for %lld steps with %lld atoms", &seconds, &steps,
+                    &atoms) != 3)
+      continue;
+    if (settling) {
+      settling = false;
+      continue;
+    }
+    rates.push_back(static_cast<double>(steps * atoms) / seconds);
+  }
+  if (rates.empty()) throw std::runtime_error("LIGGGHTS printed no timed Loop time line:\n" + output);
+  return rates;
+}
+
+std::string join(const std::vector<double>& values, const char* format) {
+  std::string s;
+  char buffer[64];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, format, values[i]);
+    s += (i ? ", " : "") + std::string(buffer);
+  }
+  return s;
+}
+
+std::vector<double> rates_of(const CaseResult& result) {
+  std::vector<double> rates;
+  for (const double t : result.seconds) rates.push_back(static_cast<double>(result.spheres * result.steps) / t);
+  return rates;
+}
+
+int run_all(const Options& options) {
+  std::printf("# shearbox_speed: %d runs each, medians; %d hardware threads\n", options.runs,
+              omp_get_num_procs());
+  std::printf("\n## 1. Settled pour (993 pairs), one core\n");
+  const CaseResult pour = child_case(options, "pour", 0, 1);
+  std::printf("shearbox : %lld spheres, %lld contacts, %lld steps a run; sphere-steps/s %s; median %.3e\n",
+              static_cast<long long>(pour.spheres), static_cast<long long>(pour.contacts),
+              static_cast<long long>(pour.steps), join(rates_of(pour), "%.3e").c_str(), pour.median_rate());
+  if (options.liggghts != "none") {
+    const std::vector<double> liggghts = liggghts_rates(options.liggghts);
+    std::printf("LIGGGHTS : bench/liggghts/settled_pour.in, %s; sphere-steps/s %s; median %.3e\n",
+                options.liggghts.c_str(), join(liggghts, "%.3e").c_str(), median(liggghts));
+    std::printf("ratio    : shearbox / LIGGGHTS = %.2f (target >= 3)\n", pour.median_rate() / median(liggghts));
+  }
+
+  std::printf("\n## 2. Cost per sphere-step, one thread (ns), and memory\n");
+  std::printf("%-7s %10s %8s %10s %14s %12s %14s\n", "case", "spheres", "steps", "contacts", "sphere-steps/s",
+              "ns/sph-step", "bytes/sphere");
+  for (const char* scene_case : {"dense", "dilute"}) {
+    double smallest_cost = 0.0;
+    for (const std::int64_t size : options.sizes) {
+      const CaseResult r = child_case(options, scene_case, size, 1);
+      const double cost = 1e9 / r.median_rate();
+      if (smallest_cost == 0.0) smallest_cost = cost;
+      std::printf("%-7s %10lld %8lld %10lld %14.3e %12.1f %14.0f   (x%.2f of the smallest)\n", scene_case,
+                  static_cast<long long>(r.spheres), static_cast<long long>(r.steps),
+                  static_cast<long long>(r.contacts), r.median_rate(), cost,
+                  static_cast<double>(r.peak_rss) / static_cast<double>(r.spheres), cost / smallest_cost);
+    }
+  }
+
+  std::printf("\n## 3. Speed-up on the dense scene of %lld spheres\n", static_cast<long long>(options.large));
+  const CaseResult one = child_case(options, "dense", options.large, 1);
+  const CaseResult many = child_case(options, "dense", options.large, options.threads);
+  std::printf("1 thread : team %d, sphere-steps/s %s; median %.3e\n", one.team, join(rates_of(one), "%.3e").c_str(),
+              one.median_rate());
+  std::printf("%d threads: team %d, sphere-steps/s %s; median %.3e\n", options.threads, many.team,
+              join(rates_of(many), "%.3e").c_str(), many.median_rate());
+  std::printf("speed-up : %.2f on a team of %d (target >= 1.8 on 2)\n", many.median_rate() / one.median_rate(),
+              many.team);
+  return 0;
+}
+
+std::vector<std::int64_t> parse_sizes(const std::string& text) {
+  std::vector<std::int64_t> sizes;
+  std::istringstream list(text);
+  for (std::string s; std::getline(list, s, ',');) sizes.push_back(std::stoll(s));
+  return sizes;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // line by line: a long sitting shows its progress
+  Options options;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(arg + ": needs a value");
+        return argv[++i];
+      };
+      if (arg == "--liggghts") options.liggghts = value();
+      else if (arg == "--runs") options.runs = std::stoi(value());
+      else if (arg == "--sizes") options.sizes = parse_sizes(value());
+      else if (arg == "--large") options.large = std::stoll(value());
+      else if (arg == "--threads") options.threads = std::stoi(value());
+      else if (arg == "--case") options.scene_case = value();
+      else if (arg == "--spheres") options.spheres = std::stoll(value());
+      else if (arg == "--case-threads") options.case_threads = std::stoi(value());
+      else if (arg == "--steps") options.steps = std::stoll(value());
+      else throw std::invalid_argument(arg + ": unknown option (see the comment atop bench/speed/speed_bench.cpp)");
+    }
+    if (options.runs < 1) throw std::invalid_argument("--runs: must be at least 1");
+    return options.scene_case.empty() ? run_all(options) : run_case(options);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shearbox_speed: %s\n", e.what());
+    return 1;
+  }
+}
