@@ -32,8 +32,6 @@ class DemEngine final : public protocol::Engine {
   protocol::EngineInfo info() const override {
     return {team_size(), critical_step_.limit, critical_step_.rayleigh, data_.neighbour_builds};
   }
-  // The threads a step runs on: the requested count, or 1 for a scene too small to share out.
-  int team_size() const;
 
   protocol::BodyStateView bodies() const override;
   std::int64_t sphere_count() const override { return model_.sphere_count(); }
