@@ -102,30 +102,33 @@ MemberFigures read_member_figures(const fs::path& member_directory, const std::a
   figures.dilation_final = summary.at("dilation_final").get<double>();
   figures.packing_fraction = summary.at("packing_fraction").get<double>();
   figures.max_overlap_ratio = summary.at("max_overlap_ratio").get<double>();
-  // A figure of a block the summary may lack (force chains of an interrupted run; every block
-  // the lab figures added in a summary written before them): NaN then.
-  const auto block_figure = [&](const char* block, const char* key) {
-    return summary.contains(block) ? summary[block].at(key).get<double>() : std::numeric_limits<double>::quiet_NaN();
+  // The figures of blocks a summary may lack (force chains of an interrupted run, the final
+  // fabric likewise; every block the lab figures added, in a summary written before them): NaN then.
+  struct BlockFigure {
+    double MemberFigures::*field;
+    std::vector<const char*> path;  // keys from the summary's root
   };
-  figures.strong_fraction = block_figure("force_chains", "strong_fraction");
-  figures.tail_decay_rate = block_figure("force_chains", "tail_decay_rate");
-  figures.mean_chain_bodies = block_figure("force_chains", "mean_chain_bodies");
-  figures.longest_chain_span = block_figure("force_chains", "longest_chain_span");
-  figures.tau_peak = block_figure("lab", "tau_peak");
-  figures.sigma_peak = block_figure("lab", "sigma_peak");
-  figures.phi_peak_deg = block_figure("lab", "phi_peak_deg");
-  figures.shear_displacement_at_peak = block_figure("lab", "shear_displacement_at_peak");
-  figures.tau_residual = block_figure("lab", "tau_residual");
-  figures.sigma_residual = block_figure("lab", "sigma_residual");
-  figures.phi_residual_deg = block_figure("lab", "phi_residual_deg");
-  figures.psi_max_deg = block_figure("lab", "psi_max_deg");
-  const auto final_fabric = [&](const char* key) {
-    return summary.contains("fabric") && summary["fabric"].contains("final")
-               ? summary["fabric"]["final"].at(key).get<double>()
-               : std::numeric_limits<double>::quiet_NaN();
+  const BlockFigure block_figures[] = {
+      {&MemberFigures::strong_fraction, {"force_chains", "strong_fraction"}},
+      {&MemberFigures::tail_decay_rate, {"force_chains", "tail_decay_rate"}},
+      {&MemberFigures::mean_chain_bodies, {"force_chains", "mean_chain_bodies"}},
+      {&MemberFigures::longest_chain_span, {"force_chains", "longest_chain_span"}},
+      {&MemberFigures::tau_peak, {"lab", "tau_peak"}},
+      {&MemberFigures::sigma_peak, {"lab", "sigma_peak"}},
+      {&MemberFigures::phi_peak_deg, {"lab", "phi_peak_deg"}},
+      {&MemberFigures::shear_displacement_at_peak, {"lab", "shear_displacement_at_peak"}},
+      {&MemberFigures::tau_residual, {"lab", "tau_residual"}},
+      {&MemberFigures::sigma_residual, {"lab", "sigma_residual"}},
+      {&MemberFigures::phi_residual_deg, {"lab", "phi_residual_deg"}},
+      {&MemberFigures::psi_max_deg, {"lab", "psi_max_deg"}},
+      {&MemberFigures::fabric_anisotropy, {"fabric", "final", "anisotropy"}},
+      {&MemberFigures::coordination_per_clump, {"fabric", "final", "coordination_per_clump"}},
   };
-  figures.fabric_anisotropy = final_fabric("anisotropy");
-  figures.coordination_per_clump = final_fabric("coordination_per_clump");
+  for (const BlockFigure& figure : block_figures) {
+    const nlohmann::json* value = &summary;
+    for (const char* key : figure.path) value = value && value->contains(key) ? &(*value)[key] : nullptr;
+    figures.*figure.field = value ? value->get<double>() : std::numeric_limits<double>::quiet_NaN();
+  }
   double force_sum = 0.0;
   std::size_t records = 0;
   for_each_shear_row(member_directory / "series.csv", {"shear_displacement", "F_N"}, [&](const std::vector<double>& v) {
