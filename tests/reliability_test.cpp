@@ -476,15 +476,20 @@ TEST(HostileInput, TheFuzzCorpusParsesOrIsRefusedCleanly) {
   EXPECT_GE(inputs, 10u);
 }
 
+// Runs `shearbox ARGUMENTS` in `directory`: refused, exit 2, with `message` on stderr.
+void expect_refused(const std::string& arguments, const std::string& message, const fs::path& directory) {
+  const auto result = run_shearbox(arguments, directory);
+  EXPECT_EQ(result.exit_code, 2) << arguments << ": " << result.err;
+  EXPECT_NE(result.err.find(message), std::string::npos) << arguments << ": " << result.err;
+}
+
 // A tiny initial size makes insertion's grid of cells a particle wide enormous: the estimate
 // counts it, so the run is refused at once instead of dying of std::bad_alloc.
 TEST(HostileInput, ATinyInitialSizeIsRefusedByTheMemoryEstimate) {
   const TempDirectory directory("tiny_initial_size");
-  const auto result = run_shearbox("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) +
-                                       " --set /protocol/growth/initial_size_factor=1e-6",
-                                   directory.path());
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_NE(result.err.find("cells of the insertion grid"), std::string::npos) << result.err;
+  expect_refused("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) +
+                     " --set /protocol/growth/initial_size_factor=1e-6",
+                 "cells of the insertion grid", directory.path());
   EXPECT_FALSE(fs::exists(directory.path() / "out" / "series.csv"));
 }
 
@@ -495,10 +500,8 @@ TEST(HostileInput, ACheckpointThatIsADeviceIsRefused) {
   fs::create_directories(out);
   write_file(out / "series.csv", "t,stage\n");
   fs::create_symlink("/dev/zero", out / "checkpoint.json");
-  const auto result = run_shearbox("run " + kTiny + kBrief + " --out " + quoted(out.string()) + " --resume",
-                                   directory.path());
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_NE(result.err.find("not a regular file"), std::string::npos) << result.err;
+  expect_refused("run " + kTiny + kBrief + " --out " + quoted(out.string()) + " --resume", "not a regular file",
+                 directory.path());
 }
 
 // ---- One writer per folder -----------------------------------------------------------------
@@ -601,10 +604,8 @@ TEST(RunCommandResume, ASeriesChangedBeforeItsCheckpointIsRefused) {
   const std::size_t second_row = series.find('\n', series.find('\n') + 1) + 1;
   series[second_row] = series[second_row] == '1' ? '2' : '1';  // the time of the second row
   write_file(out / "series.csv", series);
-  const auto resumed = run_shearbox("run " + kTiny + " --threads 1 --out " + quoted(out.string()) + " --resume",
-                                    directory.path());
-  EXPECT_EQ(resumed.exit_code, 2) << resumed.err;
-  EXPECT_NE(resumed.err.find("not those the checkpoint counted"), std::string::npos) << resumed.err;
+  expect_refused("run " + kTiny + " --threads 1 --out " + quoted(out.string()) + " --resume",
+                 "not those the checkpoint counted", directory.path());
 }
 
 // ---- What is checked before the first step --------------------------------------------------
@@ -636,21 +637,16 @@ TEST(RunCommand, AStateOfAnotherSceneIsRefused) {
 TEST(RunCommand, AnUnwritableSaveStateIsRefusedBeforeTheFirstStep) {
   const TempDirectory directory("save_state_unwritable");
   const fs::path out = directory.path() / "out";
-  const auto result = run_shearbox("run " + kTiny + " --out " + quoted(out.string()) + " --save-state " +
-                                       quoted((directory.path() / "no" / "such" / "state.json").string()),
-                                   directory.path());
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_NE(result.err.find("--save-state"), std::string::npos) << result.err;
+  expect_refused("run " + kTiny + " --out " + quoted(out.string()) + " --save-state " +
+                     quoted((directory.path() / "no" / "such" / "state.json").string()),
+                 "--save-state", directory.path());
   EXPECT_FALSE(fs::exists(out / "series.csv"));
 }
 
 TEST(RunCommand, ANanCheckpointIntervalIsRefused) {
   const TempDirectory directory("checkpoint_nan");
-  const auto result = run_shearbox("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) +
-                                       " --checkpoint-every nan",
-                                   directory.path());
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_NE(result.err.find("--checkpoint-every"), std::string::npos) << result.err;
+  expect_refused("run " + kTiny + " --out " + quoted((directory.path() / "out").string()) + " --checkpoint-every nan",
+                 "--checkpoint-every", directory.path());
 }
 
 // The tiny scene's 76 spheres are too few to share out: the summary says 1 thread ran, not the

@@ -469,14 +469,12 @@ std::string DemEngine::fault() const {
   return {};
 }
 
-int DemEngine::team_size() const { return model_.sphere_count() > kParallelMinimum ? threads_ : 1; }
-
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
 // parts (neighbour rebuilds; the wall sums, statistics and checks) run in two `omp single`
 // blocks. Barriers per step: drift, sphere placement, the rebuild's single, the wall loop (or
 // an explicit one), the gather, the kick, the closing single.
 void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
-  const int team = team_size();
+  const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
   std::string failure;
   bool stop = false;
   in_step_ = true;

@@ -30,10 +30,9 @@ class DemEngine final : public protocol::Engine {
   std::int64_t steps_taken() const override { return data_.steps; }
   void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
   protocol::EngineInfo info() const override {
-    return {team_size(), critical_step_.limit, critical_step_.rayleigh, data_.neighbour_builds};
+    // The team that ran (1 for a scene too small to share out), not the count asked for.
+    return {team_size_, critical_step_.limit, critical_step_.rayleigh, data_.neighbour_builds};
   }
-  // The threads a step runs on: the requested count, or 1 for a scene too small to share out.
-  int team_size() const;
 
   protocol::BodyStateView bodies() const override;
   std::int64_t sphere_count() const override { return model_.sphere_count(); }
