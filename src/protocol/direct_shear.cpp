@@ -230,6 +230,7 @@ class DirectShearRun final : private StepHook {
     r.contacts = engine_.contact_statistics().contact_count;
     r.max_overlap_ratio = sums.max_overlap_ratio;
     r.kinetic_energy = mechanical_energy(engine_, built_.world).kinetic();
+    p_.last_kinetic_energy = r.kinetic_energy;  // the stage's last record sets the after-stage figures
     for (std::size_t i = 0; i < r.shear_force_parts.size(); ++i) r.shear_force_parts[i] = sums.shear_force_parts[i] / n;
     r.plate_force_z = sums.plate_force_z / n;
     r.bottom_force_z = sums.bottom_force_z / n;

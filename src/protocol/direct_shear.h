@@ -116,7 +116,7 @@ struct DirectShearProgress {
   bool plate_free = false;             // the plate follows its law (loading, shear) or is held
   double plate_z_before_reequilibration = 0.0;  // m (a packing from another engine)
   std::int64_t shear_steps = 0;
-  double last_kinetic_energy = 0.0;    // J, at the last check (every 100 steps)
+  double last_kinetic_energy = 0.0;    // J, at the last record or check (every 100 steps)
   double plate_z_at_shear_start = 0.0;  // m
   // Sums over the steps of the averaging window.
   double window_mu_sum = 0.0;
