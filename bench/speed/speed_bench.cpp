@@ -1,7 +1,7 @@
 // shearbox_speed: the DEM engine's speed figures of issue 17, printed (never a timed test).
 //
 //   shearbox_speed [--liggghts PATH|none] [--runs 3] [--sizes 2000,20000,200000] [--large 20000]
-//                  [--threads 2]
+//                  [--threads 2] [--parts 123]
 //
 // 1. Settled pour, one core: scenes/pour.json (993 pair clumps, Hertz-Mindlin with history,
 //    dt = 1e-5 s) poured and settled for 0.5 s, then `runs` timed runs of 10,000 steps; Debian's
@@ -124,6 +124,7 @@ struct Options {
   std::vector<std::int64_t> sizes = {2'000, 20'000, 200'000};
   std::int64_t large = 20'000;
   int threads = 2;
+  std::string parts = "123";  // which of the three parts to run
   // child mode
   std::string scene_case;
   std::int64_t spheres = 0;
@@ -140,7 +141,9 @@ int run_case(const Options& options) {
   if (options.scene_case == "pour") {
     const auto built = pour_world(pour);
     engine = std::make_unique<DemEngine>(built.world, pour.numerics.dem);
-    engine->set_threads(omp_get_max_threads());  // the settling is the same on any team
+    // One thread: the settling is the same on any team, and a team on a loaded machine waits at
+    // every barrier for a thread the kernel has put aside.
+    engine->set_threads(1);
     engine->step(std::llround(pour.protocol.duration / engine->time_step()));
     steps = kPourSteps;
   } else if (options.scene_case == "dense" || options.scene_case == "dilute") {
@@ -267,34 +270,37 @@ std::vector<double> rates_of(const CaseResult& result) {
 int run_all(const Options& options) {
   std::printf("# shearbox_speed: %d runs each, medians; %d hardware threads\n", options.runs,
               omp_get_num_procs());
-  std::printf("\n## 1. Settled pour (993 pairs), one core\n");
-  const CaseResult pour = child_case(options, "pour", 0, 1);
-  std::printf("shearbox : %lld spheres, %lld contacts, %lld steps a run; sphere-steps/s %s; median %.3e\n",
-              static_cast<long long>(pour.spheres), static_cast<long long>(pour.contacts),
-              static_cast<long long>(pour.steps), join(rates_of(pour), "%.3e").c_str(), pour.median_rate());
-  if (options.liggghts != "none") {
-    const std::vector<double> liggghts = liggghts_rates(options.liggghts);
-    std::printf("LIGGGHTS : bench/liggghts/settled_pour.in, %s; sphere-steps/s %s; median %.3e\n",
-                options.liggghts.c_str(), join(liggghts, "%.3e").c_str(), median(liggghts));
-    std::printf("ratio    : shearbox / LIGGGHTS = %.2f (target >= 3)\n", pour.median_rate() / median(liggghts));
-  }
-
-  std::printf("\n## 2. Cost per sphere-step, one thread (ns), and memory\n");
-  std::printf("%-7s %10s %8s %10s %14s %12s %14s\n", "case", "spheres", "steps", "contacts", "sphere-steps/s",
-              "ns/sph-step", "bytes/sphere");
-  for (const char* scene_case : {"dense", "dilute"}) {
-    double smallest_cost = 0.0;
-    for (const std::int64_t size : options.sizes) {
-      const CaseResult r = child_case(options, scene_case, size, 1);
-      const double cost = 1e9 / r.median_rate();
-      if (smallest_cost == 0.0) smallest_cost = cost;
-      std::printf("%-7s %10lld %8lld %10lld %14.3e %12.1f %14.0f   (x%.2f of the smallest)\n", scene_case,
-                  static_cast<long long>(r.spheres), static_cast<long long>(r.steps),
-                  static_cast<long long>(r.contacts), r.median_rate(), cost,
-                  static_cast<double>(r.peak_rss) / static_cast<double>(r.spheres), cost / smallest_cost);
+  if (options.parts.find('1') != std::string::npos) {
+    std::printf("\n## 1. Settled pour (993 pairs), one core\n");
+    const CaseResult pour = child_case(options, "pour", 0, 1);
+    std::printf("shearbox : %lld spheres, %lld contacts, %lld steps a run; sphere-steps/s %s; median %.3e\n",
+                static_cast<long long>(pour.spheres), static_cast<long long>(pour.contacts),
+                static_cast<long long>(pour.steps), join(rates_of(pour), "%.3e").c_str(), pour.median_rate());
+    if (options.liggghts != "none") {
+      const std::vector<double> liggghts = liggghts_rates(options.liggghts);
+      std::printf("LIGGGHTS : bench/liggghts/settled_pour.in, %s; sphere-steps/s %s; median %.3e\n",
+                  options.liggghts.c_str(), join(liggghts, "%.3e").c_str(), median(liggghts));
+      std::printf("ratio    : shearbox / LIGGGHTS = %.2f (target >= 3)\n", pour.median_rate() / median(liggghts));
     }
   }
-
+  if (options.parts.find('2') != std::string::npos) {
+    std::printf("\n## 2. Cost per sphere-step, one thread (ns), and memory\n");
+    std::printf("%-7s %10s %8s %10s %14s %12s %14s\n", "case", "spheres", "steps", "contacts", "sphere-steps/s",
+                "ns/sph-step", "bytes/sphere");
+    for (const char* scene_case : {"dense", "dilute"}) {
+      double smallest_cost = 0.0;
+      for (const std::int64_t size : options.sizes) {
+        const CaseResult r = child_case(options, scene_case, size, 1);
+        const double cost = 1e9 / r.median_rate();
+        if (smallest_cost == 0.0) smallest_cost = cost;
+        std::printf("%-7s %10lld %8lld %10lld %14.3e %12.1f %14.0f   (x%.2f of the smallest)\n", scene_case,
+                    static_cast<long long>(r.spheres), static_cast<long long>(r.steps),
+                    static_cast<long long>(r.contacts), r.median_rate(), cost,
+                    static_cast<double>(r.peak_rss) / static_cast<double>(r.spheres), cost / smallest_cost);
+      }
+    }
+  }
+  if (options.parts.find('3') == std::string::npos) return 0;
   std::printf("\n## 3. Speed-up on the dense scene of %lld spheres\n", static_cast<long long>(options.large));
   const CaseResult one = child_case(options, "dense", options.large, 1);
   const CaseResult many = child_case(options, "dense", options.large, options.threads);
@@ -331,6 +337,7 @@ int main(int argc, char** argv) {
       else if (arg == "--sizes") options.sizes = parse_sizes(value());
       else if (arg == "--large") options.large = std::stoll(value());
       else if (arg == "--threads") options.threads = std::stoi(value());
+      else if (arg == "--parts") options.parts = value();
       else if (arg == "--case") options.scene_case = value();
       else if (arg == "--spheres") options.spheres = std::stoll(value());
       else if (arg == "--case-threads") options.case_threads = std::stoi(value());
