@@ -39,7 +39,7 @@ endif()
 # The library that the command, the tests and the benchmarks link. Each folder of src/ is one
 # layer (see README "Architecture"); the globs keep the file lists in the folders themselves.
 file(GLOB SHEARBOX_SOURCES CONFIGURE_DEPENDS
-     src/scene/*.cpp src/clump/*.cpp src/dem/*.cpp src/protocol/*.cpp src/report/*.cpp)
+     src/scene/*.cpp src/clump/*.cpp src/core/*.cpp src/dem/*.cpp src/protocol/*.cpp src/report/*.cpp)
 add_library(shearbox_core STATIC ${SHEARBOX_SOURCES})
 target_include_directories(shearbox_core PUBLIC src)
 target_compile_definitions(shearbox_core PUBLIC

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <optional>
 
-#include "dem/restitution_damping.h"
+#include "core/restitution_damping.h"
 #include "dem_test_worlds.h"
 
 namespace shearbox::dem {

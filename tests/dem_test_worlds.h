@@ -16,7 +16,7 @@
 #include "clump/clump_template.h"
 #include "dem/dem_engine.h"
 #include "dem/rigid_body_integrator.h"
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::dem::testing {

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "bullet/bullet_units.h"
-#include "dem/restitution_damping.h"
+#include "core/restitution_damping.h"
 
 namespace shearbox::bullet {
 namespace {

@@ -14,7 +14,7 @@
 
 #include <memory>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::bullet {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::cli {

@@ -10,7 +10,7 @@
 #include "cli/backends.h"
 #include "cli/commands.h"
 #include "cli/elementary_runner.h"
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "report/compare_report.h"
 #include "report/povray_snapshot.h"
 #include "report/subprocess.h"

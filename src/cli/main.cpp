@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "cli/commands.h"
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_error.h"
 
 int main(int argc, char** argv) {

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "dem/contact_parameters.h"
+#include "core/contact_parameters.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::dem {

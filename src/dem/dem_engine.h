@@ -13,8 +13,8 @@
 #include <memory>
 
 #include "dem/dem_model.h"
-#include "dem/time_step.h"
-#include "protocol/engine.h"
+#include "core/time_step.h"
+#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::dem {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "dem/contact_parameters.h"
+#include "core/contact_parameters.h"
 #include "dem/wall_geometry.h"
 #include "scene/scene_spec.h"
 

@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::dem {
 

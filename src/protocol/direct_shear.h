@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "protocol/force_chains.h"
 #include "protocol/measurements.h"
 #include "protocol/run_observer.h"

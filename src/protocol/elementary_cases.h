@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::protocol {
 

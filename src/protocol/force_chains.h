@@ -21,7 +21,7 @@
 #include <numbers>
 #include <span>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::protocol {
 

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "protocol/measurements.h"
 #include "protocol/run_observer.h"
 #include "scene/scene_spec.h"

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::protocol {
 

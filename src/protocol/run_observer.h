@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::protocol {
 

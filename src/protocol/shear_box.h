@@ -19,7 +19,7 @@
 // shear displacement plus a particle, so the halves never leave a hole where they offset.
 #pragma once
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::protocol {

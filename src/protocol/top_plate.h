@@ -5,7 +5,7 @@
 // integrated by semi-implicit Euler with the particle force of the step just taken.
 #pragma once
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::protocol {
 

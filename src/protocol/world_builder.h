@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "clump/clump_template.h"
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::protocol {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "protocol/direct_shear.h"
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "protocol/free_protocol.h"
 #include "scene/scene_spec.h"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "protocol/world_builder.h"
 
 namespace shearbox::report {

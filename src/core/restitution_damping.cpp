@@ -1,4 +1,4 @@
-#include "dem/restitution_damping.h"
+#include "core/restitution_damping.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::dem {

@@ -1,10 +1,10 @@
-#include "dem/contact_parameters.h"
+#include "core/contact_parameters.h"
 
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
-#include "dem/restitution_damping.h"
+#include "core/restitution_damping.h"
 
 namespace shearbox::dem {
 namespace {

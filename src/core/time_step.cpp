@@ -1,4 +1,4 @@
-#include "dem/time_step.h"
+#include "core/time_step.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

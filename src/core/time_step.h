@@ -16,7 +16,7 @@
 #pragma once
 
 #include "dem/dem_model.h"
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::dem {
 
