@@ -36,16 +36,30 @@ if(NOT SHEARBOX_GIT_COMMIT)
   set(SHEARBOX_GIT_COMMIT "unknown")
 endif()
 
-# The library that the command, the tests and the benchmarks link. Each folder of src/ is one
-# layer (see README "Architecture"); the globs keep the file lists in the folders themselves.
-file(GLOB SHEARBOX_SOURCES CONFIGURE_DEPENDS
-     src/scene/*.cpp src/clump/*.cpp src/core/*.cpp src/dem/*.cpp src/protocol/*.cpp src/report/*.cpp)
-add_library(shearbox_core STATIC ${SHEARBOX_SOURCES})
-target_include_directories(shearbox_core PUBLIC src)
-target_compile_definitions(shearbox_core PUBLIC
+# ---- The layers (README "Architecture"): one static library per folder, linked only along the
+# allowed arrows. A folder's headers are visible only to the targets that link its library: each
+# folder is exposed through its own include root, build/layers/<name>/<name> -> the folder, made
+# PUBLIC on that folder's target, so `#include "protocol/engine.h"` in src/dem fails to compile
+# (no such file) instead of linking a layer the wrong way round. tests/layering/ checks this. ----
+set(SHEARBOX_LAYER_ROOT ${CMAKE_BINARY_DIR}/layers)
+function(shearbox_layer name folder)  # ARGN: the libraries the layer may use
+  file(MAKE_DIRECTORY ${SHEARBOX_LAYER_ROOT}/${name})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${SHEARBOX_LAYER_ROOT}/${name}/${name} SYMBOLIC)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  add_library(shearbox_${name} STATIC ${sources})
+  target_include_directories(shearbox_${name} PUBLIC ${SHEARBOX_LAYER_ROOT}/${name})
+  target_link_libraries(shearbox_${name} PUBLIC ${ARGN})
+endfunction()
+
+#                       layer     folder           may use
+shearbox_layer(scene    src/scene    Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+shearbox_layer(clump    src/clump    shearbox_scene)
+shearbox_layer(core     src/core     shearbox_scene)
+shearbox_layer(dem      src/dem      shearbox_core shearbox_clump OpenMP::OpenMP_CXX)
+shearbox_layer(protocol src/protocol shearbox_core shearbox_clump)
+shearbox_layer(report   src/report   shearbox_protocol)
+target_compile_definitions(shearbox_report PRIVATE
   SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
-target_link_libraries(shearbox_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-                      OpenMP::OpenMP_CXX)
 
 # ---- The Bullet backend (adapters/bullet, docs/bullet.md): the only code that includes Bullet. ----
 # Debian ships Bullet twice behind the same headers: bullet-float64 (its cflags carry
@@ -55,22 +69,30 @@ target_link_libraries(shearbox_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 # runs it). The two cannot share a process, but only adapters/bullet differs between them.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(BULLET_FLOAT32 IMPORTED_TARGET bullet)
-file(GLOB SHEARBOX_BULLET_SOURCES CONFIGURE_DEPENDS adapters/bullet/*.cpp)
-add_library(shearbox_bullet STATIC ${SHEARBOX_BULLET_SOURCES})
-target_include_directories(shearbox_bullet PUBLIC adapters)
-target_link_libraries(shearbox_bullet PUBLIC shearbox_core PRIVATE PkgConfig::BULLET)
+shearbox_layer(bullet   adapters/bullet shearbox_core)
+target_link_libraries(shearbox_bullet PRIVATE PkgConfig::BULLET)
 
-# The command's sources, compiled once for both executables (they include no Bullet header).
+# ---- adapters/liggghts (issue 15) is one more engine layer on the core, like adapters/bullet:
+#   shearbox_layer(liggghts adapters/liggghts shearbox_core)
+# and shearbox_cli, shearbox_tests link it. ----
+
+# The command's sources, compiled once for both executables (they include no Bullet header, only
+# the adapter's): the one layer that sees every other.
 file(GLOB SHEARBOX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_library(shearbox_cli OBJECT ${SHEARBOX_CLI_SOURCES})
-target_include_directories(shearbox_cli PUBLIC adapters)
-target_link_libraries(shearbox_cli PUBLIC shearbox_core CLI11::CLI11)
+file(MAKE_DIRECTORY ${SHEARBOX_LAYER_ROOT}/cli)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/cli ${SHEARBOX_LAYER_ROOT}/cli/cli SYMBOLIC)
+target_include_directories(shearbox_cli PUBLIC ${SHEARBOX_LAYER_ROOT}/cli ${SHEARBOX_LAYER_ROOT}/bullet)
+target_link_libraries(shearbox_cli PUBLIC shearbox_report shearbox_dem CLI11::CLI11)
+target_compile_definitions(shearbox_cli PRIVATE
+  SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
 add_executable(shearbox $<TARGET_OBJECTS:shearbox_cli>)
 target_link_libraries(shearbox PRIVATE shearbox_cli shearbox_bullet)
 
 if(BULLET_FLOAT32_FOUND)
+  get_target_property(SHEARBOX_BULLET_SOURCES shearbox_bullet SOURCES)
   add_library(shearbox_bullet_float32 STATIC ${SHEARBOX_BULLET_SOURCES})
-  target_include_directories(shearbox_bullet_float32 PUBLIC adapters)
+  target_include_directories(shearbox_bullet_float32 PUBLIC ${SHEARBOX_LAYER_ROOT}/bullet)
   target_link_libraries(shearbox_bullet_float32 PUBLIC shearbox_core PRIVATE PkgConfig::BULLET_FLOAT32)
   add_executable(shearbox-float32 $<TARGET_OBJECTS:shearbox_cli>)
   target_link_libraries(shearbox-float32 PRIVATE shearbox_cli shearbox_bullet_float32)
@@ -80,7 +102,7 @@ enable_testing()
 include(GoogleTest)
 file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
-target_link_libraries(shearbox_tests PRIVATE shearbox_core shearbox_bullet GTest::gtest GTest::gtest_main)
+target_link_libraries(shearbox_tests PRIVATE shearbox_report shearbox_dem shearbox_bullet GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_tests shearbox)
@@ -90,10 +112,32 @@ if(TARGET shearbox-float32)
 endif()
 gtest_discover_tests(shearbox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# ---- Layering: a wrong include fails the build. Each case compiles tests/layering/include_header.cpp
+# in the place of one layer (linked to that layer's library only), on demand, from ctest: an
+# allowed include must compile, a forbidden one must fail with "No such file". ----
+function(shearbox_layering_case name layer header expect)
+  add_library(layering_${name} OBJECT EXCLUDE_FROM_ALL tests/layering/include_header.cpp)
+  target_link_libraries(layering_${name} PRIVATE shearbox_${layer})
+  target_compile_definitions(layering_${name} PRIVATE SHEARBOX_LAYERING_HEADER="${header}")
+  add_test(NAME Layering.${name} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_${name})
+  if(expect STREQUAL "forbidden")
+    set_tests_properties(Layering.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${header}: No such file or directory")
+  endif()
+  set_tests_properties(Layering.${name} PROPERTIES LABELS unit RESOURCE_LOCK shearbox_build_tree)
+endfunction()
+shearbox_layering_case(DemSeesTheCore               dem      core/engine.h             allowed)
+shearbox_layering_case(DemCannotIncludeTheProtocol  dem      protocol/direct_shear.h   forbidden)
+shearbox_layering_case(CoreCannotIncludeTheDem      core     dem/dem_engine.h          forbidden)
+shearbox_layering_case(BulletSeesTheCore            bullet   core/contact_parameters.h allowed)
+shearbox_layering_case(BulletCannotIncludeTheDem    bullet   dem/dem_model.h           forbidden)
+shearbox_layering_case(ProtocolSeesTheCore          protocol core/engine.h             allowed)
+shearbox_layering_case(ProtocolCannotIncludeTheDem  protocol dem/dem_engine.h          forbidden)
+shearbox_layering_case(ReportCannotIncludeTheDem    report   dem/dem_engine.h          forbidden)
+
 file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SHEARBOX_BENCH_SOURCES)
   add_executable(shearbox_bench ${SHEARBOX_BENCH_SOURCES})
-  target_link_libraries(shearbox_bench PRIVATE shearbox_core shearbox_bullet benchmark::benchmark)
+  target_link_libraries(shearbox_bench PRIVATE shearbox_report shearbox_dem shearbox_bullet benchmark::benchmark)
   target_compile_definitions(shearbox_bench PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 

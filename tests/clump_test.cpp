@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -81,7 +80,7 @@ TEST(ClumpExact, OneSphereIsTwoFifthsMRSquared) {
   const MassProperties sphere = exact_mass_properties({{Eigen::Vector3d(1e-3, 2e-3, -3e-3)}, {r}}, kDensity);
   const double mass = kDensity * sphere_volume(r);
   EXPECT_NEAR(sphere.mass, mass, 1e-15 * mass);
-  EXPECT_LT((sphere.center_of_mass - Eigen::Vector3d(1e-3, 2e-3, -3e-3)).norm(), 1e-18);
+  EXPECT_LT((sphere.centre_of_mass - Eigen::Vector3d(1e-3, 2e-3, -3e-3)).norm(), 1e-18);
   for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(sphere.principal_moments[axis], 0.4 * mass * r * r, 1e-14 * mass * r * r);
   EXPECT_LT((sphere.inertia - 0.4 * mass * r * r * Eigen::Matrix3d::Identity()).norm(), 1e-14 * mass * r * r);
   EXPECT_EQ(sphere.principal_axes, Eigen::Matrix3d::Identity());
@@ -98,7 +97,7 @@ TEST(ClumpExact, TouchingSpheresAreTwoSpheresWithParallelAxes) {
     const double axial = 0.4 * (m1 * r1 * r1 + m2 * r2 * r2);
     const double transverse = axial + m1 * com * com + m2 * (d - com) * (d - com);
     EXPECT_NEAR(pair.mass, m1 + m2, 1e-14 * (m1 + m2));
-    EXPECT_NEAR(pair.center_of_mass.x(), com, 1e-15);
+    EXPECT_NEAR(pair.centre_of_mass.x(), com, 1e-15);
     EXPECT_NEAR(pair.principal_moments[0], axial, 1e-13 * axial);
     EXPECT_NEAR(pair.principal_moments[1], transverse, 1e-13 * transverse);
     EXPECT_NEAR(pair.principal_moments[2], transverse, 1e-13 * transverse);
@@ -119,7 +118,7 @@ TEST(ClumpExact, OverlappingPairsMatchTheTextbookLensAndCaps) {
     SCOPED_TRACE(c.name);
     const double r1 = c.geometry.radii[0];
     const double r2 = c.geometry.radii[1];
-    const Eigen::Vector3d separation = c.geometry.centers[1] - c.geometry.centers[0];
+    const Eigen::Vector3d separation = c.geometry.centres[1] - c.geometry.centres[0];
     const double d = separation.norm();
     const MassProperties pair = exact_mass_properties(c.geometry, kDensity);
     // Union = V1 + V2 - lens.
@@ -133,8 +132,8 @@ TEST(ClumpExact, OverlappingPairsMatchTheTextbookLensAndCaps) {
     const double com_along_axis = (sphere_volume(r2) * d - cap_volume(r1, h1) * cap_centroid(r1, h1) -
                                    cap_volume(r2, h2) * (d - cap_centroid(r2, h2))) /
                                   union_volume;
-    const Eigen::Vector3d com = c.geometry.centers[0] + com_along_axis * separation / d;
-    EXPECT_LT((pair.center_of_mass - com).norm(), 1e-12 * d);
+    const Eigen::Vector3d com = c.geometry.centres[0] + com_along_axis * separation / d;
+    EXPECT_LT((pair.centre_of_mass - com).norm(), 1e-12 * d);
     // The smallest moment is about the axis (a prolate clump), the other two are equal.
     EXPECT_GT(std::abs(pair.principal_axes.col(0).dot(separation / d)), 1.0 - 1e-12);
     EXPECT_NEAR(pair.principal_moments[1], pair.principal_moments[2], 1e-12 * pair.principal_moments[2]);
@@ -154,7 +153,7 @@ TEST(ClumpExact, DoesNotDependOnTheDirectionOfThePair) {
   const Eigen::Matrix3d rotation =
       Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, -2.0, 0.4).normalized()).toRotationMatrix();
   ClumpGeometry rotated = pair_geometry(0.25);
-  for (Eigen::Vector3d& center : rotated.centers) center = rotation * center;
+  for (Eigen::Vector3d& centre : rotated.centres) centre = rotation * centre;
   const MassProperties turned = exact_mass_properties(rotated, kDensity);
   EXPECT_LT((turned.principal_moments - along_x.principal_moments).norm(), 1e-12 * along_x.principal_moments.norm());
   EXPECT_LT((turned.inertia - rotation * along_x.inertia * rotation.transpose()).norm(), 1e-12 * along_x.inertia.norm());
@@ -194,7 +193,7 @@ TEST(ClumpVoxel, WithinOnePercentMassAndTwoPercentMomentsAtTwentyVoxels) {
     EXPECT_LT(relative_error(voxel.mass, exact.mass), 0.01);
     for (int axis = 0; axis < 3; ++axis)
       EXPECT_LT(relative_error(voxel.principal_moments[axis], exact.principal_moments[axis]), 0.02) << "axis " << axis;
-    EXPECT_LT((voxel.center_of_mass - exact.center_of_mass).norm(), 0.01 * smallest_diameter);
+    EXPECT_LT((voxel.centre_of_mass - exact.centre_of_mass).norm(), 0.01 * smallest_diameter);
     expect_principal_frame(voxel);
   }
 }
@@ -231,10 +230,10 @@ TEST(ClumpVoxel, CountsEveryVoxelCentreInsideTheUnionOnce) {
   Eigen::Vector3d lower = Eigen::Vector3d::Constant(1e9);
   Eigen::Vector3d upper = -lower;
   for (std::size_t s = 0; s < geometry.radii.size(); ++s) {
-    lower = lower.cwiseMin(geometry.centers[s] - Eigen::Vector3d::Constant(geometry.radii[s]));
-    upper = upper.cwiseMax(geometry.centers[s] + Eigen::Vector3d::Constant(geometry.radii[s]));
+    lower = lower.cwiseMin(geometry.centres[s] - Eigen::Vector3d::Constant(geometry.radii[s]));
+    upper = upper.cwiseMax(geometry.centres[s] + Eigen::Vector3d::Constant(geometry.radii[s]));
   }
-  const Eigen::Vector3d grid_center = 0.5 * (lower + upper) + Eigen::Vector3d::Constant(0.25 * h);
+  const Eigen::Vector3d grid_centre = 0.5 * (lower + upper) + Eigen::Vector3d::Constant(0.25 * h);
   std::array<int, 3> count{};
   for (int axis = 0; axis < 3; ++axis) count[axis] = static_cast<int>(std::ceil((upper[axis] - lower[axis]) / h)) + 1;
   double inside = 0.0;
@@ -244,10 +243,10 @@ TEST(ClumpVoxel, CountsEveryVoxelCentreInsideTheUnionOnce) {
     for (int j = 0; j < count[1]; ++j)
       for (int k = 0; k < count[2]; ++k) {
         const Eigen::Vector3d point =
-            grid_center + 0.5 * h * Eigen::Vector3d(2 * i + 1 - count[0], 2 * j + 1 - count[1], 2 * k + 1 - count[2]);
+            grid_centre + 0.5 * h * Eigen::Vector3d(2 * i + 1 - count[0], 2 * j + 1 - count[1], 2 * k + 1 - count[2]);
         bool in_union = false;
         for (std::size_t s = 0; s < geometry.radii.size(); ++s)
-          in_union = in_union || (point - geometry.centers[s]).squaredNorm() <= geometry.radii[s] * geometry.radii[s];
+          in_union = in_union || (point - geometry.centres[s]).squaredNorm() <= geometry.radii[s] * geometry.radii[s];
         if (!in_union) continue;
         inside += 1.0;
         first += point;
@@ -264,7 +263,7 @@ TEST(ClumpVoxel, CountsEveryVoxelCentreInsideTheUnionOnce) {
 
   const MassProperties voxel = voxel_mass_properties(geometry, kDensity, h);
   EXPECT_DOUBLE_EQ(voxel.mass, inside * voxel_mass);
-  EXPECT_LT((voxel.center_of_mass - com).norm(), 1e-12 * kDiameter);
+  EXPECT_LT((voxel.centre_of_mass - com).norm(), 1e-12 * kDiameter);
   EXPECT_LT((voxel.inertia - inertia).norm(), 1e-10 * inertia.norm());
 }
 
@@ -275,23 +274,23 @@ TEST(ClumpVoxel, RefusesBadVoxelSizes) {
   EXPECT_THROW(voxel_mass_properties(ClumpGeometry{}, kDensity, kDiameter / 20), std::invalid_argument);
 }
 
-TEST(ClumpVoxel, NineHundredNinetyThreeClumpsTakeWellUnderASecond) {
-  // The engine computes one per clump: Table 1's 993 pairs, D uniform in [0.8, 1.2] D0, N = 20.
+// Table 1's 993 pairs (25 % overlap, D uniform in [0.8, 1.2] D0, voxels of D / 20) weigh what
+// their volume says: a pair of 25 % overlap is two spheres less their lens, 1.9141 (pi/6) D^3, and
+// the mean of D^3 is (1.2^4 - 0.8^4) / (4 x 0.4) D0^3 = 1.04 D0^3, so 993 x 2545 kg/m^3 x 1.9141
+// (pi/6) x 1.04 D0^3 = 1.029 kg. Tolerance 4.5 %: three standard deviations of the mean of D^3
+// over 993 draws (1.07 % each) and the voxels' mass error at N = 20 (below 1 %, above). How long
+// they take is measured by bench/clump_bench.cpp, not asserted here.
+TEST(ClumpVoxel, NineHundredNinetyThreeTableOneClumpsWeighTheirVolume) {
   Random random(7);
   const scene::SizeDistribution sizes{kDiameter, 0.8, 1.2, scene::SizeDistributionKind::uniform};
   const scene::ClumpTemplate pair = pair_template(0.25);
   double total_mass = 0.0;
-  const auto start = std::chrono::steady_clock::now();
   for (int clump = 0; clump < 993; ++clump) {
     const double diameter = draw_diameter(sizes, random);
     total_mass += make_clump_shape(pair, diameter, kDensity, scene::MassPropertiesMethod::voxel, diameter / 20.0)
                       .mass_properties.mass;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("993 pairs at N = 20: %.3f s, %.1f us per clump, total mass %.4f kg\n", seconds, 1e6 * seconds / 993,
-              total_mass);
-  EXPECT_LT(seconds, 1.0);
-  EXPECT_NEAR(total_mass, 1.0, 0.05);  // Table 1: about 1.0 kg
+  EXPECT_NEAR(total_mass, 1.029, 0.045 * 1.029);
 }
 
 // ---- Principal frame ------------------------------------------------------------------------------
@@ -339,8 +338,8 @@ TEST(ClumpTemplate, PairAndGeometryScaleWithTheDiameter) {
   ASSERT_EQ(pair.spheres.size(), 2u);
   EXPECT_EQ(pair.pair_overlap, 0.25);
   const ClumpGeometry geometry = template_geometry(pair, 2e-3);
-  EXPECT_LT((geometry.centers[0] - Eigen::Vector3d(-0.75e-3, 0, 0)).norm(), 1e-18);
-  EXPECT_LT((geometry.centers[1] - Eigen::Vector3d(0.75e-3, 0, 0)).norm(), 1e-18);
+  EXPECT_LT((geometry.centres[0] - Eigen::Vector3d(-0.75e-3, 0, 0)).norm(), 1e-18);
+  EXPECT_LT((geometry.centres[1] - Eigen::Vector3d(0.75e-3, 0, 0)).norm(), 1e-18);
   EXPECT_EQ(geometry.radii, (std::vector<double>{1e-3, 1e-3}));
   EXPECT_THROW(pair_template(1.0), std::invalid_argument);
   EXPECT_THROW(pair_template(-0.1), std::invalid_argument);
@@ -355,11 +354,11 @@ TEST(ClumpTemplate, BodyOffsetsReproduceTheTemplateThroughTheBodyRotation) {
   expect_principal_frame(properties);
   EXPECT_LT((shape.template_from_body.toRotationMatrix() - properties.principal_axes).norm(), 1e-12);
   EXPECT_EQ(shape.radii, geometry.radii);
-  ASSERT_EQ(shape.body_offsets.size(), geometry.centers.size());
+  ASSERT_EQ(shape.body_offsets.size(), geometry.centres.size());
   Eigen::Vector3d volume_weighted_offset = Eigen::Vector3d::Zero();
-  for (std::size_t s = 0; s < geometry.centers.size(); ++s) {
-    const Eigen::Vector3d back = properties.center_of_mass + shape.template_from_body * shape.body_offsets[s];
-    EXPECT_LT((back - geometry.centers[s]).norm(), 1e-15) << "sphere " << s;
+  for (std::size_t s = 0; s < geometry.centres.size(); ++s) {
+    const Eigen::Vector3d back = properties.centre_of_mass + shape.template_from_body * shape.body_offsets[s];
+    EXPECT_LT((back - geometry.centres[s]).norm(), 1e-15) << "sphere " << s;
     volume_weighted_offset += std::pow(geometry.radii[s], 3) * shape.body_offsets[s];
   }
   // The COM lies inside the clump, near the volume-weighted centre of its spheres (overlaps
@@ -367,7 +366,7 @@ TEST(ClumpTemplate, BodyOffsetsReproduceTheTemplateThroughTheBodyRotation) {
   EXPECT_LT(volume_weighted_offset.norm() / (std::pow(geometry.radii[0], 3) + std::pow(geometry.radii[1], 3) +
                                              std::pow(geometry.radii[2], 3)),
             0.05 * diameter);
-  EXPECT_GT(properties.center_of_mass.norm(), 0.2 * diameter);
+  EXPECT_GT(properties.centre_of_mass.norm(), 0.2 * diameter);
   // The body frame is principal: the template tensor seen in it is diagonal.
   const Eigen::Matrix3d body_inertia =
       properties.principal_axes.transpose() * properties.inertia * properties.principal_axes;

@@ -14,6 +14,8 @@
 namespace shearbox::dem {
 namespace {
 
+using core::damping_for_restitution;
+using core::restitution_for_damping;
 using testing::relative_error;
 
 constexpr double kRadius = 0.01;      // m
@@ -216,10 +218,11 @@ TEST(DemRestitution, MeasuredEqualsRequestedForBothLawsAndSpeeds) {
   }
 }
 
-// The same at the step the engine derives by default (0.1 of its critical step, taken at an
-// overlap of 0.1 r, so a contact gets only ~20-60 steps). Not the requirement (that is the
-// resolved contact above): printed for information, with a loose bound of 5 % (measured: up to
-// 4 % for e = 0.1, where the force jumps at contact, below 0.5 % for e >= 0.5).
+// The same at the step the engine derives by default (scene::kDefaultTimeStepFraction, 0.2 of its
+// critical step, taken at an overlap of 0.1 r, so a contact gets only ~10-30 steps). The error is
+// first order in the step where the force jumps at first touch: the dashpot's eta sqrt(m* S) v_n
+// is large there for a strong damping. Bounds: 10 % for e = 0.1 (measured 3.5-7.9 %), 2 % for
+// e >= 0.5 (measured below 0.9 %).
 TEST(DemRestitution, AtTheEnginesDefaultStep) {
   for (const scene::ContactLaw law : {scene::ContactLaw::hertz_mindlin, scene::ContactLaw::linear}) {
     for (const double requested : {0.1, 0.5, 0.7, 0.9}) {
@@ -229,13 +232,13 @@ TEST(DemRestitution, AtTheEnginesDefaultStep) {
         setup.speed = speed;
         setup.restitution = requested;
         setup.law = law;
-        setup.time_step_fraction = 0.1;
+        setup.time_step_fraction = scene::kDefaultTimeStepFraction;
         const ImpactRecord r = run_impact(setup);
         const double measured = r.rebound_speed / r.approach_speed;
         std::printf("[restitution %s, default step] requested %.2f, v = %.1f m/s: measured e = %.5f (err %.2e)\n",
                     law == scene::ContactLaw::hertz_mindlin ? "hertz" : "linear", requested, speed, measured,
                     relative_error(measured, requested));
-        EXPECT_LT(relative_error(measured, requested), 0.05);
+        EXPECT_LT(relative_error(measured, requested), requested < 0.5 ? 0.10 : 0.02);
       }
     }
   }

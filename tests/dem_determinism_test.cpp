@@ -1,11 +1,16 @@
 // Determinism of the DEM engine: two identical runs, and 1 vs 2 threads on a scene large enough
-// for the parallel loops to run in parallel, give the same hash of the final state; and the
-// similarity rules (lengths x4, times x2, ...) give bit-identical dimensionless trajectories.
+// for the parallel loops to run in parallel, give the same hash of the final state; a pinned hash
+// of Table 1 after a short direct shear at 1, 2 and 3 threads (as Box2D's test_determinism.c);
+// and the similarity rules (lengths x4, times x2, ...) give bit-identical dimensionless
+// trajectories.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "dem_test_worlds.h"
+#include "protocol/direct_shear_setup.h"
+#include "scene/scene_parser.h"
 
 namespace shearbox::dem {
 namespace {
@@ -72,6 +77,89 @@ TEST(DemDeterminism, SameHashForTwoRunsAndForOneAndTwoThreads) {
   EXPECT_GT(first.pair_slots, 512);
   EXPECT_EQ(first.hash, second.hash);
   EXPECT_EQ(first.hash, parallel.hash);
+}
+
+// ---- The step hook ----
+
+// A hook that throws at its third call: the exception must come out of step() as thrown, on one
+// thread or two (an exception leaving an OpenMP region calls std::terminate), the engine stopped
+// after the step under way.
+class ThrowingHook final : public protocol::StepHook {
+ public:
+  bool after_step(protocol::Engine&) override {
+    if (++calls == 3) throw std::runtime_error("the hook's failure");
+    return true;
+  }
+  int calls = 0;
+};
+
+TEST(DemStepHook, WhatTheHookThrowsComesOutOfStepOnOneAndTwoThreads) {
+  const protocol::WorldDefinition world = large_clump_box();
+  for (const int threads : {1, 2}) {
+    scene::DemNumerics n = testing::numerics();
+    n.threads = threads;
+    DemEngine engine(world, n);
+    ThrowingHook hook;
+    try {
+      engine.step(10, &hook);
+      ADD_FAILURE() << "step did not throw";
+    } catch (const std::runtime_error& error) {
+      EXPECT_STREQ(error.what(), "the hook's failure");
+    }
+    EXPECT_EQ(hook.calls, 3);
+    EXPECT_EQ(engine.steps_taken(), 3) << threads << " threads";
+  }
+}
+
+// ---- Pinned hash: Table 1, a short direct shear ----
+
+// Keeps nothing: the test hashes the final state.
+class NoObserver final : public protocol::RunObserver {
+ public:
+  void record(const protocol::Engine&) override {}
+  void progress(const std::string&, double, const protocol::Engine&) override {}
+  void series(const protocol::ShearSeriesRecord&) override {}
+};
+
+// Table 1's 993 clumps (1986 spheres, several thousand contacts: every parallel loop runs in
+// parallel, unlike the quick scene's 155) through the three stages, each cut short: growth
+// 0.02 s + 0.01 s settling, loading 0.01-0.02 s, shear 0.2 mm. The hash of the bodies' final state
+// is pinned: it must not change with the thread count, nor unannounced with any change to the
+// code. A change of physics or of the order of floating-point operations changes it; such a
+// change says so in its commit and pins the new value (printed below).
+constexpr std::uint64_t kTable1ShortShearHash = 0x1715e5c097639524ULL;
+
+struct Table1Run {
+  std::uint64_t hash = 0;
+  std::int64_t contacts = 0;
+  int threads = 0;
+};
+
+Table1Run run_table1_short_shear(int threads) {
+  const scene::SceneSpec scene = scene::load_scene(
+      SHEARBOX_SOURCE_DIR "/scenes/table1.json",
+      {{"/protocol/growth/duration", "0.02"}, {"/protocol/growth/settle_time", "0.01"},
+       {"/protocol/loading/min_duration", "0.01"}, {"/protocol/loading/max_duration", "0.02"},
+       {"/protocol/shear_displacement", "2e-4"}, {"/protocol/average_window", "[0.5e-4, 1.5e-4]"}});
+  const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
+  scene::DemNumerics numerics = scene.numerics.dem;
+  numerics.threads = threads;
+  DemEngine engine(world.built.world, numerics);
+  const protocol::DirectShearOptions options = protocol::prepare_engine(engine, world, scene);
+  NoObserver observer;
+  protocol::run_direct_shear(engine, world.built, world.walls, scene, options, observer);
+  return {testing::state_hash(engine), engine.contact_statistics().contact_count, engine.thread_count()};
+}
+
+TEST(DemDeterminism, Table1ShortShearHasThePinnedHashAtOneTwoAndThreeThreads) {
+  for (const int threads : {1, 2, 3}) {
+    const Table1Run run = run_table1_short_shear(threads);
+    std::printf("[determinism] Table 1, short shear, %d threads: %lld contacts, hash 0x%016llxULL\n", run.threads,
+                static_cast<long long>(run.contacts), static_cast<unsigned long long>(run.hash));
+    EXPECT_EQ(run.threads, threads);
+    EXPECT_GT(run.contacts, 512) << "the contact loops must be long enough to run in parallel";
+    EXPECT_EQ(run.hash, kTable1ShortShearHash) << threads << " threads";
+  }
 }
 
 // ---- 12. Similarity ----

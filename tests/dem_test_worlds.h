@@ -116,7 +116,7 @@ inline protocol::BodyDefinition clump(const scene::ClumpTemplate& t, double diam
   body.material = material;
   body.mass = shape.mass_properties.mass;
   body.principal_moments = shape.mass_properties.principal_moments;
-  body.position = origin + template_orientation * shape.mass_properties.center_of_mass;
+  body.position = origin + template_orientation * shape.mass_properties.centre_of_mass;
   body.orientation = (template_orientation * shape.template_from_body).normalized();
   return body;
 }

@@ -9,6 +9,7 @@
 #include "dem/dem_engine.h"
 #include "protocol/direct_shear_setup.h"
 #include "scene/scene_parser.h"
+#include "tiny_scene_figures.h"
 
 namespace shearbox {
 namespace {
@@ -76,10 +77,10 @@ TEST(DirectShear, TinySceneRunsTheThreeStages) {
   for (const auto& stage : r.stages) EXPECT_GT(stage.steps, 0);
   EXPECT_TRUE(r.loading_converged);
   EXPECT_EQ(r.escaped_particles, 0);
-  // A sensible range for 38 clumps at mu_p = 0.8: the paper's clumps give 1.5-1.7 in a large box,
-  // single disks about 0.46; the tiny box is noisy, so only an order of magnitude is asserted.
-  EXPECT_GT(r.mu_b_mean, 0.1);
-  EXPECT_LT(r.mu_b_mean, 2.5);
+  // The sample resists the shear (mu_b > 0), and one packing lies within three packing spreads
+  // of the scene's mean (tiny_scene_figures.h).
+  EXPECT_GT(r.mu_b_mean, 0.0);
+  EXPECT_LT(r.mu_b_mean, testing::kTinyMuBMean + 3.0 * testing::kTinyMuBSpread);
   EXPECT_GE(r.mu_b_peak, r.mu_b_mean);
   EXPECT_GT(r.packing_fraction, 0.35);
   EXPECT_LT(r.packing_fraction, 0.70);

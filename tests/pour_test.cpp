@@ -13,6 +13,7 @@
 #include "protocol/direct_shear_setup.h"
 #include "scene/scene_error.h"
 #include "scene/scene_parser.h"
+#include "tiny_scene_figures.h"
 
 namespace shearbox {
 namespace {
@@ -183,8 +184,10 @@ TEST(PourRun, TinyScenePoursLoadsAndShears) {
   // the bounds admit a somewhat looser or denser packing than either, nothing else.
   EXPECT_GT(r.packing_fraction, 0.40);
   EXPECT_LT(r.packing_fraction, 0.50);
-  EXPECT_GT(r.mu_b_mean, 0.1);
-  EXPECT_LT(r.mu_b_mean, 2.5);
+  // The sample resists the shear, and a looser packing than the grown ones shears with less
+  // resistance than they do: below three packing spreads above their mean (tiny_scene_figures.h).
+  EXPECT_GT(r.mu_b_mean, 0.0);
+  EXPECT_LT(r.mu_b_mean, testing::kTinyMuBMean + 3.0 * testing::kTinyMuBSpread);
   std::printf("tiny pour: packing %.4f, coordination %.2f, mu_b_mean %.4f, steps %lld %lld %lld\n",
               r.packing_fraction, r.coordination_number, r.mu_b_mean, static_cast<long long>(r.stages[0].steps),
               static_cast<long long>(r.stages[1].steps), static_cast<long long>(r.stages[2].steps));

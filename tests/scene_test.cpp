@@ -151,8 +151,8 @@ TEST(SceneDefaults, FilledIn) {
   const ClumpTemplate* pair = scene.find_template("pair");
   ASSERT_NE(pair, nullptr);
   ASSERT_EQ(pair->spheres.size(), 2u);
-  EXPECT_EQ(pair->spheres[0].center, (Vec3{-0.375, 0.0, 0.0}));
-  EXPECT_EQ(pair->spheres[1].center, (Vec3{0.375, 0.0, 0.0}));
+  EXPECT_EQ(pair->spheres[0].centre, (Vec3{-0.375, 0.0, 0.0}));
+  EXPECT_EQ(pair->spheres[1].centre, (Vec3{0.375, 0.0, 0.0}));
   const Body& body = scene.bodies[0];
   EXPECT_EQ(body.velocity, (Vec3{0.0, 0.0, 0.0}));
   EXPECT_EQ(body.angular_velocity, (Vec3{0.0, 0.0, 0.0}));

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "bullet/bullet_units.h"
+#include "core/contact_parameters.h"
 #include "core/restitution_damping.h"
 
 namespace shearbox::bullet {
@@ -158,10 +159,10 @@ struct BulletEngine::Impl {
     const double effective_radius = two_spheres ? r0 * r1 / (r0 + r1) : std::max(r0, r1);
     const double smaller_radius = two_spheres ? std::min(r0, r1) : std::max(r0, r1);
     const double effective_mass = m0 > 0.0 && m1 > 0.0 ? m0 * m1 / (m0 + m1) : std::max(m0, m1);
-    // The DEM's linear law (contact_law.h): k = 2 E* sqrt(R* d_ref), d_ref = reference_overlap * r,
+    // The DEM's linear law (core/contact_parameters.h): k = 2 E* sqrt(R* d_ref), d_ref = reference_overlap * r,
     // and the dashpot eta sqrt(m* k) with eta from the restitution.
     const double stiffness =
-        2.0 * c.effective_modulus * std::sqrt(effective_radius * numerics.reference_overlap * smaller_radius);
+        core::linear_normal_stiffness(c.effective_modulus, effective_radius, numerics.reference_overlap, smaller_radius);
     cp.m_combinedContactStiffness1 = bt(stiffness);
     cp.m_combinedContactDamping1 = bt(c.damping * std::sqrt(effective_mass * stiffness));
     cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
@@ -313,17 +314,14 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
   // ---- materials: the pair table ----
   m.material_count = static_cast<int>(world.materials.size());
   m.pairs.assign(world.materials.size() * world.materials.size(), {});
-  auto compliance = [&](int i) {
-    const auto& mat = world.materials[static_cast<std::size_t>(i)];
-    return mat.rigid || mat.youngs_modulus <= 0.0 ? 0.0 : (1.0 - mat.poisson_ratio * mat.poisson_ratio) / mat.youngs_modulus;
-  };
+  auto compliance = [&](int i) { return core::normal_compliance(world.materials[static_cast<std::size_t>(i)]); };
   for (const auto& in : world.interactions) {
     Impl::PairConstants c;
     c.friction = in.friction;
     c.restitution = in.restitution;
     const double sum = compliance(in.material_a) + compliance(in.material_b);
     c.effective_modulus = sum > 0.0 ? 1.0 / sum / m.units.stress() : 0.0;
-    if (m.soft) c.damping = dem::damping_for_restitution(scene::ContactLaw::linear, in.restitution);
+    if (m.soft) c.damping = core::damping_for_restitution(scene::ContactLaw::linear, in.restitution);
     m.pairs[static_cast<std::size_t>(in.material_a * m.material_count + in.material_b)] = c;
     m.pairs[static_cast<std::size_t>(in.material_b * m.material_count + in.material_a)] = c;
   }

@@ -55,14 +55,17 @@ class BulletEngine final : public protocol::Engine {
   void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) override;
   void move_wall(int wall, const Eigen::Vector3d& point) override;
   void set_size_scale(double factor) override;
-  void set_external_force(int body, const Eigen::Vector3d& force) override;
+  void set_external_force(int body, const Eigen::Vector3d& force);
 
   scene::ExactEngineState exact_state() const override;
   void restore_exact_state(const scene::ExactEngineState& state) override;
 
   protocol::ContactStatistics contact_statistics() const override;
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
-  double elastic_energy() const override { return 0.0; }  // rigid (or Bullet-internal soft) contacts
+  // Rigid (or Bullet-internal soft) contacts: no elastic energy is known, nor an exact resume
+  // (the contact cache and warm-start impulses are not part of the state).
+  protocol::EngineCapabilities capabilities() const override { return {.exact_resume = false, .elastic_energy = false}; }
+  double elastic_energy() const override { return 0.0; }
   void collect_spheres(std::vector<protocol::SphereView>& spheres) const override;
   // The touching manifold points of the last step, with their normal impulse / dt.
   void collect_contacts(std::vector<protocol::ContactView>& contacts) const override;

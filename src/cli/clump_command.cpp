@@ -55,7 +55,7 @@ void print_clump(const ClumpOptions& options) {
       {"voxel_size", method == scene::MassPropertiesMethod::voxel ? nlohmann::json(voxel_size) : nlohmann::json()},
       {"mass", properties.mass},
       {"volume", properties.volume},
-      {"center_of_mass", to_json(properties.center_of_mass)},
+      {"center_of_mass", to_json(properties.centre_of_mass)},
       {"principal_moments", to_json(properties.principal_moments)},
       {"principal_axes", axes_rows},
   };

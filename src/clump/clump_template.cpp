@@ -21,11 +21,11 @@ scene::ClumpTemplate pair_template(double overlap) {
 
 ClumpGeometry template_geometry(const scene::ClumpTemplate& clump_template, double diameter) {
   ClumpGeometry geometry;
-  geometry.centers.reserve(clump_template.spheres.size());
+  geometry.centres.reserve(clump_template.spheres.size());
   geometry.radii.reserve(clump_template.spheres.size());
   for (const scene::TemplateSphere& sphere : clump_template.spheres) {
-    geometry.centers.emplace_back(sphere.center[0] * diameter, sphere.center[1] * diameter,
-                                  sphere.center[2] * diameter);
+    geometry.centres.emplace_back(sphere.centre[0] * diameter, sphere.centre[1] * diameter,
+                                  sphere.centre[2] * diameter);
     geometry.radii.push_back(0.5 * sphere.diameter * diameter);
   }
   return geometry;
@@ -40,10 +40,10 @@ ClumpShape make_clump_shape(const scene::ClumpTemplate& clump_template, double d
                               ? voxel_mass_properties(geometry, density, voxel_size)
                               : exact_mass_properties(geometry, density);
   const Eigen::Matrix3d& template_from_body_matrix = shape.mass_properties.principal_axes;
-  shape.body_offsets.reserve(geometry.centers.size());
-  for (const Eigen::Vector3d& center : geometry.centers)
+  shape.body_offsets.reserve(geometry.centres.size());
+  for (const Eigen::Vector3d& centre : geometry.centres)
     shape.body_offsets.push_back(template_from_body_matrix.transpose() *
-                                 (center - shape.mass_properties.center_of_mass));
+                                 (centre - shape.mass_properties.centre_of_mass));
   shape.radii = geometry.radii;
   shape.template_from_body = Eigen::Quaterniond(template_from_body_matrix).normalized();
   return shape;

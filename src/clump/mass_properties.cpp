@@ -31,9 +31,9 @@ constexpr double kGridShift = 0.25;
 constexpr double kMaxVoxelCount = 1e9;
 
 void check_geometry(const ClumpGeometry& geometry, double density) {
-  if (geometry.centers.empty()) throw std::invalid_argument("clump geometry: no spheres");
-  if (geometry.centers.size() != geometry.radii.size())
-    throw std::invalid_argument("clump geometry: " + std::to_string(geometry.centers.size()) + " centres but " +
+  if (geometry.centres.empty()) throw std::invalid_argument("clump geometry: no spheres");
+  if (geometry.centres.size() != geometry.radii.size())
+    throw std::invalid_argument("clump geometry: " + std::to_string(geometry.centres.size()) + " centres but " +
                                 std::to_string(geometry.radii.size()) + " radii");
   for (std::size_t s = 0; s < geometry.radii.size(); ++s)
     if (!(geometry.radii[s] > 0.0))
@@ -46,25 +46,25 @@ void check_geometry(const ClumpGeometry& geometry, double density) {
 
 // A grid of cubic voxels of edge h covering the bounding box of the union, n[a] voxels along axis
 // a, centred on the box centre shifted by h/4 on every axis (kGridShift). Voxel i along axis a has
-// its centre at center[a] + k h/2 with the integer k = 2i + 1 - n[a]; the moments are summed on
+// its centre at centre[a] + k h/2 with the integer k = 2i + 1 - n[a]; the moments are summed on
 // these integers, exactly, and scaled at the end.
 struct VoxelGrid {
-  Eigen::Vector3d center;
+  Eigen::Vector3d centre;
   std::array<std::int64_t, 3> count;
   double h;
 
   std::int64_t doubled_offset(int axis, std::int64_t index) const { return 2 * index + 1 - count[axis]; }
   double coordinate(int axis, std::int64_t index) const {
-    return center[axis] + static_cast<double>(doubled_offset(axis, index)) * (0.5 * h);
+    return centre[axis] + static_cast<double>(doubled_offset(axis, index)) * (0.5 * h);
   }
 };
 
 VoxelGrid make_grid(const ClumpGeometry& geometry, double voxel_size) {
   Eigen::Vector3d lower = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d upper = -lower;
-  for (std::size_t s = 0; s < geometry.centers.size(); ++s) {
-    lower = lower.cwiseMin(geometry.centers[s] - Eigen::Vector3d::Constant(geometry.radii[s]));
-    upper = upper.cwiseMax(geometry.centers[s] + Eigen::Vector3d::Constant(geometry.radii[s]));
+  for (std::size_t s = 0; s < geometry.centres.size(); ++s) {
+    lower = lower.cwiseMin(geometry.centres[s] - Eigen::Vector3d::Constant(geometry.radii[s]));
+    upper = upper.cwiseMax(geometry.centres[s] + Eigen::Vector3d::Constant(geometry.radii[s]));
   }
   VoxelGrid grid{0.5 * (lower + upper) + Eigen::Vector3d::Constant(kGridShift * voxel_size), {}, voxel_size};
   double voxel_count = 1.0;
@@ -96,25 +96,25 @@ struct IndexRun {
 // The voxels of the row (iy, iz) whose centre lies inside sphere s: the x interval is computed
 // analytically, then its ends are settled with the same test as a voxel-by-voxel scan, so that
 // the semantics stay "centre inside the sphere" whatever the rounding of the square root.
-std::optional<IndexRun> row_run_in_sphere(const VoxelGrid& grid, const Eigen::Vector3d& center, double radius,
+std::optional<IndexRun> row_run_in_sphere(const VoxelGrid& grid, const Eigen::Vector3d& centre, double radius,
                                           std::int64_t iy, std::int64_t iz) {
-  const double dy = grid.coordinate(1, iy) - center.y();
-  const double dz = grid.coordinate(2, iz) - center.z();
+  const double dy = grid.coordinate(1, iy) - centre.y();
+  const double dz = grid.coordinate(2, iz) - centre.z();
   const double radial_squared = dy * dy + dz * dz;
   const double radius_squared = radius * radius;
   if (radial_squared > radius_squared) return std::nullopt;
   const auto inside = [&](std::int64_t ix) {
-    const double dx = grid.coordinate(0, ix) - center.x();
+    const double dx = grid.coordinate(0, ix) - centre.x();
     return dx * dx + radial_squared <= radius_squared;
   };
   const double half_chord = std::sqrt(radius_squared - radial_squared);
-  const double x_origin = grid.center.x() - 0.5 * grid.h * static_cast<double>(grid.count[0]);
+  const double x_origin = grid.centre.x() - 0.5 * grid.h * static_cast<double>(grid.count[0]);
   const std::int64_t last_index = grid.count[0] - 1;
   const auto clamp_index = [&](double index) {
     return static_cast<std::int64_t>(std::clamp(index, 0.0, static_cast<double>(last_index)));
   };
-  IndexRun run{clamp_index(std::ceil((center.x() - half_chord - x_origin) / grid.h - 0.5)),
-               clamp_index(std::floor((center.x() + half_chord - x_origin) / grid.h - 0.5))};
+  IndexRun run{clamp_index(std::ceil((centre.x() - half_chord - x_origin) / grid.h - 0.5)),
+               clamp_index(std::floor((centre.x() + half_chord - x_origin) / grid.h - 0.5))};
   while (run.first <= run.last && !inside(run.first)) ++run.first;
   while (run.first > 0 && inside(run.first - 1)) --run.first;
   while (run.last >= run.first && !inside(run.last)) --run.last;
@@ -193,9 +193,9 @@ SphereSlab sphere_slab(double r, double t_from, double t_to) {
                     upper.axial_second - lower.axial_second, upper.radial_second - lower.radial_second};
 }
 
-// A slab of one sphere whose centre sits at `center_offset` along the clump's axis.
+// A slab of one sphere whose centre sits at `centre_offset` along the clump's axis.
 struct AxialPiece {
-  double center_offset;
+  double centre_offset;
   SphereSlab slab;
 };
 
@@ -210,12 +210,12 @@ MassProperties voxel_mass_properties(const ClumpGeometry& geometry, double densi
   // Rows along x: for each (y, z) the voxels inside each sphere form an interval.
   VoxelMoments moments;
   std::vector<IndexRun> runs;
-  runs.reserve(geometry.centers.size());
+  runs.reserve(geometry.centres.size());
   for (std::int64_t iz = 0; iz < grid.count[2]; ++iz) {
     for (std::int64_t iy = 0; iy < grid.count[1]; ++iy) {
       runs.clear();
-      for (std::size_t s = 0; s < geometry.centers.size(); ++s)
-        if (const auto run = row_run_in_sphere(grid, geometry.centers[s], geometry.radii[s], iy, iz))
+      for (std::size_t s = 0; s < geometry.centres.size(); ++s)
+        if (const auto run = row_run_in_sphere(grid, geometry.centres[s], geometry.radii[s], iy, iz))
           runs.push_back(*run);
       if (!runs.empty()) add_row(grid, iy, iz, runs, moments);
     }
@@ -230,7 +230,7 @@ MassProperties voxel_mass_properties(const ClumpGeometry& geometry, double densi
   properties.volume = count * voxel_size * voxel_size * voxel_size;  // Eq. 1 (over rho)
   properties.mass = density * properties.volume;                     // Eq. 1
   const Eigen::Vector3d mean_offset = moments.first.cast<double>() / count;  // in units of h/2
-  properties.center_of_mass = grid.center + half_h * mean_offset;           // Eq. 2, corrected
+  properties.centre_of_mass = grid.centre + half_h * mean_offset;           // Eq. 2, corrected
   const Eigen::Matrix3d covariance =
       (moments.second.cast<double>() / count - mean_offset * mean_offset.transpose()) * (half_h * half_h);
   // Eq. 3 corrected (NOTES.md), plus each voxel's own inertia about its centre, m h^2 / 6.
@@ -242,8 +242,8 @@ MassProperties voxel_mass_properties(const ClumpGeometry& geometry, double densi
 
 MassProperties exact_mass_properties(const ClumpGeometry& geometry, double density) {
   check_geometry(geometry, density);
-  if (geometry.centers.size() > 2)
-    throw std::invalid_argument("exact mass properties: " + std::to_string(geometry.centers.size()) +
+  if (geometry.centres.size() > 2)
+    throw std::invalid_argument("exact mass properties: " + std::to_string(geometry.centres.size()) +
                                 " spheres, the closed forms cover one or two (use the voxel method)");
 
   // Both cases are axisymmetric about an axis through the first centre. Two spheres: the radical
@@ -251,15 +251,15 @@ MassProperties exact_mass_properties(const ClumpGeometry& geometry, double densi
   // the union into sphere 1 minus its cap beyond the plane and sphere 2 minus its cap before it, that
   // is V1 + V2 - lens, the lens being the two caps. Disjoint or touching spheres have the plane
   // outside both (or on the contact point), so the same clamped slabs are then whole spheres.
-  const Eigen::Vector3d origin = geometry.centers[0];
+  const Eigen::Vector3d origin = geometry.centres[0];
   const double r1 = geometry.radii[0];
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   std::vector<AxialPiece> pieces;
-  if (geometry.centers.size() == 1) {
+  if (geometry.centres.size() == 1) {
     pieces.push_back({0.0, sphere_slab(r1, -r1, r1)});
   } else {
     const double r2 = geometry.radii[1];
-    const Eigen::Vector3d separation = geometry.centers[1] - origin;
+    const Eigen::Vector3d separation = geometry.centres[1] - origin;
     const double distance = separation.norm();
     if (distance + std::min(r1, r2) <= std::max(r1, r2))
       throw std::invalid_argument("exact mass properties: one sphere lies inside the other (centres " +
@@ -276,20 +276,20 @@ MassProperties exact_mass_properties(const ClumpGeometry& geometry, double densi
   double radial_second = 0.0;
   for (const AxialPiece& piece : pieces) {
     volume += piece.slab.volume;
-    axial_moment += piece.center_offset * piece.slab.volume + piece.slab.axial_first;
+    axial_moment += piece.centre_offset * piece.slab.volume + piece.slab.axial_first;
     radial_second += piece.slab.radial_second;
   }
   const double com_offset = axial_moment / volume;
   double axial_spread = 0.0;  // integral of (s - s_com)^2 dV, s along the axis
   for (const AxialPiece& piece : pieces) {
-    const double shift = piece.center_offset - com_offset;
+    const double shift = piece.centre_offset - com_offset;
     axial_spread += piece.slab.axial_second + 2.0 * shift * piece.slab.axial_first + shift * shift * piece.slab.volume;
   }
 
   MassProperties properties;
   properties.volume = volume;
   properties.mass = density * volume;
-  properties.center_of_mass = origin + com_offset * axis;
+  properties.centre_of_mass = origin + com_offset * axis;
   // About the axis: rho int rho^2 dV; about any perpendicular axis through the COM:
   // rho int (rho^2 / 2 + (s - s_com)^2) dV, since y^2 and z^2 each average half of rho^2.
   const double axial_inertia = density * radial_second;

@@ -9,14 +9,14 @@ namespace shearbox::clump {
 
 // Spheres of one clump in its template frame, in metres.
 struct ClumpGeometry {
-  std::vector<Eigen::Vector3d> centers;  // m
+  std::vector<Eigen::Vector3d> centres;  // m
   std::vector<double> radii;             // m, > 0
 };
 
 struct MassProperties {
   double volume = 0.0;  // m^3
   double mass = 0.0;    // kg
-  Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  // m, template frame
+  Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();  // m, template frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the centre of mass, template frame
   Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero();  // kg m^2, ascending
   // Columns are the principal (body) axes expressed in the template frame; a proper rotation

@@ -6,18 +6,7 @@
 
 #include "core/restitution_damping.h"
 
-namespace shearbox::dem {
-namespace {
-
-// Compliance contributions of one side: (1 - nu^2)/E and (2 - nu)/G with G = E / (2 (1 + nu)).
-double normal_compliance(const protocol::MaterialDefinition& m) {
-  return m.rigid ? 0.0 : (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
-}
-double shear_compliance(const protocol::MaterialDefinition& m) {
-  return m.rigid ? 0.0 : 2.0 * (2.0 - m.poisson_ratio) * (1.0 + m.poisson_ratio) / m.youngs_modulus;
-}
-
-}  // namespace
+namespace shearbox::core {
 
 ContactTable::ContactTable(const std::vector<protocol::MaterialDefinition>& materials,
                            const std::vector<protocol::InteractionDefinition>& interactions,
@@ -52,4 +41,4 @@ bool ContactTable::any_friction() const {
   return false;
 }
 
-}  // namespace shearbox::dem
+}  // namespace shearbox::core

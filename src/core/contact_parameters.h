@@ -1,12 +1,37 @@
-// Contact constants of a pair of materials, computed once when the engine is built.
+// The contact physics every engine shares: the effective properties of a pair of materials, the
+// normal stiffness of the contact laws (written here once: the DEM's force, its critical step and
+// Bullet's soft contact use it), and the table of contact constants computed once per world.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "core/engine.h"
 #include "scene/scene_spec.h"
 
-namespace shearbox::dem {
+namespace shearbox::core {
+
+// What one side adds to the pair's compliances, 1/Pa: (1 - nu^2)/E to 1/E*, and (2 - nu)/G with
+// G = E / (2 (1 + nu)) to 1/G*. A rigid material does not deform: it adds nothing.
+inline double normal_compliance(const protocol::MaterialDefinition& m) {
+  return m.rigid ? 0.0 : (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
+}
+inline double shear_compliance(const protocol::MaterialDefinition& m) {
+  return m.rigid ? 0.0 : 2.0 * (2.0 - m.poisson_ratio) * (1.0 + m.poisson_ratio) / m.youngs_modulus;
+}
+
+// Hertz's tangent stiffness S_n = dF_n/dd = 2 E* sqrt(R* d), N/m, at the overlap d (m).
+inline double hertz_normal_stiffness(double effective_modulus, double effective_radius, double overlap) {
+  return 2.0 * effective_modulus * std::sqrt(effective_radius * overlap);
+}
+
+// The linear law's k_n: Hertz's tangent stiffness at the reference overlap
+// d_ref = reference_overlap * smaller_radius, k_n = 2 E* sqrt(R* d_ref), N/m.
+inline double linear_normal_stiffness(double effective_modulus, double effective_radius, double reference_overlap,
+                                      double smaller_radius) {
+  return 2.0 * effective_modulus * std::sqrt(effective_radius * reference_overlap * smaller_radius);
+}
+
 
 struct ContactParameters {
   bool defined = false;           // the scene gives an interaction for this pair
@@ -37,4 +62,4 @@ class ContactTable {
   std::vector<ContactParameters> table_;
 };
 
-}  // namespace shearbox::dem
+}  // namespace shearbox::core

@@ -100,6 +100,16 @@ struct ContactView {
 };
 inline constexpr int kWallBody = -1;
 
+// What an engine can do beyond the minimum, declared rather than signalled by zeros.
+struct EngineCapabilities {
+  // restore_exact_state() continues bit for bit, as if never stopped (else a restored run is
+  // another realisation of the same scene: Bullet's contact cache is not part of its state).
+  bool exact_resume = false;
+  // elastic_energy() is the energy stored in the contacts (else it is not known: rigid or
+  // solver-internal contacts).
+  bool elastic_energy = false;
+};
+
 // Figures an engine reports about itself (0 where they do not apply).
 struct EngineInfo {
   int threads = 1;
@@ -118,8 +128,9 @@ class NumericalFailure : public std::runtime_error {
 class Engine;
 
 // Called after every step of Engine::step, on one thread, with the step's forces in place. It
-// may read the engine and set wall velocities, wall points, external forces and the size scale
-// (they act from the next step), but not step. Returning false ends the call to step early.
+// may read the engine and set wall velocities, wall points and the size scale (they act from the
+// next step), but not step. Returning false ends the call to step early. What it throws ends the
+// call too and comes out of Engine::step unchanged, after the engine's threads have stopped.
 class StepHook {
  public:
   virtual ~StepHook() = default;
@@ -135,6 +146,7 @@ class Engine {
   virtual double time() const = 0;       // s, simulated
   virtual std::int64_t steps_taken() const = 0;
   virtual EngineInfo info() const = 0;
+  virtual EngineCapabilities capabilities() const = 0;
 
   // Advances `count` steps (fewer if the hook says stop). Throws NumericalFailure.
   virtual void step(std::int64_t count, StepHook* hook = nullptr) = 0;
@@ -154,9 +166,6 @@ class Engine {
   // shrink while the particles are small.
   virtual void set_size_scale(double factor) = 0;
 
-  // A force added to a body every step until changed (besides gravity and contacts), N.
-  virtual void set_external_force(int body, const Eigen::Vector3d& force) = 0;
-
   // Exact restart: the engine's own state (bodies in its frames, the last step's forces, contact
   // springs), so that the same engine continues bit for bit from a state file.
   virtual scene::ExactEngineState exact_state() const = 0;
@@ -166,7 +175,7 @@ class Engine {
   virtual ContactStatistics contact_statistics() const = 0;
   // Overlap / smaller radius of every contact in force now (for percentiles), appended.
   virtual void collect_overlap_ratios(std::vector<double>& ratios) const = 0;
-  // Elastic energy stored in the contacts now, J.
+  // Elastic energy stored in the contacts now, J; only where capabilities().elastic_energy.
   virtual double elastic_energy() const = 0;
   // Every sphere, and every contact in force, now; appended.
   virtual void collect_spheres(std::vector<SphereView>& spheres) const = 0;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace shearbox::dem {
+namespace shearbox::core {
 namespace {
 
 // Dimensionless impact: m* = 1, elastic force x^p (p = 3/2 Hertz, 1 linear), approach speed 1.
@@ -65,4 +65,4 @@ double damping_for_restitution(scene::ContactLaw law, double restitution) {
   return 0.5 * (low + high);
 }
 
-}  // namespace shearbox::dem
+}  // namespace shearbox::core

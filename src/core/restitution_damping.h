@@ -10,7 +10,7 @@
 
 #include "scene/scene_spec.h"
 
-namespace shearbox::dem {
+namespace shearbox::core {
 
 // Restitution of one impact for a damping coefficient eta >= 0, force clipped at zero.
 double restitution_for_damping(scene::ContactLaw law, double eta);
@@ -18,4 +18,4 @@ double restitution_for_damping(scene::ContactLaw law, double eta);
 // The eta >= 0 with restitution_for_damping(law, eta) == restitution (to 1e-10 relative in eta), restitution in (0, 1].
 double damping_for_restitution(scene::ContactLaw law, double restitution);
 
-}  // namespace shearbox::dem
+}  // namespace shearbox::core

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-namespace shearbox::dem {
+namespace shearbox::core {
 namespace {
 
 // The lightest bodies and smallest spheres of one material.
@@ -51,19 +51,21 @@ double verlet_limit(double stiffness, double mass, double damping_ratio) {
 
 }  // namespace
 
-CriticalTimeStep critical_time_step(const DemModel& model, const std::vector<protocol::MaterialDefinition>& materials) {
+CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, const ContactTable& contacts,
+                                    double reference_overlap) {
+  const std::vector<protocol::MaterialDefinition>& materials = world.materials;
+  const bool friction = contacts.any_friction();
   std::vector<MaterialExtremes> extremes(materials.size());
   const std::vector<Eigen::Vector3d> directions = sample_directions(128);
-  for (std::int64_t b = 0; b < model.body_count(); ++b) {
-    const std::int32_t first = model.body_first_sphere[b];
-    const Eigen::Vector3d& inverse_inertia = model.body_inverse_inertia[b];
-    const bool clump = model.body_sphere_count[b] > 1;
+  for (const protocol::BodyDefinition& body : world.bodies) {
+    const Eigen::Vector3d inverse_inertia = body.principal_moments.cwiseInverse();
+    const bool clump = body.sphere_radii.size() > 1;
     double normal_compliance = 0.0;      // largest over the body's contact points, 1/kg
     double tangential_compliance = 0.0;  // 1/kg
     double smallest_radius = std::numeric_limits<double>::infinity();
-    for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
-      const Eigen::Vector3d& centre = model.sphere_offset[s];
-      const double radius = model.sphere_radius[s];
+    for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
+      const Eigen::Vector3d& centre = body.sphere_offsets[s];
+      const double radius = body.sphere_radii[s];
       smallest_radius = std::min(smallest_radius, radius);
       // A normal force passes through the sphere centre: its arm is the centre's offset.
       normal_compliance = std::max(normal_compliance, rotational_compliance(centre, inverse_inertia));
@@ -74,28 +76,27 @@ CriticalTimeStep critical_time_step(const DemModel& model, const std::vector<pro
       for (const Eigen::Vector3d& n : directions)
         tangential_compliance = std::max(tangential_compliance, rotational_compliance(centre + radius * n, inverse_inertia));
     }
-    auto& e = extremes[model.sphere_material[first]];
+    auto& e = extremes[static_cast<std::size_t>(body.material)];
     e.present = true;
     e.smallest_radius = std::min(e.smallest_radius, smallest_radius);
-    const double inverse_mass = model.body_inverse_mass[b];
+    const double inverse_mass = 1.0 / body.mass;
     e.normal_mass = std::min(e.normal_mass, 1.0 / (inverse_mass + normal_compliance));
     e.tangential_mass = std::min(e.tangential_mass, 1.0 / (inverse_mass + tangential_compliance));
-    e.normal_mass_ratio = std::max(e.normal_mass_ratio, 1.0 + model.body_mass[b] * normal_compliance);
-    e.tangential_mass_ratio = std::max(e.tangential_mass_ratio, 1.0 + model.body_mass[b] * tangential_compliance);
+    e.normal_mass_ratio = std::max(e.normal_mass_ratio, 1.0 + body.mass * normal_compliance);
+    e.tangential_mass_ratio = std::max(e.tangential_mass_ratio, 1.0 + body.mass * tangential_compliance);
   }
 
   CriticalTimeStep result{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   auto consider = [&](const MaterialExtremes& e, int material_a, int material_b, bool with_wall) {
-    const ContactParameters& p = model.contacts(material_a, material_b);
+    const ContactParameters& p = contacts(material_a, material_b);
     if (!p.defined) return;
     const double radius = e.smallest_radius;
     const double effective_radius = with_wall ? radius : 0.5 * radius;
     const double mass_factor = with_wall ? 1.0 : 0.5;
-    const double normal_stiffness =
-        2.0 * p.effective_modulus * std::sqrt(effective_radius * model.reference_overlap * radius);
+    const double normal_stiffness = linear_normal_stiffness(p.effective_modulus, effective_radius, reference_overlap, radius);
     const double damping_ratio = 0.5 * p.damping * std::sqrt(e.normal_mass_ratio);
     result.limit = std::min(result.limit, verlet_limit(normal_stiffness, mass_factor * e.normal_mass, damping_ratio));
-    if (model.features.friction && p.friction > 0.0) {
+    if (friction && p.friction > 0.0) {
       const double tangential_stiffness = normal_stiffness * 4.0 * p.effective_shear_modulus / p.effective_modulus;
       const double tangential_damping_ratio = 0.5 * p.damping * std::sqrt(e.tangential_mass_ratio);
       result.limit = std::min(result.limit, verlet_limit(tangential_stiffness, mass_factor * e.tangential_mass,
@@ -122,10 +123,10 @@ CriticalTimeStep critical_time_step(const DemModel& model, const std::vector<pro
       pair.tangential_mass_ratio = std::max(pair.tangential_mass_ratio, extremes[b].tangential_mass_ratio);
       consider(pair, static_cast<int>(a), static_cast<int>(b), false);
     }
-    for (const std::int32_t wall_material : model.wall_material)
-      consider(extremes[a], static_cast<int>(a), wall_material, true);
+    for (const protocol::WallDefinition& wall : world.walls)
+      consider(extremes[a], static_cast<int>(a), wall.material, true);
   }
   return result;
 }
 
-}  // namespace shearbox::dem
+}  // namespace shearbox::core

@@ -1,4 +1,5 @@
-// The critical time step of the DEM engine (README "Time step").
+// The critical time step of the soft-contact laws (README "Time step"), from the world definition
+// alone: any engine, and the CLI, compute it without building an engine.
 //
 // Velocity Verlet is stable for a damped oscillator of natural frequency w0 and damping ratio
 // zeta while dt < (2 / w0) (sqrt(1 + zeta^2) - zeta). Both laws damp with eta sqrt(M k)
@@ -15,16 +16,19 @@
 // halved for a sphere-sphere contact (two such bodies). The limit is the smallest of these.
 #pragma once
 
-#include "dem/dem_model.h"
+#include "core/contact_parameters.h"
 #include "core/engine.h"
 
-namespace shearbox::dem {
+namespace shearbox::core {
 
 struct CriticalTimeStep {
   double limit = 0.0;     // s, the stability limit above
   double rayleigh = 0.0;  // s, pi r sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest sphere, for reference
 };
 
-CriticalTimeStep critical_time_step(const DemModel& model, const std::vector<protocol::MaterialDefinition>& materials);
+// The bodies at their defined (full) size; `contacts` built from the same world's materials and
+// interactions; reference_overlap of the smaller radius (the stiffness is taken there).
+CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, const ContactTable& contacts,
+                                    double reference_overlap);
 
-}  // namespace shearbox::dem
+}  // namespace shearbox::core

@@ -37,12 +37,11 @@ inline Eigen::Vector3d contact_force(const ContactParameters& parameters, const 
   double elastic_force;
   double normal_stiffness;  // S_n, tangent stiffness, N/m
   if constexpr (kLaw == scene::ContactLaw::hertz_mindlin) {
-    const double contact_radius = std::sqrt(k.effective_radius * k.overlap);  // sqrt(R* d)
-    normal_stiffness = 2.0 * parameters.effective_modulus * contact_radius;
+    normal_stiffness = core::hertz_normal_stiffness(parameters.effective_modulus, k.effective_radius, k.overlap);
     elastic_force = normal_stiffness * k.overlap * (2.0 / 3.0);
   } else {
-    normal_stiffness = 2.0 * parameters.effective_modulus *
-                       std::sqrt(k.effective_radius * reference_overlap * k.smaller_radius);
+    normal_stiffness =
+        core::linear_normal_stiffness(parameters.effective_modulus, k.effective_radius, reference_overlap, k.smaller_radius);
     elastic_force = normal_stiffness * k.overlap;
   }
   const double normal_speed = k.relative_velocity.dot(k.normal);
@@ -82,8 +81,8 @@ inline double normal_elastic_energy(const ContactParameters& parameters, const C
   if constexpr (kLaw == scene::ContactLaw::hertz_mindlin) {
     return 8.0 / 15.0 * parameters.effective_modulus * std::sqrt(k.effective_radius) * std::pow(k.overlap, 2.5);
   } else {
-    const double stiffness = 2.0 * parameters.effective_modulus *
-                             std::sqrt(k.effective_radius * reference_overlap * k.smaller_radius);
+    const double stiffness =
+        core::linear_normal_stiffness(parameters.effective_modulus, k.effective_radius, reference_overlap, k.smaller_radius);
     return 0.5 * stiffness * k.overlap * k.overlap;
   }
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <sstream>
 #include <stdexcept>
 
@@ -243,7 +244,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   force_stage_ = force_stage(model_);
   defined_radius_ = model_.sphere_radius;
   defined_offset_ = model_.sphere_offset;
-  critical_step_ = critical_time_step(model_, world.materials);
+  critical_step_ = core::critical_time_step(world, model_.contacts, model_.reference_overlap);
   if (numerics.time_step) {
     model_.time_step = *numerics.time_step;
     if (model_.time_step > critical_step_.limit && !numerics.force_time_step) {
@@ -416,6 +417,7 @@ std::string DemEngine::fault() const {
 void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
   std::string failure;
+  std::exception_ptr hook_error;  // what the hook threw, carried out of the parallel region
   bool stop = false;
   in_step_ = true;
 #pragma omp parallel num_threads(team)
@@ -434,12 +436,23 @@ void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
       failure = fault();
       ++data_.steps;
       data_.time = static_cast<double>(data_.steps) * model_.time_step;
-      stop = !failure.empty() || (hook && !hook->after_step(*this));
+      stop = !failure.empty();
+      // An exception must not leave an OpenMP region (std::terminate): the hook's is kept and
+      // rethrown once the team has stopped.
+      if (!stop && hook) {
+        try {
+          stop = !hook->after_step(*this);
+        } catch (...) {
+          hook_error = std::current_exception();
+          stop = true;
+        }
+      }
     }
     if (stop) break;
   }
   in_step_ = false;
   if (!failure.empty()) throw protocol::NumericalFailure(failure);
+  if (hook_error) std::rethrow_exception(hook_error);
 }
 
 namespace {

@@ -19,6 +19,8 @@
 
 namespace shearbox::dem {
 
+using core::CriticalTimeStep;
+
 class DemEngine final : public protocol::Engine {
  public:
   // Throws std::invalid_argument (naming /numerics/dem/...) for a time step above the limit.
@@ -29,6 +31,7 @@ class DemEngine final : public protocol::Engine {
   double time() const override { return data_.time; }
   std::int64_t steps_taken() const override { return data_.steps; }
   void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
+  protocol::EngineCapabilities capabilities() const override { return {.exact_resume = true, .elastic_energy = true}; }
   protocol::EngineInfo info() const override {
     return {threads_, critical_step_.limit, critical_step_.rayleigh, data_.neighbour_builds};
   }
@@ -40,7 +43,8 @@ class DemEngine final : public protocol::Engine {
   Eigen::Vector3d wall_point(int wall) const override { return data_.wall_point[wall]; }
   void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) override { data_.wall_velocity[wall] = velocity; }
   void move_wall(int wall, const Eigen::Vector3d& point) override { data_.wall_point[wall] = point; }
-  void set_external_force(int body, const Eigen::Vector3d& force) override { data_.external_force[body] = force; }
+  // A force added to a body every step until changed (besides gravity and contacts), N (tests).
+  void set_external_force(int body, const Eigen::Vector3d& force) { data_.external_force[body] = force; }
   void set_size_scale(double factor) override;
 
   scene::ExactEngineState exact_state() const override;

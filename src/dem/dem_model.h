@@ -14,6 +14,9 @@
 
 namespace shearbox::dem {
 
+using core::ContactParameters;
+using core::ContactTable;
+
 // What the scene uses; the step is specialised on these so a scene pays only for its features.
 struct Features {
   bool clumps = false;    // some body has more than one sphere (else sphere == body)
@@ -65,6 +68,9 @@ struct ContactSlot {
   double overlap_ratio;               // overlap / smaller radius, when touching
   Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane
 };
+// Hot: every candidate contact reads and writes its slot each step. 4 + 4 + 1 (+ 7 padding) + 8 +
+// 24 bytes; a change of layout is deliberate (measure it with bench/dem_bench.cpp).
+static_assert(sizeof(ContactSlot) == 48, "ContactSlot is hot: keep it at 48 bytes or restate its size");
 
 struct DemData {
   double time = 0.0;        // s

@@ -24,6 +24,8 @@ struct WallGeometry {
   double half_length_u;
   double half_length_v;
 };
+// Hot: read for every sphere-wall candidate each step. 4 (+ 4 padding) + 3 x 24 + 2 x 8 bytes.
+static_assert(sizeof(WallGeometry) == 96, "WallGeometry is hot: keep it at 96 bytes or restate its size");
 
 struct WallProximity {
   double distance;         // m, from the sphere centre to the wall surface (< 0: centre behind)

@@ -59,7 +59,7 @@ BodyDefinition flat_square_clump(double diameter, double density) {
   body.sphere_radii = shape.radii;
   body.mass = shape.mass_properties.mass;
   body.principal_moments = shape.mass_properties.principal_moments;
-  body.position = shape.mass_properties.center_of_mass + Eigen::Vector3d(0.0, 0.0, 0.25 * diameter);
+  body.position = shape.mass_properties.centre_of_mass + Eigen::Vector3d(0.0, 0.0, 0.25 * diameter);
   body.orientation = shape.template_from_body;
   return body;
 }

@@ -17,7 +17,7 @@ MechanicalEnergy mechanical_energy(const Engine& engine, const WorldDefinition& 
         0.5 * body_angular_velocity.cwiseProduct(body_angular_velocity).dot(world.bodies[b].principal_moments);
     energy.potential -= mass * world.gravity.dot(view.position[b]);
   }
-  energy.elastic = engine.elastic_energy();
+  if (engine.capabilities().elastic_energy) energy.elastic = engine.elastic_energy();
   return energy;
 }
 

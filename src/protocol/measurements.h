@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/engine.h"
@@ -13,9 +14,10 @@ struct MechanicalEnergy {
   double translational = 0.0;  // J, 1/2 m v^2
   double rotational = 0.0;     // J, 1/2 w_b . I w_b
   double potential = 0.0;      // J, -m g . x (zero at the origin)
-  double elastic = 0.0;        // J, stored in the normal springs
+  std::optional<double> elastic;  // J, stored in the normal springs; unknown where the engine cannot say
   double kinetic() const { return translational + rotational; }
-  double total() const { return translational + rotational + potential + elastic; }
+  // The known parts: without the elastic energy where it is unknown.
+  double total() const { return translational + rotational + potential + elastic.value_or(0.0); }
 };
 
 MechanicalEnergy mechanical_energy(const Engine& engine, const WorldDefinition& world);

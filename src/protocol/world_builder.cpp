@@ -75,10 +75,10 @@ int material_index(const scene::SceneSpec& scene, const std::string& name) {
   throw std::invalid_argument("unknown material '" + name + "'");
 }
 
-TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& center_of_mass,
+TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& centre_of_mass,
                            const Eigen::Quaterniond& body_orientation) {
   const Eigen::Quaterniond orientation = (body_orientation * origin.body_from_template).normalized();
-  return {center_of_mass - orientation * origin.center_of_mass_in_template, orientation};
+  return {centre_of_mass - orientation * origin.centre_of_mass_in_template, orientation};
 }
 
 BodyFactory::BodyFactory(const scene::SceneSpec& scene) {
@@ -92,7 +92,7 @@ BodyFactory::BodyFactory(const scene::SceneSpec& scene) {
         clump_template, 1.0, 1.0, single_sphere ? scene::MassPropertiesMethod::exact : numerics.mass_properties,
         smallest_diameter / numerics.voxel_resolution);
     for (const auto& sphere : clump_template.spheres)
-      unit.bounding_radius = std::max(unit.bounding_radius, to_eigen(sphere.center).norm() + 0.5 * sphere.diameter);
+      unit.bounding_radius = std::max(unit.bounding_radius, to_eigen(sphere.centre).norm() + 0.5 * sphere.diameter);
     shapes_.emplace_back(name, std::move(unit));
   };
   scene::ClumpTemplate sphere;
@@ -130,12 +130,12 @@ BodyDefinition BodyFactory::make(const std::string& template_name, double diamet
     body.sphere_offsets.push_back(unit.body_offsets[s] * diameter);
     body.sphere_radii.push_back(unit.radii[s] * diameter);
   }
-  body.position = position + orientation * (unit.mass_properties.center_of_mass * diameter);
+  body.position = position + orientation * (unit.mass_properties.centre_of_mass * diameter);
   body.orientation = (orientation * unit.template_from_body).normalized();
   origin.body_from_template = unit.template_from_body.conjugate();
   origin.template_name = template_name;
   origin.diameter = diameter;
-  origin.center_of_mass_in_template = unit.mass_properties.center_of_mass * diameter;
+  origin.centre_of_mass_in_template = unit.mass_properties.centre_of_mass * diameter;
   return body;
 }
 

@@ -22,7 +22,7 @@ struct BodyOrigin {
   std::string template_name;  // "sphere" for a single sphere
   double diameter = 0.0;  // m: the clump's D, or the sphere's diameter
   // The centre of mass seen from the template origin, in the template frame, m.
-  Eigen::Vector3d center_of_mass_in_template = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centre_of_mass_in_template = Eigen::Vector3d::Zero();
 };
 
 // The scene's view of a body: its template origin and template orientation.
@@ -30,7 +30,7 @@ struct TemplatePose {
   Eigen::Vector3d position;        // m, template origin
   Eigen::Quaterniond orientation;  // template -> space
 };
-TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& center_of_mass,
+TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& centre_of_mass,
                            const Eigen::Quaterniond& body_orientation);
 
 struct BuiltWorld {

@@ -12,7 +12,7 @@ namespace {
 
 nlohmann::json energy_json(const protocol::MechanicalEnergy& e) {
   return {{"translational", e.translational}, {"rotational", e.rotational}, {"potential", e.potential},
-          {"elastic", e.elastic},             {"total", e.total()}};
+          {"elastic", e.elastic ? nlohmann::json(*e.elastic) : nlohmann::json(nullptr)}, {"total", e.total()}};
 }
 
 // What every run reports: the engine, its speed, and where the result came from.

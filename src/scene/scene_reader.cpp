@@ -84,7 +84,7 @@ Interaction read_interaction(const ValueReader& value) {
 TemplateSphere read_template_sphere(const ValueReader& value) {
   ObjectReader reader(value);
   TemplateSphere sphere;
-  set_if(reader.required("center").vec3(), sphere.center);
+  set_if(reader.required("center").vec3(), sphere.centre);
   set_if(reader.required("diameter").number(greater_than(0.0)), sphere.diameter);
   return sphere;
 }
@@ -443,8 +443,8 @@ Body read_body(const ValueReader& value) {
 
 std::vector<TemplateSphere> pair_template_spheres(double overlap) {
   const double half_distance = (1.0 - overlap) / 2.0;
-  return {TemplateSphere{.center = {-half_distance, 0.0, 0.0}, .diameter = 1.0},
-          TemplateSphere{.center = {half_distance, 0.0, 0.0}, .diameter = 1.0}};
+  return {TemplateSphere{.centre = {-half_distance, 0.0, 0.0}, .diameter = 1.0},
+          TemplateSphere{.centre = {half_distance, 0.0, 0.0}, .diameter = 1.0}};
 }
 
 SceneSpec read_scene(const Json& document, IssueList& issues, ScenePointers& pointers) {

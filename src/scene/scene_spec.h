@@ -40,7 +40,7 @@ struct Interaction {
 
 // One sphere of a clump template, in units of the clump's diameter D.
 struct TemplateSphere {
-  Vec3 center{0.0, 0.0, 0.0};  // units of D, in the template frame
+  Vec3 centre{0.0, 0.0, 0.0};  // units of D, in the template frame
   double diameter = 1.0;       // units of D, > 0
   bool operator==(const TemplateSphere&) const = default;
 };

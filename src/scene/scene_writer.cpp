@@ -34,7 +34,7 @@ Json template_json(const ClumpTemplate& clump_template) {
   if (clump_template.pair_overlap) return Json{{"pair_overlap", *clump_template.pair_overlap}};
   Json spheres = Json::array();
   for (const auto& sphere : clump_template.spheres)
-    spheres.push_back(Json{{"center", sphere.center}, {"diameter", sphere.diameter}});
+    spheres.push_back(Json{{"center", sphere.centre}, {"diameter", sphere.diameter}});
   return Json{{"spheres", spheres}};
 }
 
