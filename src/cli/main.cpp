@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "scene/scene_error.h"
 
 int main(int argc, char** argv) {

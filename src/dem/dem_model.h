@@ -8,11 +8,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "dem/contact_parameters.h"
+#include "core/contact_parameters.h"
 #include "dem/wall_geometry.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::dem {
+
+using core::ContactParameters;
+using core::ContactTable;
 
 // What the scene uses; the step is specialised on these so a scene pays only for its features.
 struct Features {
@@ -65,6 +68,9 @@ struct ContactSlot {
   double overlap_ratio;               // overlap / smaller radius, when touching
   Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane
 };
+// Hot: every candidate contact reads and writes its slot each step. 4 + 4 + 1 (+ 7 padding) + 8 +
+// 24 bytes; a change of layout is deliberate (measure it with bench/dem_bench.cpp).
+static_assert(sizeof(ContactSlot) == 48, "ContactSlot is hot: keep it at 48 bytes or restate its size");
 
 // One thread's share of a step's reductions, a cache line of its own (no false sharing).
 struct alignas(64) ThreadPartials {

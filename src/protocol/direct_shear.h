@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "protocol/fabric.h"
 #include "protocol/force_chains.h"
 #include "protocol/lab_figures.h"

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <span>
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::protocol {
 

@@ -10,7 +10,7 @@
 // velocity runs every mode.
 #pragma once
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 #include "protocol/top_plate.h"
 #include "scene/scene_spec.h"
 

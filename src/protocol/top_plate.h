@@ -10,7 +10,7 @@
 // With k = 0 this is the constant-load law, bit for bit. Constant volume holds the plate (hold).
 #pragma once
 
-#include "protocol/engine.h"
+#include "core/engine.h"
 
 namespace shearbox::protocol {
 
