@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "bullet/bullet_engine.h"
+#include "dem/restitution_damping.h"
 #include "dem_test_worlds.h"
 
 namespace shearbox::bullet {
@@ -84,13 +85,14 @@ struct Bounce {
   double max_overlap = 0.0;   // of the radius
 };
 
-Bounce drop_on_plane(double restitution, scene::BulletContact contact = scene::BulletContact::rigid) {
+Bounce drop_on_plane(double restitution, scene::BulletContact contact = scene::BulletContact::rigid,
+                     double time_step = 1.0e-5) {
   protocol::WorldDefinition world = base_world(0.0, restitution);
   const double speed = 1.0;  // m/s at impact: about 6 sqrt(g D)
   world.bodies.push_back(sphere(kRadius, kDensity, 0, {0.0, 0.0, kRadius + 2.0e-3}, {0.0, 0.0, -speed}));
   world.walls.push_back(plane_wall(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1));
   world.gravity.setZero();  // the impact speed alone (units: time 1 s)
-  scene::BulletNumerics n = numerics(1.0e-5);
+  scene::BulletNumerics n = numerics(time_step);
   n.contact = contact;
   BulletEngine engine(world, n);
   Bounce bounce;
@@ -117,17 +119,61 @@ TEST(BulletRestitution, RigidSphereOnPlaneGivesTheRequestedCoefficient) {
   }
 }
 
-TEST(BulletRestitution, SoftContactRestitutionIsReported) {
-  // Soft contacts: the DEM's linear dashpot under Bullet's implicit (ERP/CFM) integration adds
-  // numerical damping, so the coefficient comes out below the requested one: measured 0.330 for
-  // e = 0.5 and 0.554 for e = 0.9 at dt = 1e-5 s. Bounded here (docs/bullet.md), not claimed equal.
-  for (const double e : {0.5, 0.9}) {
-    const Bounce bounce = drop_on_plane(e, scene::BulletContact::soft);
-    std::printf("[ measured ] soft e = %.2f: e_measured = %.4f, max overlap %.3g r\n", e, bounce.restitution,
-                bounce.max_overlap);
-    EXPECT_GT(bounce.restitution, 0.0);
-    EXPECT_LT(bounce.restitution, e + 0.05);
+// omega = sqrt(k / m*) of the drop's sphere on the rigid plane: k = 2 E* sqrt(R* d_ref) with
+// R* = r, d_ref = 0.1 r (the default reference_overlap), E* = E / (1 - nu^2), m* = m.
+double drop_omega() {
+  const double effective_modulus = 1.0e8 / (1.0 - 0.3 * 0.3);  // elastic_material()
+  const double stiffness = 2.0 * effective_modulus * std::sqrt(kRadius * 0.1 * kRadius);
+  const double mass = kDensity * 4.0 / 3.0 * std::numbers::pi * kRadius * kRadius * kRadius;
+  return std::sqrt(stiffness / mass);  // 3.26e4 rad/s
+}
+
+TEST(BulletRestitution, SoftContactGivesTheRequestedCoefficientWhereTheStepResolvesTheContact) {
+  // Bullet's row calibrated to the DEM's linear law (soft_contact.h). Measured at omega dt = 0.1:
+  // 0.3004 / 0.4981 / 0.6972 / 0.8990 for 0.3 / 0.5 / 0.7 / 0.9. At omega dt = 0.3 where the
+  // sphere first touches within a step moves e by up to +-10 % for e = 0.3 (measured 0.341 /
+  // 0.533 / 0.716 for 0.3 / 0.5 / 0.7 at this drop's phase, 0.82 of a step; soft_contact.h
+  // predicts 0.348 / 0.539 / 0.719 there), so the 3 % is asserted at 0.1.
+  const double omega_step = 0.1;
+  for (const double e : {0.3, 0.5, 0.7, 0.9}) {
+    const Bounce bounce = drop_on_plane(e, scene::BulletContact::soft, omega_step / drop_omega());
+    std::printf("[ measured ] soft e = %.2f, omega dt = %.2f: e_measured = %.4f, max overlap %.3g r\n", e,
+                omega_step, bounce.restitution, bounce.max_overlap);
+    EXPECT_NEAR(bounce.restitution, e, 0.03 * e) << "e = " << e << ", omega dt = " << omega_step;
   }
+}
+
+TEST(BulletRestitution, SoftContactWarnsWithTheStepThatWouldGiveTheRequest) {
+  // At the default step omega dt = 3.3 for this sphere: e = 0.5 cannot be met. The engine says
+  // what it gives and which step would give the request; both are checked by dropping the sphere.
+  const double e = 0.5;
+  protocol::WorldDefinition world = base_world(0.0, e);
+  world.bodies.push_back(sphere(kRadius, kDensity, 0, {0.0, 0.0, 1.0}));
+  world.walls.push_back(plane_wall(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1));
+  scene::BulletNumerics n = numerics(1.0e-4);
+  n.contact = scene::BulletContact::soft;
+  const BulletEngine engine(world, n);
+  ASSERT_EQ(engine.soft_contact_checks().size(), 1u);  // grain-grain has no wall and one body: no pair
+  const SoftContactCheck& check = engine.soft_contact_checks()[0];
+  const std::string warning = soft_contact_warning(check, n.time_step);
+  std::printf("[ measured ] %s\n", warning.c_str());
+  EXPECT_NE(warning.find("'grain' and 'wall'"), std::string::npos);
+  EXPECT_NE(warning.find("time_step <= "), std::string::npos);
+  EXPECT_NEAR(check.omega_step, drop_omega() * 1.0e-4, 1e-9);
+  EXPECT_GT(std::abs(check.given_lowest - e), 0.03 * e);  // measured: 0.10 to 1.47 (mean 0.71)
+  // One drop lands at one phase: inside the range the engine states, and off the request.
+  const Bounce at_default = drop_on_plane(e, scene::BulletContact::soft, 1.0e-4);
+  std::printf("[ measured ] soft e = %.2f at dt = 1e-4 s: e_measured = %.4f, reported %.4f (%.4f to %.4f)\n", e,
+              at_default.restitution, check.given_restitution, check.given_lowest, check.given_highest);
+  EXPECT_GE(at_default.restitution, check.given_lowest - 0.01);
+  EXPECT_LE(at_default.restitution, check.given_highest + 0.01);
+  EXPECT_GT(std::abs(at_default.restitution - e), 0.03 * e);
+  // The step it names gives the request within the tolerance, and warns no more.
+  ASSERT_GT(check.largest_time_step, 0.0);
+  EXPECT_LE(check.largest_time_step * drop_omega(), 2.0 * dem::damping_for_restitution(scene::ContactLaw::linear, e));
+  n.time_step = check.largest_time_step;
+  EXPECT_TRUE(BulletEngine(world, n).soft_contact_checks().empty());
+  EXPECT_NEAR(drop_on_plane(e, scene::BulletContact::soft, check.largest_time_step).restitution, e, 0.03 * e);
 }
 
 // ---- a sphere resting on a plane ----

@@ -2,13 +2,17 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "bullet/bullet_units.h"
+#include "bullet/soft_contact.h"
 #include "dem/restitution_damping.h"
 
 namespace shearbox::bullet {
@@ -99,9 +103,14 @@ struct BulletEngine::Impl {
   std::vector<Eigen::Vector3d> wall_point;      // m
   std::vector<Eigen::Vector3d> wall_velocity;   // m/s
   std::vector<Eigen::Vector3d> wall_force;      // N, of the particles on the wall, last step
+  std::vector<bool> wall_floating;              // a dynamic body (float_wall), else static or kinematic
+  std::vector<double> wall_load;                // N, downward, on a floating wall
 
   int material_count = 0;
   std::vector<PairConstants> pairs;  // [a * material_count + b]
+
+  std::vector<SoftContactCheck> soft_checks;
+  std::vector<SoftContactCheck> check_soft_contacts(const protocol::WorldDefinition& definition) const;
 
   std::int64_t steps = 0;
   protocol::ContactStatistics statistics;
@@ -149,22 +158,25 @@ struct BulletEngine::Impl {
                  ? static_cast<double>(static_cast<const btSphereShape*>(shape)->getRadius())
                  : 0.0;
     };
-    auto mass = [this](const btCollisionObject* o) {
-      return o->getUserIndex2() >= 0 ? body_mass[static_cast<std::size_t>(o->getUserIndex2())] : 0.0;
-    };
     const double r0 = radius(w0), r1 = radius(w1);
-    const double m0 = mass(o0), m1 = mass(o1);
     const bool two_spheres = r0 > 0.0 && r1 > 0.0;
     const double effective_radius = two_spheres ? r0 * r1 / (r0 + r1) : std::max(r0, r1);
     const double smaller_radius = two_spheres ? std::min(r0, r1) : std::max(r0, r1);
-    const double effective_mass = m0 > 0.0 && m1 > 0.0 ? m0 * m1 / (m0 + m1) : std::max(m0, m1);
-    // The DEM's linear law (contact_law.h): k = 2 E* sqrt(R* d_ref), d_ref = reference_overlap * r,
-    // and the dashpot eta sqrt(m* k) with eta from the restitution.
+    // The true effective mass along the normal at the contact point, rotational inertia included:
+    // 1/m* = sum over the two bodies of 1/m + (r x n) . I^-1 (r x n) (0 for a wall).
+    const btVector3& n = cp.m_normalWorldOnB;
+    const double inverse_mass = impulse_denominator(o0, cp.getPositionWorldOnA(), n) +
+                                impulse_denominator(o1, cp.getPositionWorldOnB(), n);
     const double stiffness =
-        2.0 * c.effective_modulus * std::sqrt(effective_radius * numerics.reference_overlap * smaller_radius);
+        soft_contact_stiffness(c.effective_modulus, effective_radius, smaller_radius, numerics.reference_overlap);
     cp.m_combinedContactStiffness1 = bt(stiffness);
-    cp.m_combinedContactDamping1 = bt(c.damping * std::sqrt(effective_mass * stiffness));
+    cp.m_combinedContactDamping1 = bt(soft_contact_damping(stiffness, 1.0 / inverse_mass, c.damping, time_step));
     cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+  }
+
+  static double impulse_denominator(const btCollisionObject* object, const btVector3& point, const btVector3& normal) {
+    const btRigidBody* body = btRigidBody::upcast(object);
+    return body ? static_cast<double>(body->computeImpulseDenominator(point, normal)) : 0.0;
   }
 
   static bool contact_added(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
@@ -189,6 +201,45 @@ struct BulletEngine::Impl {
     body.setActivationState(DISABLE_DEACTIVATION);
   }
 
+  // Walls never touch one another: they are added in Bullet's static group with a mask that
+  // leaves the static group out (what Bullet gives static and kinematic bodies), whatever they
+  // are now, so a floating plate does not meet the side panels.
+  void add_wall(std::size_t w) {
+    world->addRigidBody(walls[w].get(), btBroadphaseProxy::StaticFilter,
+                        btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  }
+
+  // A floating wall (float_wall): a dynamic body of mass `mass` (scaled) that translates along z
+  // only and does not turn, starting at the velocity it was prescribed; gravity from the world.
+  void make_floating(std::size_t w, double mass) {
+    btRigidBody& body = *walls[w];
+    world->removeRigidBody(&body);
+    body.setCollisionFlags(body.getCollisionFlags() &
+                           ~(btCollisionObject::CF_STATIC_OBJECT | btCollisionObject::CF_KINEMATIC_OBJECT));
+    body.setMassProps(bt(mass), btVector3(0, 0, 0));
+    body.setLinearFactor(btVector3(0, 0, 1));
+    body.setAngularFactor(btVector3(0, 0, 0));
+    body.updateInertiaTensor();
+    body.setLinearVelocity(btVector3(0, 0, bt(wall_velocity[w].z() / units.velocity())));
+    body.setAngularVelocity(btVector3(0, 0, 0));
+    add_wall(w);  // a dynamic body takes the world's gravity here
+    body.setActivationState(DISABLE_DEACTIVATION);
+    wall_floating[w] = true;
+  }
+
+  // Back to prescribed motion (kinematic) from a floating wall.
+  void end_floating(std::size_t w) {
+    btRigidBody& body = *walls[w];
+    world->removeRigidBody(&body);
+    body.setMassProps(0, btVector3(0, 0, 0));
+    body.setLinearFactor(btVector3(1, 1, 1));
+    body.setLinearVelocity(btVector3(0, 0, 0));
+    body.setCollisionFlags(body.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    add_wall(w);
+    body.setActivationState(DISABLE_DEACTIVATION);
+    wall_floating[w] = false;
+  }
+
   void read_state() {
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const btRigidBody& body = *bodies[b];
@@ -199,6 +250,11 @@ struct BulletEngine::Impl {
                                           static_cast<double>(q.y()), static_cast<double>(q.z()));
       velocity[b] = from_bt(body.getLinearVelocity(), units.velocity());
       angular_velocity[b] = from_bt(body.getAngularVelocity(), units.angular_velocity());
+    }
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      if (!wall_floating[w]) continue;
+      wall_point[w] = from_bt(walls[w]->getCenterOfMassTransform().getOrigin() - wall_shape_offset[w], units.length);
+      wall_velocity[w] = from_bt(walls[w]->getLinearVelocity(), units.velocity());
     }
   }
 
@@ -258,6 +314,101 @@ struct BulletEngine::Impl {
     return {};
   }
 };
+
+
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+// The stiffest soft contact a material's particles can make: per sphere of every body, the
+// largest inverse effective mass at a point of its surface, 1/m + max over unit u of
+// (c x u) . I^-1 (c x u) (c the sphere's centre from the centre of mass: the point c + r u has
+// the lever arm c x u about the normal u), the largest eigenvalue of [c]x^T I^-1 [c]x.
+struct StiffestSphere {
+  double radius = 0.0;            // units of D
+  double inverse_mass = 0.0;      // units of 1 / (rho D^3)
+  bool present = false;
+  int bodies = 0;                 // of the material
+};
+
+}  // namespace
+
+std::vector<SoftContactCheck> BulletEngine::Impl::check_soft_contacts(const protocol::WorldDefinition& definition) const {
+  const Impl& m = *this;
+  const std::size_t materials = definition.materials.size();
+  std::vector<StiffestSphere> stiffest(materials);
+  // The "stiffest" sphere: largest omega^2 of its contact with a rigid plane, k(r) w.
+  auto omega_squared_on_plane = [&](const StiffestSphere& s, const Impl::PairConstants& c) {
+    return soft_contact_stiffness(c.effective_modulus, s.radius, s.radius, m.numerics.reference_overlap) * s.inverse_mass;
+  };
+  for (std::size_t b = 0; b < definition.bodies.size(); ++b) {
+    const protocol::BodyDefinition& def = definition.bodies[b];
+    const auto material = static_cast<std::size_t>(def.material);
+    const Eigen::Vector3d inverse_inertia = (def.principal_moments / m.units.inertia()).cwiseInverse();
+    const Impl::PairConstants& self = m.pair(def.material, def.material);
+    for (std::size_t s = 0; s < def.sphere_radii.size(); ++s) {
+      const Eigen::Vector3d c = def.sphere_offsets[s] / m.units.length;
+      Eigen::Matrix3d cross;
+      cross << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+      const Eigen::Matrix3d lever = cross.transpose() * inverse_inertia.asDiagonal() * cross;
+      const StiffestSphere candidate{def.sphere_radii[s] / m.units.length,
+                                     m.units.mass / def.mass + Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(lever).eigenvalues().maxCoeff(),
+                                     true, stiffest[material].bodies};
+      if (!stiffest[material].present || omega_squared_on_plane(candidate, self) > omega_squared_on_plane(stiffest[material], self))
+        stiffest[material] = candidate;
+    }
+    ++stiffest[material].bodies;
+  }
+  std::vector<bool> wall_material(materials, false);
+  for (const auto& wall : definition.walls) wall_material[static_cast<std::size_t>(wall.material)] = true;
+
+  std::vector<SoftContactCheck> checks;
+  for (const auto& in : definition.interactions) {
+    const Impl::PairConstants& c = m.pair(in.material_a, in.material_b);
+    const StiffestSphere& a = stiffest[static_cast<std::size_t>(in.material_a)];
+    const StiffestSphere& b = stiffest[static_cast<std::size_t>(in.material_b)];
+    double omega_squared = 0.0;
+    if (a.present && b.present && (in.material_a != in.material_b || a.bodies > 1)) {
+      const double effective_radius = a.radius * b.radius / (a.radius + b.radius);
+      omega_squared = soft_contact_stiffness(c.effective_modulus, effective_radius, std::min(a.radius, b.radius),
+                                             m.numerics.reference_overlap) * (a.inverse_mass + b.inverse_mass);
+    }
+    if (a.present && wall_material[static_cast<std::size_t>(in.material_b)])
+      omega_squared = std::max(omega_squared, omega_squared_on_plane(a, c));
+    if (b.present && wall_material[static_cast<std::size_t>(in.material_a)])
+      omega_squared = std::max(omega_squared, omega_squared_on_plane(b, c));
+    if (!(omega_squared > 0.0)) continue;
+    SoftContactCheck check;
+    check.material_a = definition.materials[static_cast<std::size_t>(in.material_a)].name;
+    check.material_b = definition.materials[static_cast<std::size_t>(in.material_b)].name;
+    check.requested_restitution = in.restitution;
+    check.omega_step = std::sqrt(omega_squared) * m.time_step;
+    if (gives_restitution(c.damping, check.omega_step, in.restitution, kSoftRestitutionTolerance)) continue;
+    const SoftRestitution given = soft_contact_restitution(c.damping, check.omega_step);
+    check.given_restitution = given.mean;
+    check.given_lowest = given.lowest;
+    check.given_highest = given.highest;
+    const double omega_step = largest_omega_step(c.damping, in.restitution, kSoftRestitutionTolerance);
+    check.largest_time_step = omega_step / std::sqrt(omega_squared) * m.units.time;
+    checks.push_back(check);
+  }
+  return checks;
+}
+
+std::string soft_contact_warning(const SoftContactCheck& check, double time_step) {
+  std::ostringstream text;
+  text << "warning: /numerics/bullet/time_step: soft contacts between '" << check.material_a << "' and '"
+       << check.material_b << "' give a restitution of " << std::setprecision(3) << check.given_restitution
+       << " (" << check.given_lowest << " to " << check.given_highest
+       << " by where in a step the contact begins), not the requested " << check.requested_restitution << ", at time_step " << time_step
+       << " s (omega dt = " << check.omega_step << " at the stiffest contact); ";
+  if (check.largest_time_step > 0.0)
+    text << "time_step <= " << check.largest_time_step << " s would give it within "
+         << 100.0 * kSoftRestitutionTolerance << " %";
+  else
+    text << "no time step gives it within " << 100.0 * kSoftRestitutionTolerance << " %";
+  return text.str();
+}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -460,6 +611,8 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
     m.wall_point.push_back(def.point);
     m.wall_velocity.push_back(def.velocity);
     m.wall_force.push_back(Eigen::Vector3d::Zero());
+    m.wall_floating.push_back(false);
+    m.wall_load.push_back(0.0);
     btRigidBody::btRigidBodyConstructionInfo construction(0, nullptr, shape.get(), btVector3(0, 0, 0));
     construction.m_startWorldTransform = m.wall_transform(w);
     construction.m_friction = 0;
@@ -473,9 +626,10 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
     body->setUserIndex2(wall_tag(static_cast<int>(w)));
     m.walls.push_back(std::move(body));
     if (!def.velocity.isZero()) m.make_kinematic(w);
-    m.world->addRigidBody(m.walls.back().get());
+    m.add_wall(w);
     m.shapes.push_back(std::move(shape));
   }
+  if (m.soft) m.soft_checks = m.check_soft_contacts(world);
   m.read_state();
 }
 
@@ -489,6 +643,7 @@ double BulletEngine::time_step() const { return impl_->time_step_si; }
 double BulletEngine::time() const { return static_cast<double>(impl_->steps) * impl_->time_step_si; }
 std::int64_t BulletEngine::steps_taken() const { return impl_->steps; }
 std::int64_t BulletEngine::sphere_count() const { return impl_->sphere_total; }
+const std::vector<SoftContactCheck>& BulletEngine::soft_contact_checks() const { return impl_->soft_checks; }
 double BulletEngine::length_unit() const { return impl_->units.length; }
 double BulletEngine::time_unit() const { return impl_->units.time; }
 double BulletEngine::mass_unit() const { return impl_->units.mass; }
@@ -498,6 +653,10 @@ void BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
   for (std::int64_t i = 0; i < count; ++i) {
     // 1. walls: the pose after this step; Bullet takes the kinematic velocity from the two poses.
     for (std::size_t w = 0; w < m.walls.size(); ++w) {
+      if (m.wall_floating[w]) {  // moved by Bullet: only its load
+        m.walls[w]->applyCentralForce(btVector3(0, 0, bt(-m.wall_load[w] / m.units.force())));
+        continue;
+      }
       if (m.wall_velocity[w].isZero()) {
         if (m.walls[w]->isKinematicObject()) m.walls[w]->setWorldTransform(m.wall_transform(w));
         continue;
@@ -528,8 +687,20 @@ protocol::BodyStateView BulletEngine::bodies() const {
 Eigen::Vector3d BulletEngine::wall_force(int wall) const { return impl_->wall_force[static_cast<std::size_t>(wall)]; }
 Eigen::Vector3d BulletEngine::wall_point(int wall) const { return impl_->wall_point[static_cast<std::size_t>(wall)]; }
 
+bool BulletEngine::float_wall(int wall, double mass, double downward_force) {
+  Impl& m = *impl_;
+  if (m.soft) return false;
+  const auto w = static_cast<std::size_t>(wall);
+  if (!m.wall_floating[w]) m.make_floating(w, mass / m.units.mass);
+  m.wall_load[w] = downward_force;
+  return true;
+}
+
+double BulletEngine::wall_velocity_z(int wall) const { return impl_->wall_velocity[static_cast<std::size_t>(wall)].z(); }
+
 void BulletEngine::set_wall_velocity(int wall, const Eigen::Vector3d& velocity) {
   const auto w = static_cast<std::size_t>(wall);
+  if (impl_->wall_floating[w]) impl_->end_floating(w);
   impl_->wall_velocity[w] = velocity;
   if (!velocity.isZero()) impl_->make_kinematic(w);
 }

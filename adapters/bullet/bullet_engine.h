@@ -13,6 +13,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "protocol/engine.h"
 #include "scene/scene_spec.h"
@@ -29,6 +31,21 @@ struct BulletAbiCheck {
 BulletAbiCheck bullet_abi_check();
 // sizeof(btScalar) the adapter was compiled with: 8 (bullet-float64), 4 (shearbox-float32).
 std::size_t bullet_scalar_size();
+
+// An interaction whose soft contacts cannot give the requested restitution at the scene's step
+// (soft_contact.h): the stiffest contact of the pair, its omega h, what it gives, and the step
+// that would give the request within kSoftRestitutionTolerance.
+struct SoftContactCheck {
+  std::string material_a, material_b;
+  double requested_restitution = 0.0;
+  double given_restitution = 0.0;  // soft_contact_restitution at omega h: the mean over the phase of first touch
+  double given_lowest = 0.0, given_highest = 0.0;  // its range over that phase
+  double omega_step = 0.0;         // sqrt(k / m*) dt of the stiffest contact (lightest m*)
+  double largest_time_step = 0.0;  // s; 0 when no step does (e = 1: (1) always dissipates)
+};
+inline constexpr double kSoftRestitutionTolerance = 0.03;  // relative
+// "warning: /numerics/bullet/time_step: ..." naming the pair, the restitution given and the step needed.
+std::string soft_contact_warning(const SoftContactCheck& check, double time_step);
 
 class BulletEngine final : public protocol::Engine {
  public:
@@ -56,6 +73,11 @@ class BulletEngine final : public protocol::Engine {
   void move_wall(int wall, const Eigen::Vector3d& point) override;
   void set_size_scale(double factor) override;
   void set_external_force(int body, const Eigen::Vector3d& force) override;
+  // Rigid contacts: the wall becomes a dynamic Bullet body (vertical translation only, the force
+  // applied each step), so that the plate's law is solved with the contacts. Soft contacts
+  // return false: the protocol's explicit law on the implicit spring is stable (docs/bullet.md).
+  bool float_wall(int wall, double mass, double downward_force) override;
+  double wall_velocity_z(int wall) const override;
 
   scene::ExactEngineState exact_state() const override;
   void restore_exact_state(const scene::ExactEngineState& state) override;
@@ -66,6 +88,10 @@ class BulletEngine final : public protocol::Engine {
   void collect_spheres(std::vector<protocol::SphereView>& spheres) const override;
   // The touching manifold points of the last step, with their normal impulse / dt.
   void collect_contacts(std::vector<protocol::ContactView>& contacts) const override;
+
+  // Soft contacts: the interactions whose restitution is off by more than the tolerance at this
+  // step (empty for rigid contacts), computed when the engine is built.
+  const std::vector<SoftContactCheck>& soft_contact_checks() const;
 
   // The scaled units Bullet runs in (bullet_units.h): D, sqrt(D/g), rho D^3.
   double length_unit() const;  // m

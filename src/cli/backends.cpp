@@ -1,5 +1,7 @@
 #include "cli/backends.h"
 
+#include <cstdio>
+#include <set>
 #include <stdexcept>
 
 #include "bullet/bullet_engine.h"
@@ -17,7 +19,16 @@ std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const 
     return std::make_unique<dem::DemEngine>(world, numerics);
   }
   // Bullet runs one thread: `threads` does not apply.
-  if (backend == "bullet") return std::make_unique<bullet::BulletEngine>(world, scene.numerics.bullet);
+  if (backend == "bullet") {
+    auto engine = std::make_unique<bullet::BulletEngine>(world, scene.numerics.bullet);
+    // Soft contacts that the step cannot resolve, once per process (the elementary cases build many engines).
+    static std::set<std::string> printed;
+    for (const bullet::SoftContactCheck& check : engine->soft_contact_checks())
+      if (const std::string warning = bullet::soft_contact_warning(check, scene.numerics.bullet.time_step);
+          printed.insert(warning).second)
+        std::fprintf(stderr, "%s\n", warning.c_str());
+    return engine;
+  }
   throw std::invalid_argument("--backend: unknown backend '" + backend + "'");
 }
 

@@ -163,6 +163,15 @@ class Engine {
   // Called on an engine built from the same bodies; throws std::invalid_argument on a mismatch.
   virtual void restore_exact_state(const scene::ExactEngineState& state) = 0;
 
+  // Capability (default: none): the engine integrates a wall itself as a body free to translate
+  // along z only, of `mass` (kg), under gravity, its contacts and `downward_force` (N) -- the
+  // plate's law of top_plate.h solved inside the engine's contact solve, which rigid contacts
+  // need. Called after every step while the wall is free, with the force for the next step; the
+  // wall's velocity then evolves in the engine (wall_velocity_z), and set_wall_velocity returns it
+  // to prescribed motion. Returns false when the engine leaves the wall to the protocol's law.
+  virtual bool float_wall(int /*wall*/, double /*mass*/, double /*downward_force*/) { return false; }
+  virtual double wall_velocity_z(int /*wall*/) const { return 0.0; }  // m/s, of a floating wall
+
   virtual ContactStatistics contact_statistics() const = 0;
   // Overlap / smaller radius of every contact in force now (for percentiles), appended.
   virtual void collect_overlap_ratios(std::vector<double>& ratios) const = 0;

@@ -8,6 +8,7 @@
 // taken at the end of the step, z' = z + dt v', so any k is stable:
 //   v' = [v + dt/m_p (F_z + m_p g_z - P - k (z - z0))] / (1 + k dt^2 / m_p)
 // With k = 0 this is the constant-load law, bit for bit. Constant volume holds the plate (hold).
+// An engine that can (Engine::float_wall: Bullet's rigid contacts) solves the law in its own solver.
 #pragma once
 
 #include "protocol/engine.h"
@@ -19,7 +20,13 @@ class TopPlate {
   TopPlate(int wall, double mass, double gravity_z) : wall_(wall), mass_(mass), gravity_z_(gravity_z) {}
 
   // After a step: updates the velocity from the plate's force balance and hands it to the engine.
+  // An engine that floats the plate itself (Engine::float_wall) is handed the downward force
+  // instead, P + k (z - z0) at the height now (the spring explicit there).
   void advance(Engine& engine, double load, double time_step) {
+    if (engine.float_wall(wall_, mass_, applied_load(engine, load))) {
+      velocity_ = engine.wall_velocity_z(wall_);
+      return;
+    }
     velocity_ = (velocity_ + time_step * (particle_force(engine) + mass_ * gravity_z_ - applied_load(engine, load)) / mass_) /
                 (1.0 + stiffness_ * time_step * time_step / mass_);
     engine.set_wall_velocity(wall_, Eigen::Vector3d(0.0, 0.0, velocity_));
