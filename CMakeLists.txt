@@ -60,11 +60,18 @@ add_library(shearbox_bullet STATIC ${SHEARBOX_BULLET_SOURCES})
 target_include_directories(shearbox_bullet PUBLIC adapters)
 target_link_libraries(shearbox_bullet PUBLIC shearbox_core PRIVATE PkgConfig::BULLET)
 
+# ---- The LIGGGHTS backend (adapters/liggghts, docs/liggghts.md): writes a LIGGGHTS deck and runs
+# Debian's `liggghts` as a separate process. It links no LIGGGHTS code (GPL at arm's length). ----
+file(GLOB SHEARBOX_LIGGGHTS_SOURCES CONFIGURE_DEPENDS adapters/liggghts/*.cpp)
+add_library(shearbox_liggghts STATIC ${SHEARBOX_LIGGGHTS_SOURCES})
+target_include_directories(shearbox_liggghts PUBLIC adapters)
+target_link_libraries(shearbox_liggghts PUBLIC shearbox_core)
+
 # The command's sources, compiled once for both executables (they include no Bullet header).
 file(GLOB SHEARBOX_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_library(shearbox_cli OBJECT ${SHEARBOX_CLI_SOURCES})
 target_include_directories(shearbox_cli PUBLIC adapters)
-target_link_libraries(shearbox_cli PUBLIC shearbox_core CLI11::CLI11)
+target_link_libraries(shearbox_cli PUBLIC shearbox_core shearbox_liggghts CLI11::CLI11)
 add_executable(shearbox $<TARGET_OBJECTS:shearbox_cli>)
 target_link_libraries(shearbox PRIVATE shearbox_cli shearbox_bullet)
 
@@ -79,8 +86,9 @@ endif()
 enable_testing()
 include(GoogleTest)
 file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+list(FILTER SHEARBOX_TEST_SOURCES EXCLUDE REGEX "liggghts_run_test\\.cpp$")
 add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
-target_link_libraries(shearbox_tests PRIVATE shearbox_core shearbox_bullet GTest::gtest GTest::gtest_main)
+target_link_libraries(shearbox_tests PRIVATE shearbox_core shearbox_bullet shearbox_liggghts GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_tests shearbox)
@@ -89,6 +97,16 @@ if(TARGET shearbox-float32)
   add_dependencies(shearbox_tests shearbox-float32)
 endif()
 gtest_discover_tests(shearbox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each): their own executable, so they
+# carry the `slow` label too. They need Debian's liggghts (scripts/setup.sh installs it).
+add_executable(shearbox_liggghts_tests tests/liggghts_run_test.cpp)
+target_link_libraries(shearbox_liggghts_tests PRIVATE shearbox_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(shearbox_liggghts_tests PRIVATE
+  SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
+add_dependencies(shearbox_liggghts_tests shearbox)
+gtest_add_tests(TARGET shearbox_liggghts_tests SOURCES tests/liggghts_run_test.cpp TEST_LIST SHEARBOX_LIGGGHTS_TESTS)
+set_tests_properties(${SHEARBOX_LIGGGHTS_TESTS} PROPERTIES LABELS "unit;slow" TIMEOUT 900)
 
 file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SHEARBOX_BENCH_SOURCES)

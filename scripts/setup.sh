@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   googletest libgtest-dev libbenchmark-dev
   libbullet-dev
+  liggghts
   libopenmpi-dev openmpi-bin gnuplot-nox povray
 )
 missing=()

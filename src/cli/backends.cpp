@@ -7,7 +7,7 @@
 
 namespace shearbox::cli {
 
-std::vector<std::string> backend_names() { return {"dem", "bullet"}; }
+std::vector<std::string> backend_names() { return {"dem", "bullet", "liggghts"}; }
 
 std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const protocol::WorldDefinition& world,
                                               const scene::SceneSpec& scene, int threads) {
@@ -18,6 +18,9 @@ std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const 
   }
   // Bullet runs one thread: `threads` does not apply.
   if (backend == "bullet") return std::make_unique<bullet::BulletEngine>(world, scene.numerics.bullet);
+  if (backend == kLiggghtsBackend)
+    throw std::invalid_argument("--backend liggghts: LIGGGHTS runs as a separate process (`shearbox run`), not as an "
+                                "in-process engine");
   throw std::invalid_argument("--backend: unknown backend '" + backend + "'");
 }
 

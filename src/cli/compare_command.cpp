@@ -2,6 +2,9 @@
 // engine, from one packing (default) or from each engine's own, with the elementary cases of
 // each engine; the report is DIR/report.md (report/compare_report.h). Each engine runs as a
 // child `shearbox run` into DIR/runs/BACKEND, so a failure stays in its folder.
+// With `--seeds N` every engine pours its own packing on seeds 1..N (DIR/runs/BACKEND-seedK) and
+// the report gives each figure's mean, spread and the engines' differences with Welch's interval:
+// the way to bring in LIGGGHTS, which cannot shear another engine's packing.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -27,6 +30,7 @@ struct CompareOptions {
   bool skip_elementary = false;
   bool skip_snapshot = false;
   int threads = 0;
+  int seeds = 0;  // > 0: own pours on seeds 1..seeds
   std::vector<std::string> overrides;
 };
 
@@ -66,6 +70,7 @@ std::string command_line(const CompareOptions& options) {
   if (options.own_packing) argv.push_back("--own-packing");
   if (options.skip_elementary) argv.push_back("--skip-elementary");
   if (options.skip_snapshot) argv.push_back("--skip-snapshot");
+  if (options.seeds > 0) argv.insert(argv.end(), {"--seeds", std::to_string(options.seeds)});
   if (options.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(options.threads)});
   for (const std::string& set : options.overrides) argv.insert(argv.end(), {"--set", set});
   return report::shell_command(argv);
@@ -76,13 +81,18 @@ int run_compare(const CompareOptions& options) {
   if (scene.protocol.type != scene::ProtocolType::direct_shear)
     throw std::invalid_argument("compare: " + options.scene_path + ": /protocol/type must be \"direct_shear\"");
   const std::vector<std::string> backends = split_backends(options.backends);
+  const bool with_liggghts = std::find(backends.begin(), backends.end(), kLiggghtsBackend) != backends.end();
+  if (with_liggghts && options.seeds < 3)
+    throw std::invalid_argument("--backends liggghts: LIGGGHTS cannot shear another engine's packing; pass --seeds N "
+                                "(N >= 3): every engine then pours its own packing on seeds 1..N");
   const std::filesystem::path out = options.out_directory;
   std::filesystem::create_directories(out / "runs");
 
   report::CompareInputs inputs;
   inputs.scene_path = options.scene_path;
   inputs.command_line = command_line(options);
-  inputs.shared_packing = !options.own_packing;
+  inputs.shared_packing = !options.own_packing && options.seeds == 0;
+  inputs.seeds = options.seeds;
   std::filesystem::path snapshot_state;
   int exit_code = kExitOk;
   auto note_failure = [&exit_code](const std::string& what, const report::RunOutcome& run) {
@@ -108,15 +118,38 @@ int run_compare(const CompareOptions& options) {
     report::RunRequest request = run_request(options, backend, out / "runs" / backend);
     if (inputs.shared_packing) {
       request.arguments.insert(request.arguments.end(), {"--from-state", snapshot_state.string()});
-    } else {
+    } else if (options.seeds == 0) {
       const std::filesystem::path own = out / ("packing-" + backend + ".json");
       request.arguments.insert(request.arguments.end(), {"--save-state", own.string()});
       if (snapshot_state.empty()) snapshot_state = own;
     }
-    std::fprintf(stderr, "compare: shearing on %s\n", backend.c_str());
-    report::CompareBackendRun run{backend, report::run_shearbox(request), {}};
-    note_failure(backend, run.run);
-    if (!options.skip_elementary) {
+    report::CompareBackendRun run;
+    run.backend = backend;
+    if (options.seeds > 0) {
+      // Own pours: no shared state; the first seed's packing of a backend that can write one is the snapshot's.
+      request.arguments.clear();
+      if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
+      for (int seed = 1; seed <= options.seeds; ++seed) {
+        report::RunRequest seeded = request;
+        seeded.out = out / "runs" / fmt::format("{}-seed{}", backend, seed);
+        seeded.overrides.insert(seeded.overrides.end(), {"/protocol/packing=pour", fmt::format("/seed={}", seed)});
+        if (seed == 1 && backend != kLiggghtsBackend && snapshot_state.empty()) {
+          snapshot_state = out / ("packing-" + backend + ".json");
+          seeded.arguments.insert(seeded.arguments.end(), {"--save-state", snapshot_state.string()});
+        }
+        std::fprintf(stderr, "compare: %s, seed %d (its own pour)\n", backend.c_str(), seed);
+        run.seed_runs.push_back(report::run_shearbox(seeded));
+        note_failure(fmt::format("{} seed {}", backend, seed), run.seed_runs.back());
+      }
+      run.run = run.seed_runs.front();
+    } else {
+      std::fprintf(stderr, "compare: shearing on %s\n", backend.c_str());
+      run.run = report::run_shearbox(request);
+      note_failure(backend, run.run);
+    }
+    if (backend == kLiggghtsBackend) {
+      std::fprintf(stderr, "compare: no elementary cases on liggghts (they need an in-process engine)\n");
+    } else if (!options.skip_elementary) {
       std::fprintf(stderr, "compare: elementary cases on %s\n", backend.c_str());
       run.elementary = run_elementary_cases_on(backend, scene, protocol::ElementaryParameters{});
     }
@@ -158,6 +191,10 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   command->add_flag("--skip-elementary", options->skip_elementary, "Leave out the elementary cases");
   command->add_flag("--skip-snapshot", options->skip_snapshot, "Leave out the POV-Ray picture of the packing");
   command->add_option("--threads", options->threads, "OpenMP threads of the DEM runs")->check(CLI::NonNegativeNumber);
+  command->add_option("--seeds", options->seeds,
+                      "Each engine pours its own packing on seeds 1..N; mean, spread and Welch intervals (needed "
+                      "with liggghts, N >= 3)")
+      ->check(CLI::PositiveNumber);
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] { exit_code = run_compare(*options); });
 }

@@ -9,6 +9,7 @@
 #include "cli/backends.h"
 #include "cli/commands.h"
 #include "cli/interrupts.h"
+#include "liggghts/liggghts_backend.h"
 #include "protocol/direct_shear_setup.h"
 #include "protocol/free_protocol.h"
 #include "protocol/particle_memory.h"
@@ -38,6 +39,7 @@ struct RunOptions {
   bool force = false;             // overwrite a finished or unfinished run in the folder
   bool resume = false;            // continue an unfinished run
   double checkpoint_every = 0.0;  // s, simulated; 0: only on interrupt
+  liggghts::LaunchOptions liggghts;  // --ranks, --mpirun (backend liggghts)
 };
 
 std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& region) {
@@ -181,8 +183,18 @@ int run(const RunOptions& options) {
     throw std::invalid_argument("--save-state/--from-state: only the direct_shear protocol has a loaded packing");
   if (options.checkpoint_every > 0.0 && free)
     throw std::invalid_argument("--checkpoint-every: only the direct_shear protocol writes checkpoints");
+  const bool liggghts = options.backend == kLiggghtsBackend;
+  if (liggghts)
+    liggghts::check_liggghts_request(scene, {!options.save_state_path.empty(), !options.from_state_path.empty(),
+                                             options.resume, options.checkpoint_every > 0.0,
+                                             options.vtk || options.vtk_contacts},
+                                     options.liggghts);
   std::optional<report::RunCheckpoint> resume;
   if (!prepare_out_directory(options, scene, resume)) return kExitOk;
+  if (liggghts) {
+    liggghts::run_liggghts_direct_shear(scene, options.out_directory, options.liggghts);
+    return kExitOk;
+  }
   const bool interrupted = free ? run_free_protocol(options, scene)
                                 : run_direct_shear_protocol(options, scene, resume ? &*resume : nullptr);
   return interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
@@ -194,7 +206,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command = app.add_subcommand("run", "Run a scene's protocol and write its results");
   command->add_option("scene", options->scene_path, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
-  command->add_option("--backend", options->backend, "Engine")->check(CLI::IsMember(backend_names()));
+  command->add_option("--backend", options->backend, "Engine: dem, bullet, liggghts (docs/liggghts.md)")->check(CLI::IsMember(backend_names()));
   command->add_option("--out", options->out_directory, "Output folder")->required();
   command->add_option("--threads", options->threads, "OpenMP threads (default: numerics.dem.threads)")
       ->check(CLI::NonNegativeNumber);
@@ -215,6 +227,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                       "Write DIR/checkpoint.json every T simulated seconds (direct_shear; one is also written "
                       "on an interrupt)")
       ->check(CLI::PositiveNumber);
+  command->add_option("--ranks", options->liggghts.ranks, "MPI ranks of the liggghts backend (mpirun -np N)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--mpirun", options->liggghts.mpirun,
+                      "Launcher command line for the liggghts backend, replacing `mpirun -np N` (e.g. \"srun -n 64\")");
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] { exit_code = run(*options); });
 }

@@ -8,6 +8,7 @@
 #include "report/atomic_file.h"
 #include "report/markdown.h"
 #include "report/plot.h"
+#include "report/welch_interval.h"
 
 namespace shearbox::report {
 namespace {
@@ -137,6 +138,62 @@ std::string elementary_section(const CompareInputs& inputs, nlohmann::json& out)
   return text;
 }
 
+// --seeds: each figure's mean and spread over the seeds per engine, and each engine's difference
+// from the reference with Welch's 95 % interval (unequal variances): an interval that holds 0
+// means the engines agree within the packing spread.
+std::string seed_section(const CompareInputs& inputs, nlohmann::json& out) {
+  const CompareBackendRun& reference = inputs.backends.front();
+  std::string text = fmt::format(
+      "Every engine poured its own packing (`--set /protocol/packing=pour`) on seeds 1 to {} and sheared it; a "
+      "figure is the mean +- the sample standard deviation over the seeds that finished (n). The difference from "
+      "{} is mean(engine) - mean({}) with its 95 % confidence interval by Welch's t-test (unequal variances, "
+      "Welch-Satterthwaite degrees of freedom nu); **differ** marks an interval that excludes 0.\n\n",
+      inputs.seeds, reference.backend, reference.backend);
+  std::vector<std::string> header{"figure"};
+  for (const CompareBackendRun& b : inputs.backends) header.push_back(b.backend + " (n)");
+  for (std::size_t i = 1; i < inputs.backends.size(); ++i)
+    header.push_back(inputs.backends[i].backend + " - " + reference.backend + " [95 % CI] (nu)");
+  text += table_header(header);
+  const auto sample = [](const CompareBackendRun& b, const char* pointer) {
+    std::vector<double> values;
+    for (const RunOutcome& run : b.seed_runs)
+      if (run.exit_code == 0)
+        if (const double v = summary_number(run.folder.summary, pointer); !std::isnan(v)) values.push_back(v);
+    return summarize(values);
+  };
+  std::vector<Figure> figures(std::begin(kResultFigures), std::end(kResultFigures));
+  figures.push_back({"/checks/plate_force_error", "plate force against P + W_P"});
+  figures.push_back({"/wall_time_s", "wall time (s)"});
+  for (const Figure& f : figures) {
+    std::vector<std::string> cells{f.label};
+    const SampleSummary ref = sample(reference, f.pointer);
+    nlohmann::json entry;
+    for (const CompareBackendRun& b : inputs.backends) {
+      const SampleSummary s = sample(b, f.pointer);
+      cells.push_back(s.count ? fmt::format("{} +- {} ({})", number_text(s.mean, 3), number_text(s.standard_deviation, 2),
+                                            s.count)
+                              : "-");
+      entry[b.backend] = {{"n", s.count}, {"mean", s.mean}, {"sd", s.standard_deviation}};
+    }
+    for (std::size_t i = 1; i < inputs.backends.size(); ++i) {
+      const WelchDifference d = welch_difference(ref, sample(inputs.backends[i], f.pointer));
+      const bool differ = d.defined && std::abs(d.difference) > d.half_width;
+      cells.push_back(d.defined ? fmt::format("{} [{}, {}] ({:.1f}){}", number_text(d.difference, 3),
+                                              number_text(d.difference - d.half_width, 3),
+                                              number_text(d.difference + d.half_width, 3), d.degrees_of_freedom,
+                                              differ ? " **differ**" : "")
+                                : "-");
+      entry["difference_" + inputs.backends[i].backend] = {
+          {"difference", d.difference}, {"half_width_95", d.defined ? nlohmann::json(d.half_width) : nlohmann::json(nullptr)},
+          {"degrees_of_freedom", d.degrees_of_freedom}, {"differ", differ}};
+    }
+    out[std::string(f.pointer).substr(1)] = entry;
+    text += table_row(cells);
+  }
+  text += "\nAbsent figures (-) are those an engine does not measure (docs/liggghts.md) or runs that failed.\n";
+  return text;
+}
+
 }  // namespace
 
 CurveDifference curve_difference(const ShearCurve& reference, const ShearCurve& other) {
@@ -171,6 +228,8 @@ void write_compare_report(const std::filesystem::path& directory, const CompareI
     md += "**Packing: shared.** One DEM run grew and loaded the packing (`packing.json`); every engine sheared that "
           "same packing (`run --from-state`): the DEM continues bit for bit, another engine first settles it under "
           "the full load (its plate change is in the table). Differences come from the engines in shear.\n\n";
+  } else if (inputs.seeds > 0) {
+    md += "**Packing: own pours.** Each engine poured, loaded and sheared its own packing on every seed (below).\n\n";
   } else {
     md += "**Packing: own.** Each engine grew and loaded its own packing from the scene and sheared it: differences "
           "include the packing each engine makes.\n\n";
@@ -188,6 +247,10 @@ void write_compare_report(const std::filesystem::path& directory, const CompareI
     json["runs"][b.backend] = {{"exit_code", b.run.exit_code}, {"wall_time_s", b.run.wall_time_s}};
   }
 
+  if (inputs.seeds > 0) {
+    md += "\n## Seeds: each engine's own pours\n\n" + seed_section(inputs, json["seeds"]);
+    md += "\nThe tables below are those of seed 1.\n";
+  }
   std::vector<std::string> header{"figure"};
   for (const CompareBackendRun& b : inputs.backends) header.push_back(b.backend);
   for (std::size_t i = 1; i < inputs.backends.size(); ++i) {

@@ -16,7 +16,9 @@ namespace shearbox::report {
 struct CompareBackendRun {
   std::string backend;
   RunOutcome run;                                     // its direct shear run
-  std::vector<protocol::ElementaryResult> elementary;  // empty if skipped
+  std::vector<protocol::ElementaryResult> elementary;  // empty if skipped (or the engine has no Engine: liggghts)
+  // --seeds N: the runs of seeds 1..N, each on the engine's own pour (`run` is the first of them).
+  std::vector<RunOutcome> seed_runs;
 };
 
 struct CompareInputs {
@@ -25,6 +27,7 @@ struct CompareInputs {
   bool shared_packing = true;  // both engines sheared the packing of `packing_run`; else their own
   std::optional<RunOutcome> packing_run;  // the DEM run that grew and loaded the shared packing
   std::vector<CompareBackendRun> backends;  // the first is the reference
+  int seeds = 0;  // > 0: each engine poured its own packing on seeds 1..seeds (CompareBackendRun::seed_runs)
   std::string snapshot_png;   // file name in the report's folder; empty if none
   std::string snapshot_note;  // what the picture shows, or why there is none
 };

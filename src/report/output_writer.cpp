@@ -27,14 +27,19 @@ OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec&
   if (resume) records_ = resume->records;
   const scene::Output& output = scene.output;
   if (scene.protocol.type == scene::ProtocolType::direct_shear)
-    series_ = open("series.csv", {"t", "stage", "shear_displacement", "x_star", "plate_z", "z_star", "F_N", "F_S", "mu_b",
-                                  "contacts", "max_overlap_ratio", "kinetic_energy", "F_S_upper_x_minus",
-                                  "F_S_upper_x_plus", "F_S_upper_y", "F_S_plate", "F_S_upper_flange", "plate_force_z",
-                                  "bottom_force_z", "lower_box_force_x"});
+    series_ = open("series.csv", series_columns());
   if (output.bodies)
     bodies_ = open("bodies.csv",
                    {"t", "id", "x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"});
   if (output.walls) walls_ = open("walls.csv", {"t", "wall", "fx", "fy", "fz"});
+}
+
+const std::vector<std::string>& series_columns() {
+  static const std::vector<std::string> columns{
+      "t", "stage", "shear_displacement", "x_star", "plate_z", "z_star", "F_N", "F_S", "mu_b", "contacts",
+      "max_overlap_ratio", "kinetic_energy", "F_S_upper_x_minus", "F_S_upper_x_plus", "F_S_upper_y", "F_S_plate",
+      "F_S_upper_flange", "plate_force_z", "bottom_force_z", "lower_box_force_x"};
+  return columns;
 }
 
 OutputMark OutputWriter::mark() const {

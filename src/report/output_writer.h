@@ -24,6 +24,9 @@ struct OutputMark {
   std::vector<std::pair<std::string, std::uintmax_t>> file_bytes;  // file name in the folder -> size
 };
 
+// The columns of series.csv (README "Outputs"), for every backend's writer.
+const std::vector<std::string>& series_columns();
+
 class OutputWriter final : public protocol::RunObserver {
  public:
   // With `resume`, continues the files of an earlier run of the same scene from that mark.
