@@ -72,9 +72,11 @@ pkg_check_modules(BULLET_FLOAT32 IMPORTED_TARGET bullet)
 shearbox_layer(bullet   adapters/bullet shearbox_core)
 target_link_libraries(shearbox_bullet PRIVATE PkgConfig::BULLET)
 
-# ---- adapters/liggghts (issue 15) is one more engine layer on the core, like adapters/bullet:
-#   shearbox_layer(liggghts adapters/liggghts shearbox_core)
-# and shearbox_cli, shearbox_tests link it. ----
+# ---- The LIGGGHTS backend (adapters/liggghts, docs/liggghts.md): writes a LIGGGHTS deck and runs
+# Debian's `liggghts` as a separate process. It links no LIGGGHTS code (GPL at arm's length). Unlike
+# Bullet it is not an in-process engine: the deck runs the whole protocol, so the layer sits beside
+# the protocol and uses the report's writers for the same outputs (README "Architecture"). ----
+shearbox_layer(liggghts adapters/liggghts shearbox_report shearbox_protocol shearbox_dem)
 
 # The command's sources, compiled once for both executables (they include no Bullet header, only
 # the adapter's): the one layer that sees every other.
@@ -83,7 +85,7 @@ add_library(shearbox_cli OBJECT ${SHEARBOX_CLI_SOURCES})
 file(MAKE_DIRECTORY ${SHEARBOX_LAYER_ROOT}/cli)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/cli ${SHEARBOX_LAYER_ROOT}/cli/cli SYMBOLIC)
 target_include_directories(shearbox_cli PUBLIC ${SHEARBOX_LAYER_ROOT}/cli ${SHEARBOX_LAYER_ROOT}/bullet)
-target_link_libraries(shearbox_cli PUBLIC shearbox_report shearbox_dem CLI11::CLI11)
+target_link_libraries(shearbox_cli PUBLIC shearbox_report shearbox_dem shearbox_liggghts CLI11::CLI11)
 target_compile_definitions(shearbox_cli PRIVATE
   SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
 add_executable(shearbox $<TARGET_OBJECTS:shearbox_cli>)
@@ -101,8 +103,9 @@ endif()
 enable_testing()
 include(GoogleTest)
 file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+list(FILTER SHEARBOX_TEST_SOURCES EXCLUDE REGEX "liggghts_run_test\\.cpp$")
 add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
-target_link_libraries(shearbox_tests PRIVATE shearbox_report shearbox_dem shearbox_bullet GTest::gtest GTest::gtest_main)
+target_link_libraries(shearbox_tests PRIVATE shearbox_report shearbox_dem shearbox_bullet shearbox_liggghts GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_tests shearbox)
@@ -133,6 +136,16 @@ shearbox_layering_case(BulletCannotIncludeTheDem    bullet   dem/dem_model.h    
 shearbox_layering_case(ProtocolSeesTheCore          protocol core/engine.h             allowed)
 shearbox_layering_case(ProtocolCannotIncludeTheDem  protocol dem/dem_engine.h          forbidden)
 shearbox_layering_case(ReportCannotIncludeTheDem    report   dem/dem_engine.h          forbidden)
+
+# The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each): their own executable, so they
+# carry the `slow` label too. They need Debian's liggghts (scripts/setup.sh installs it).
+add_executable(shearbox_liggghts_tests tests/liggghts_run_test.cpp)
+target_link_libraries(shearbox_liggghts_tests PRIVATE shearbox_report GTest::gtest GTest::gtest_main)
+target_compile_definitions(shearbox_liggghts_tests PRIVATE
+  SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
+add_dependencies(shearbox_liggghts_tests shearbox)
+gtest_add_tests(TARGET shearbox_liggghts_tests SOURCES tests/liggghts_run_test.cpp TEST_LIST SHEARBOX_LIGGGHTS_TESTS)
+set_tests_properties(${SHEARBOX_LIGGGHTS_TESTS} PROPERTIES LABELS "unit;slow" TIMEOUT 900)
 
 file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SHEARBOX_BENCH_SOURCES)

@@ -9,7 +9,7 @@
 
 namespace shearbox::cli {
 
-std::vector<std::string> backend_names() { return {"dem", "bullet"}; }
+std::vector<std::string> backend_names() { return {"dem", "bullet", "liggghts"}; }
 
 std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const protocol::WorldDefinition& world,
                                               const scene::SceneSpec& scene, int threads) {
@@ -29,6 +29,9 @@ std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const 
         std::fprintf(stderr, "%s\n", warning.c_str());
     return engine;
   }
+  if (backend == kLiggghtsBackend)
+    throw std::invalid_argument("--backend liggghts: LIGGGHTS runs as a separate process (`shearbox run`), not as an "
+                                "in-process engine");
   throw std::invalid_argument("--backend: unknown backend '" + backend + "'");
 }
 

@@ -29,6 +29,9 @@ struct OutputMark {
   std::vector<File> files;
 };
 
+// The columns of series.csv (README "Outputs"), for every backend's writer.
+const std::vector<std::string>& series_columns();
+
 class OutputWriter final : public protocol::RunObserver {
  public:
   // With `resume`, continues the files of an earlier run of the same scene from that mark.
