@@ -77,6 +77,8 @@ target_link_libraries(shearbox_bullet PRIVATE PkgConfig::BULLET)
 # Bullet it is not an in-process engine: the deck runs the whole protocol, so the layer sits beside
 # the protocol and uses the report's writers for the same outputs (README "Architecture"). ----
 shearbox_layer(liggghts adapters/liggghts shearbox_report shearbox_protocol shearbox_dem)
+target_compile_definitions(shearbox_liggghts PRIVATE
+  SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
 
 # The command's sources, compiled once for both executables (they include no Bullet header, only
 # the adapter's): the one layer that sees every other.
