@@ -56,8 +56,9 @@ TEST(CompareCommand, BadBackendIsBadInputNamingTheOption) {
 
 TEST(CompareReport, CurveDifferenceInterpolatesOverTheCommonRange) {
   // other = reference + 0.1 on mu_b, z* identical; the other curve covers only x* in [0.5, 2].
-  report::ShearCurve reference{{0.0, 1.0, 2.0, 3.0}, {0.0, 0.1, 0.2, 0.3}, {0.5, 0.6, 0.7, 0.8}};
-  report::ShearCurve other{{0.5, 2.0}, {0.05, 0.2}, {0.65, 0.8}};
+  report::ShearCurve reference{
+      .x_star = {0.0, 1.0, 2.0, 3.0}, .z_star = {0.0, 0.1, 0.2, 0.3}, .mu_b = {0.5, 0.6, 0.7, 0.8}};
+  report::ShearCurve other{.x_star = {0.5, 2.0}, .z_star = {0.05, 0.2}, .mu_b = {0.65, 0.8}};
   const report::CurveDifference d = report::curve_difference(reference, other);
   EXPECT_EQ(d.points, 2);  // x* = 1 and 2
   EXPECT_NEAR(d.mu_b_rms, 0.1, 1e-12);

@@ -93,8 +93,8 @@ TEST(MohrCoulomb, RecoversTheEnvelopeOfExactPoints) {
 }
 
 TEST(MeanShearCurve, AveragesOnTheCommonRangeOfXStar) {
-  report::ShearCurve a{{0.0, 1.0, 2.0}, {0.0, 1.0, 2.0}, {0.0, 0.0, 0.0}};
-  report::ShearCurve b{{0.0, 0.5, 1.5}, {1.0, 1.0, 1.0}, {0.0, 0.5, 1.5}};
+  report::ShearCurve a{.x_star = {0.0, 1.0, 2.0}, .z_star = {0.0, 0.0, 0.0}, .mu_b = {0.0, 1.0, 2.0}};
+  report::ShearCurve b{.x_star = {0.0, 0.5, 1.5}, .z_star = {0.0, 0.5, 1.5}, .mu_b = {1.0, 1.0, 1.0}};
   const report::MeanCurve mean = report::mean_shear_curve({a, b}, 4);
   ASSERT_EQ(mean.x_star.size(), 4u);
   EXPECT_DOUBLE_EQ(mean.x_star.back(), 1.5);  // b ends there

@@ -8,12 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace shearbox::report {
+#include "report/shear_curve.h"
 
-// The shear stage of series.csv (rows with stage "shear").
-struct ShearCurve {
-  std::vector<double> x_star, z_star, mu_b;
-};
+namespace shearbox::report {
 
 struct RunFolder {
   std::filesystem::path directory;

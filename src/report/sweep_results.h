@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "report/shear_curve.h"
 #include "report/study_spec.h"
 
 namespace shearbox::report {
@@ -81,10 +82,7 @@ struct MohrCoulombFit {
 // Needs two distinct normal stresses; std::nullopt otherwise.
 std::optional<MohrCoulombFit> fit_mohr_coulomb(const std::vector<double>& sigma, const std::vector<double>& tau);
 
-// The shear stage of series.csv: x*, mu_b, z* per record.
-struct ShearCurve {
-  std::vector<double> x_star, mu_b, z_star;
-};
+// The shear stage of series.csv.
 ShearCurve read_shear_curve(const std::filesystem::path& series_csv);
 
 }  // namespace shearbox::report
