@@ -28,7 +28,7 @@ double seconds_since(Clock::time_point start) {
 // argv[0] as a path: itself if it holds a '/', else the first executable of that name in PATH
 // (looked up here, in the parent, so the child only execs).
 std::string resolve_program(const std::string& program) {
-  if (program.find('/') != std::string::npos) return program;
+  if (program.find('/') != std::string::npos) return std::filesystem::absolute(program).string();
   const char* path = std::getenv("PATH");
   std::string folders = path ? path : "/usr/local/bin:/usr/bin:/bin";
   for (std::size_t begin = 0; begin <= folders.size();) {
@@ -72,10 +72,15 @@ pid_t spawn_process(const std::vector<std::string>& argv, const ProcessOptions& 
   std::vector<char*> arguments{const_cast<char*>(program.c_str())};
   for (std::size_t i = 1; i < argv.size(); ++i) arguments.push_back(const_cast<char*>(argv[i].c_str()));
   arguments.push_back(nullptr);
+  // The child changes directory before it opens its streams and execs (exec_in_child), so every
+  // path the caller gave relative to its own directory is made absolute here.
+  ProcessOptions resolved = options;
+  for (std::filesystem::path* stream : {&resolved.stdout_path, &resolved.stderr_path})
+    if (!stream->empty()) *stream = std::filesystem::absolute(*stream);
   const pid_t parent = ::getpid();
   const pid_t child = ::fork();
   if (child < 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(errno));
-  if (child == 0) exec_in_child(arguments.data(), options, parent);
+  if (child == 0) exec_in_child(arguments.data(), resolved, parent);
   return child;
 }
 
