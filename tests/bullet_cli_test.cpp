@@ -68,6 +68,37 @@ TEST(BulletCli, ShearsAPackingMadeByTheDemBackend) {
   EXPECT_LT(std::abs(change), 0.3 * diameter);
 }
 
+// Rigid contacts hold a loaded packing (docs/bullet.md, "The rigid mode"): split impulse off,
+// restitution and no positional correction for impacts only (approach speed >= sqrt(g D)), the
+// plate a dynamic Bullet body. Each engine grows its own packing of the tiny scene on seeds 1-3;
+// the plate's height after loading must be within 15 % of the DEM's on each. Measured (this
+// test's short shear): DEM 10.86 / 9.41 / 10.52 mm, rigid 10.54 / 9.69 / 9.74 mm (-2.9 / +3.0 /
+// -7.5 %). With split impulse on, seed 1 sinks to 8.79 mm (-19 %); with the former restitution
+// threshold of 0.05 sqrt(g D) as well, 8.0 / 7.0 / 8.2 mm on the full run (docs/bullet.md).
+TEST(BulletRigid, PlateAfterLoadingIsTheDemsWithinFifteenPercentOnThreePackings) {
+  TempDirectory directory("bullet_rigid_tiny");
+  const std::string scene = testing_support::quoted(SHEARBOX_SOURCE_DIR "/scenes/tiny.json");
+  // Loading is what this measures: a short shear.
+  const std::string short_shear = " --set /protocol/shear_displacement=0.0006 --set /protocol/average_window=[0.0002,0.0006]";
+  auto plate_after_loading = [&](const std::string& name, const std::string& options, int seed) {
+    const auto out = directory.path() / (name + std::to_string(seed));
+    const auto result = run_shearbox("run " + scene + options + short_shear + " --set /seed=" + std::to_string(seed) +
+                                         " --out " + testing_support::quoted(out.string()),
+                                     directory.path());
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+    EXPECT_LT(summary.at("checks").at("plate_force_error").get<double>(), 1e-3) << name << seed;
+    return summary.at("plate_z_after_loading").get<double>();
+  };
+  for (int seed = 1; seed <= 3; ++seed) {
+    const double dem = plate_after_loading("dem", "", seed);
+    const double rigid = plate_after_loading("rigid", " --backend bullet --set /numerics/bullet/contact=rigid", seed);
+    std::printf("[ measured ] seed %d: plate after loading DEM %.3f mm, Bullet rigid %.3f mm (%+.1f %%)\n", seed,
+                1e3 * dem, 1e3 * rigid, 100.0 * (rigid / dem - 1.0));
+    EXPECT_NEAR(rigid / dem, 1.0, 0.15) << "seed " << seed;
+  }
+}
+
 #ifdef SHEARBOX_FLOAT32_EXECUTABLE
 // `shearbox-float32` links Debian's single-precision Bullet: its engine passes the ABI check it
 // makes at construction (a mismatch exits with an error) and runs the protocol to the end.

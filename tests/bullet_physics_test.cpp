@@ -264,11 +264,12 @@ TEST(BulletFriction, PyramidAnisotropyMeasured) {
   EXPECT_NEAR(on_x / mu_g, 1.0, 0.02);
   EXPECT_NEAR(on_diagonal / on_x, 1.0, 0.02);
   // Off: a fixed tangent basis (btPlaneSpace1: x and y here), each row clamped at mu N on its
-  // own: the diagonal sees both rows at their limit, sqrt(2) mu N. Measured: x 1.0278 mu g,
-  // diagonal 1.4253 mu g, ratio 1.3867. Bound: the diagonal within 2 % of sqrt(2) mu g, the
-  // ratio in [1.3, sqrt(2) x 1.02].
+  // own: the diagonal sees both rows at their limit, sqrt(2) mu N. Measured: x 1.0533 mu g,
+  // diagonal 1.4202 mu g, ratio 1.3484 (with split impulse on, 1.0278 and 1.4253: Baumgarte's
+  // correction in the normal row raises the normal impulse a little, and each row's cap with it).
+  // Bound: the diagonal within 2 % of sqrt(2) mu g, x within 8 %, the ratio in [1.3, sqrt(2) x 1.02].
   EXPECT_NEAR(off_diagonal / mu_g, std::numbers::sqrt2, 0.02 * std::numbers::sqrt2);
-  EXPECT_NEAR(off_x / mu_g, 1.0, 0.05);
+  EXPECT_NEAR(off_x / mu_g, 1.0, 0.08);
   EXPECT_LE(off_diagonal / off_x, 1.02 * std::numbers::sqrt2);
   EXPECT_GE(off_diagonal / off_x, 1.3);
 }

@@ -109,7 +109,7 @@ TEST(SceneRoundTrip, BodiesWallsAndExplicitSphereTemplates) {
     "protocol": {"type": "free", "duration": 0.3},
     "numerics": {"dem": {"time_step": 1.3e-6, "force_time_step": true, "contact_law": "linear",
                          "rotation_scheme": "paper_euler", "mass_properties": "exact", "threads": 2},
-                 "bullet": {"time_step": 2.5e-5, "solver_iterations": 35, "split_impulse": false,
+                 "bullet": {"time_step": 2.5e-5, "solver_iterations": 35, "split_impulse": true,
                             "warm_start_factor": 0, "friction_directions": 1, "contact": "rigid", "erp": 0.4,
                             "velocity_dependent_friction_direction": false, "reference_overlap": 0.05}},
     "output": {"interval": 0.01, "bodies": true, "walls": true}
@@ -128,7 +128,7 @@ TEST(SceneRoundTrip, BodiesWallsAndExplicitSphereTemplates) {
   const BulletNumerics& bullet = scene.numerics.bullet;
   EXPECT_EQ(bullet.time_step, 2.5e-5);
   EXPECT_EQ(bullet.solver_iterations, 35);
-  EXPECT_FALSE(bullet.split_impulse);
+  EXPECT_TRUE(bullet.split_impulse);  // the default is false
   EXPECT_EQ(bullet.warm_start_factor, 0.0);
   EXPECT_EQ(bullet.friction_directions, 1);
   EXPECT_EQ(bullet.contact, BulletContact::rigid);

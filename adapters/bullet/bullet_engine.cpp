@@ -32,11 +32,16 @@ constexpr double kPanelHalfThickness = 0.25;
 // sphere-box algorithm uses the exact box (half extents with margin), so this only rounds the
 // box's edges for the GJK fallback; 1 % of D.
 constexpr double kPanelMargin = 0.01;
-// Below this normal approach speed a contact is inelastic (Bullet's m_restitutionVelocityThreshold,
-// 0.2 m/s for metre bodies), in units of sqrt(g D): about 12 g dt at the default step, so a
-// resting grain does not bounce on the speed gravity gives it in a step, while any impact from
-// more than 0.002 D of free fall keeps its restitution.
-constexpr double kRestitutionVelocityThreshold = 0.05;
+// Rigid contacts: a point approaching faster than this is an impact, slower a resting contact
+// (Bullet's m_restitutionVelocityThreshold, 0.2 m/s for metre bodies), in units of sqrt(g D).
+// An impact gets the requested restitution and no positional correction; a resting contact gets
+// no restitution and Baumgarte's correction. Under a load thousands of times a grain's weight
+// the projected Gauss-Seidel leaves residual contact speeds of ~0.1-0.5 sqrt(g D) every step:
+// with a threshold below them (0.05 before) every loaded contact bounced and the packing
+// compacted as a tapped one (docs/bullet.md, "Rigid contacts that hold the load"). One sqrt(g D)
+// is the speed of a fall from D / 2: the elementary impacts (0.5 m/s, 2.2 sqrt(g D) for a 5 mm
+// grain) keep their restitution.
+constexpr double kRestitutionVelocityThreshold = 1.0;
 // Bullet's cap on the Baumgarte correction velocity (m_maxErrorReduction, 20 m/s), units of sqrt(g D).
 constexpr double kMaxErrorReduction = 20.0;
 
@@ -149,6 +154,13 @@ struct BulletEngine::Impl {
     cp.m_combinedSpinningFriction = 0;
     if (!soft) {
       cp.m_combinedRestitution = bt(c.restitution);
+      // Without split impulse Baumgarte's correction erp d / dt joins the impact's velocity
+      // target e v: a drop rebounded at e + 0.11 (erp 0.2). An impact's first penetration is
+      // therefore left to the steps after it, when the point rests.
+      if (-normal_speed(cp, o0, o1) >= kRestitutionVelocityThreshold) {
+        cp.m_contactERP = 0;
+        cp.m_contactPointFlags |= BT_CONTACT_FLAG_HAS_CONTACT_ERP;
+      }
       return;
     }
     // Soft: the restitution comes from the dashpot, not from Bullet's velocity target.
@@ -174,6 +186,16 @@ struct BulletEngine::Impl {
     cp.m_combinedContactStiffness1 = bt(stiffness);
     cp.m_combinedContactDamping1 = bt(soft_contact_damping(stiffness, 1.0 / inverse_mass, c.damping, time_step));
     cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+  }
+
+  // n . (v_A - v_B) at the point before the solve (negative: approaching), units of sqrt(g D).
+  static double normal_speed(const btManifoldPoint& cp, const btCollisionObject* o0, const btCollisionObject* o1) {
+    auto point_velocity = [](const btCollisionObject* object, const btVector3& point) {
+      const btRigidBody* body = btRigidBody::upcast(object);
+      return body ? body->getVelocityInLocalPoint(point - body->getCenterOfMassPosition()) : btVector3(0, 0, 0);
+    };
+    return static_cast<double>(cp.m_normalWorldOnB.dot(point_velocity(o0, cp.getPositionWorldOnA()) -
+                                                       point_velocity(o1, cp.getPositionWorldOnB())));
   }
 
   static double impulse_denominator(const btCollisionObject* object, const btVector3& point, const btVector3& normal) {

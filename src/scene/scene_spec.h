@@ -230,7 +230,9 @@ enum class BulletContact { rigid, soft };
 struct BulletNumerics {
   double time_step = 1.0e-4;  // s, > 0; default 1e-4 (sqrt(D/g) / 240 for the paper's D = 5.5 mm)
   int solver_iterations = 50;        // sequential-impulse sweeps per step, >= 1; default 50 (results/tradeoff)
-  bool split_impulse = true;         // positional recovery apart from the velocities; default true
+  // Positional recovery apart from the velocities (rigid contacts; soft ones never split). Its
+  // position pass solves the normal rows only, never friction, so a loaded packing slides: default false.
+  bool split_impulse = false;
   double warm_start_factor = 0.85;   // in [0, 1]; 0 = no warm starting; default 0.85 (Bullet's)
   int friction_directions = 2;       // 1 or 2; default 2
   // Soft by default: rigid contacts cannot hold a loaded frictional packing (docs/bullet.md,
