@@ -1,6 +1,7 @@
 #include "bullet/bullet_engine.h"
 
 #include <btBulletDynamicsCommon.h>
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -13,6 +14,7 @@
 
 #include "bullet/bullet_units.h"
 #include "bullet/soft_contact.h"
+#include "bullet/sphere_set_algorithm.h"
 #include "core/contact_parameters.h"
 #include "core/restitution_damping.h"
 
@@ -81,6 +83,7 @@ struct BulletEngine::Impl {
 
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<SphereSetAlgorithms> sphere_sets;  // clump pairs tested child by child (sphere_set_algorithm.h)
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
   std::unique_ptr<btDiscreteDynamicsWorld> world;
@@ -503,12 +506,16 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
   // ---- the world ----
   m.configuration = std::make_unique<btDefaultCollisionConfiguration>();
   m.dispatcher = std::make_unique<btCollisionDispatcher>(m.configuration.get());
+  m.sphere_sets = std::make_unique<SphereSetAlgorithms>(*m.dispatcher);
   m.broadphase = std::make_unique<btDbvtBroadphase>();
   m.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
   m.world = std::make_unique<btDiscreteDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(), m.solver.get(),
                                                       m.configuration.get());
   m.world->setGravity(to_bt(world.gravity, m.units.acceleration()));
   gContactAddedCallback = &Impl::contact_added;
+  // One island for the whole packing: the solver's sweeps are the same, without the cost of
+  // splitting (a loaded packing is one island anyway).
+  m.world->getSimulationIslandManager()->setSplitIslands(false);
 
   btContactSolverInfo& info = m.world->getSolverInfo();
   info.m_numIterations = numerics.solver_iterations;
