@@ -235,8 +235,8 @@ struct BulletNumerics {
   bool split_impulse = false;
   double warm_start_factor = 0.85;   // in [0, 1]; 0 = no warm starting; default 0.85 (Bullet's)
   int friction_directions = 2;       // 1 or 2; default 2
-  // Soft by default: rigid contacts cannot hold a loaded frictional packing (docs/bullet.md,
-  // "Rigid contacts under load").
+  // Soft by default: on the quick scene's 8 packings the rigid mode's peak friction fell outside
+  // the packing spread (docs/bullet.md, "Rigid or soft").
   BulletContact contact = BulletContact::soft;
   double erp = 0.2;                  // error reduction parameter, in [0, 1]; default 0.2 (Bullet's)
   // Friction direction along the sliding velocity (else a fixed tangent basis); default true.
