@@ -60,6 +60,9 @@ shearbox_layer(protocol src/protocol shearbox_core shearbox_clump)
 shearbox_layer(report   src/report   shearbox_protocol)
 target_compile_definitions(shearbox_report PRIVATE
   SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
+shearbox_layer(study    src/study    shearbox_report)
+# Transitional (the rename commit): report's writers still take the moved types.
+target_link_libraries(shearbox_report PUBLIC shearbox_study)
 
 # ---- The Bullet backend (adapters/bullet, docs/bullet.md): the only code that includes Bullet. ----
 # Debian ships Bullet twice behind the same headers: bullet-float64 (its cflags carry

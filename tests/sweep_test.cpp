@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "cli_test_support.h"
-#include "report/study_spec.h"
-#include "report/sweep_report.h"
-#include "report/sweep_results.h"
+#include "study/study_spec.h"
+#include "study/sweep_report.h"
+#include "study/sweep_results.h"
 #include "scene/scene_error.h"
 
 namespace shearbox {

@@ -20,7 +20,7 @@
 #include "report/atomic_file.h"
 #include "report/output_writer.h"
 #include "report/run_checkpoint.h"
-#include "report/run_directory.h"
+#include "study/run_directory.h"
 #include "report/run_summary.h"
 #include "scene/json_reader.h"
 #include "scene/packing_state.h"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "protocol/elementary_cases.h"
-#include "report/run_folder.h"
+#include "study/run_folder.h"
 
 namespace shearbox::report {
 

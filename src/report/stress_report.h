@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "protocol/elementary_cases.h"
-#include "report/run_folder.h"
+#include "study/run_folder.h"
 
 namespace shearbox::report {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "report/run_folder.h"
+#include "study/run_folder.h"
 
 namespace shearbox::report {
 

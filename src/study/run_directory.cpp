@@ -1,4 +1,4 @@
-#include "report/run_directory.h"
+#include "study/run_directory.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,4 +1,4 @@
-#include "report/study_spec.h"
+#include "study/study_spec.h"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "report/sweep_results.h"
+#include "study/sweep_results.h"
 
 #include <cmath>
 #include <fmt/format.h>

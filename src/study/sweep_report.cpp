@@ -1,4 +1,4 @@
-#include "report/sweep_report.h"
+#include "study/sweep_report.h"
 
 #include <algorithm>
 #include <fmt/format.h>

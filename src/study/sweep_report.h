@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "report/study_spec.h"
-#include "report/sweep_results.h"
+#include "study/study_spec.h"
+#include "study/sweep_results.h"
 
 namespace shearbox::report {
 

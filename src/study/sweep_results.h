@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "report/shear_curve.h"
-#include "report/study_spec.h"
+#include "study/study_spec.h"
 
 namespace shearbox::report {
 

@@ -1,4 +1,4 @@
-#include "report/run_folder.h"
+#include "study/run_folder.h"
 
 #include <cmath>
 #include <fstream>
