@@ -60,9 +60,7 @@ shearbox_layer(protocol src/protocol shearbox_core shearbox_clump)
 shearbox_layer(report   src/report   shearbox_protocol)
 target_compile_definitions(shearbox_report PRIVATE
   SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
-shearbox_layer(study    src/study    shearbox_report)
-# Transitional (the rename commit): report's writers still take the moved types.
-target_link_libraries(shearbox_report PUBLIC shearbox_study)
+shearbox_layer(study    src/study    shearbox_report shearbox_protocol)
 
 # ---- The Bullet backend (adapters/bullet, docs/bullet.md): the only code that includes Bullet. ----
 # Debian ships Bullet twice behind the same headers: bullet-float64 (its cflags carry
@@ -90,7 +88,7 @@ add_library(shearbox_cli OBJECT ${SHEARBOX_CLI_SOURCES})
 file(MAKE_DIRECTORY ${SHEARBOX_LAYER_ROOT}/cli)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/cli ${SHEARBOX_LAYER_ROOT}/cli/cli SYMBOLIC)
 target_include_directories(shearbox_cli PUBLIC ${SHEARBOX_LAYER_ROOT}/cli ${SHEARBOX_LAYER_ROOT}/bullet)
-target_link_libraries(shearbox_cli PUBLIC shearbox_report shearbox_dem shearbox_liggghts CLI11::CLI11)
+target_link_libraries(shearbox_cli PUBLIC shearbox_study shearbox_dem shearbox_liggghts CLI11::CLI11)
 target_compile_definitions(shearbox_cli PRIVATE
   SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
 add_executable(shearbox $<TARGET_OBJECTS:shearbox_cli>)
@@ -110,7 +108,7 @@ include(GoogleTest)
 file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
 list(FILTER SHEARBOX_TEST_SOURCES EXCLUDE REGEX "liggghts_run_test\\.cpp$")
 add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
-target_link_libraries(shearbox_tests PRIVATE shearbox_report shearbox_dem shearbox_bullet shearbox_liggghts GTest::gtest GTest::gtest_main)
+target_link_libraries(shearbox_tests PRIVATE shearbox_study shearbox_dem shearbox_bullet shearbox_liggghts GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_tests shearbox)
@@ -141,6 +139,10 @@ shearbox_layering_case(BulletCannotIncludeTheDem    bullet   dem/dem_model.h    
 shearbox_layering_case(ProtocolSeesTheCore          protocol core/engine.h             allowed)
 shearbox_layering_case(ProtocolCannotIncludeTheDem  protocol dem/dem_engine.h          forbidden)
 shearbox_layering_case(ReportCannotIncludeTheDem    report   dem/dem_engine.h          forbidden)
+shearbox_layering_case(ReportCannotIncludeTheStudy  report   study/study_spec.h        forbidden)
+shearbox_layering_case(StudySeesTheReport           study    report/run_outcome.h      allowed)
+shearbox_layering_case(StudyCannotIncludeTheCli     study    cli/commands.h            forbidden)
+shearbox_layering_case(StudyCannotIncludeTheDem     study    dem/dem_engine.h          forbidden)
 
 # The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each): their own executable, so they
 # carry the `slow` label too. They need Debian's liggghts (scripts/setup.sh installs it).

@@ -8,6 +8,7 @@
 #include "cli_test_support.h"
 #include "report/compare_report.h"
 #include "report/tradeoff_report.h"
+#include "study/tradeoff_assessment.h"
 
 namespace shearbox {
 namespace {
@@ -70,9 +71,9 @@ TEST(CompareReport, CurveDifferenceInterpolatesOverTheCommonRange) {
 report::RunOutcome fake_run(double mu_mean, double mu_peak, double dilation, double wall, int exit_code = 0) {
   report::RunOutcome run;
   run.exit_code = exit_code;
-  run.folder.has_summary = true;
-  run.folder.summary = {{"mu_b_mean", mu_mean}, {"mu_b_peak", mu_peak}, {"dilation_final", dilation},
-                        {"wall_time_s", wall}};
+  run.folder.summary = report::parse_run_summary({{"mu_b_mean", mu_mean}, {"mu_b_peak", mu_peak},
+                                                  {"dilation_final", dilation}, {"wall_time_s", wall},
+                                                  {"protocol", "direct_shear"}, {"interrupted", false}});
   return run;
 }
 
@@ -92,7 +93,7 @@ TEST(TradeoffReport, NoiseFloorToleranceAndCheapestSetting) {
   report::TradeoffSettingRuns failed{{"failed", "dem", "", {}, false},
                                      {fake_run(0.6, 1.0, 0.10, 0.5), fake_run(0.6, 1.0, 0.10, 0.5),
                                       fake_run(0.6, 1.0, 0.10, 0.5, 3)}};
-  const auto a = report::assess_tradeoff({reference, close, cheap, failed}, 0);
+  const auto a = study::assess_tradeoff({reference, close, cheap, failed}, 0);
   ASSERT_EQ(a.size(), 4u);
   EXPECT_NEAR(a[0].metrics[0].spread, 0.1, 1e-12);      // sample standard deviation of 0.5, 0.6, 0.7
   EXPECT_NEAR(a[0].metrics[0].tolerance, 0.1, 1e-12);   // the noise floor beats 5 % of 0.6

@@ -38,13 +38,13 @@ TEST(ModelRange, FlagsFollowTheThresholdAndTheWarningOnlyWhenSet) {
   nlohmann::json summary{{"model_range",
                           {{"overlap_above_10_percent", false}, {"max_overlap_above_10_percent", false},
                            {"max_overlap_ratio", 0.05}, {"worst_stage_overlap_ratio_p99", 0.03}, {"worst_stage", "shear"}}}};
-  EXPECT_EQ(report::model_range_warning(summary), "");
+  EXPECT_EQ(report::model_range_warning(report::parse_run_summary(summary)), "");
   summary["model_range"]["max_overlap_above_10_percent"] = true;
   summary["model_range"]["max_overlap_ratio"] = 0.12;
-  const std::string warning = report::model_range_warning(summary);
+  const std::string warning = report::model_range_warning(report::parse_run_summary(summary));
   EXPECT_NE(warning.find("largest only"), std::string::npos) << warning;
   EXPECT_NE(warning.find("0.12"), std::string::npos) << warning;
-  EXPECT_EQ(report::model_range_warning(nlohmann::json::object()), "");
+  EXPECT_EQ(report::model_range_warning(report::RunSummary{}), "");
 }
 
 TEST(Stress, BlowUpExitsThreeKeepingTheSeriesAndAnUnforcedStepIsRefused) {

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli_test_support.h"
+#include "study/run_folder.h"
 #include "study/study_spec.h"
 #include "study/sweep_report.h"
 #include "study/sweep_results.h"
@@ -27,7 +28,7 @@ using testing_support::TempDirectory;
 // The issues of a bad study, one text per issue.
 std::string study_errors(const std::string& json) {
   try {
-    report::parse_study(json, "/studies/study.json");
+    study::parse_study(json, "/studies/study.json");
   } catch (const scene::SceneError& error) {
     std::string text;
     for (const auto& issue : error.issues()) text += issue.text() + "\n";
@@ -37,7 +38,7 @@ std::string study_errors(const std::string& json) {
 }
 
 TEST(StudySpec, CartesianProductExpandsPointMajorWithTheLastAxisFastest) {
-  const report::StudySpec study = report::parse_study(
+  const study::StudySpec study = study::parse_study(
       R"({"scene": "../quick.json", "overrides": {"/scale/alpha": [1, 4], "/protocol/normal_load": [10, 20, 30]},
           "set": {"/numerics/dem/threads": 1}, "packings": 3, "first_seed": 7})",
       "/studies/study.json");
@@ -49,7 +50,7 @@ TEST(StudySpec, CartesianProductExpandsPointMajorWithTheLastAxisFastest) {
   EXPECT_EQ(study.summary_axis, "/scale/alpha");
   EXPECT_EQ(study.summary_curves, std::vector<std::string>{"/protocol/normal_load"});
 
-  const std::vector<report::StudyMember> members = report::expand_members(study);
+  const std::vector<study::StudyMember> members = study::expand_members(study);
   ASSERT_EQ(members.size(), 18u);
   EXPECT_EQ(members[4].name, "p01_seed8");
   EXPECT_EQ(members[4].point, 1u);
@@ -58,13 +59,13 @@ TEST(StudySpec, CartesianProductExpandsPointMajorWithTheLastAxisFastest) {
 }
 
 TEST(StudySpec, ListOfPointsMayLeaveAxesAtTheBaseValue) {
-  const report::StudySpec study = report::parse_study(
+  const study::StudySpec study = study::parse_study(
       R"({"scene": "s.json", "overrides": [{"/a": 1, "/b": "linear"}, {"/b": "hertz"}]})", "study.json");
   ASSERT_EQ(study.points.size(), 2u);
   EXPECT_EQ(study.axes, (std::vector<std::string>{"/a", "/b"}));
   EXPECT_EQ(study.points[1].find("/a"), nullptr);
   EXPECT_EQ(study.points[0].label(), "a=1 b=linear");
-  EXPECT_EQ(report::expand_members(study)[0].set_arguments[1], "/b=\"linear\"");
+  EXPECT_EQ(study::expand_members(study)[0].set_arguments[1], "/b=\"linear\"");
 }
 
 TEST(StudySpec, BadFieldsAreNamedByTheirPointer) {
@@ -84,18 +85,18 @@ TEST(MohrCoulomb, RecoversTheEnvelopeOfExactPoints) {
   const double tan_phi = std::tan(32.0 * std::acos(-1.0) / 180.0);
   std::vector<double> sigma{5e3, 50e3, 500e3}, tau;
   for (const double s : sigma) tau.push_back(2e3 + s * tan_phi);
-  const auto fit = report::fit_mohr_coulomb(sigma, tau);
+  const auto fit = study::fit_mohr_coulomb(sigma, tau);
   ASSERT_TRUE(fit);
   EXPECT_NEAR(fit->friction_angle_deg, 32.0, 1e-9);
   EXPECT_NEAR(fit->cohesion, 2e3, 1e-6);
   EXPECT_NEAR(fit->r_squared, 1.0, 1e-12);
-  EXPECT_FALSE(report::fit_mohr_coulomb({5e3, 5e3}, {1e3, 2e3}));  // one normal stress: no envelope
+  EXPECT_FALSE(study::fit_mohr_coulomb({5e3, 5e3}, {1e3, 2e3}));  // one normal stress: no envelope
 }
 
 TEST(MeanShearCurve, AveragesOnTheCommonRangeOfXStar) {
   report::ShearCurve a{.x_star = {0.0, 1.0, 2.0}, .z_star = {0.0, 0.0, 0.0}, .mu_b = {0.0, 1.0, 2.0}};
   report::ShearCurve b{.x_star = {0.0, 0.5, 1.5}, .z_star = {0.0, 0.5, 1.5}, .mu_b = {1.0, 1.0, 1.0}};
-  const report::MeanCurve mean = report::mean_shear_curve({a, b}, 4);
+  const study::MeanCurve mean = study::mean_shear_curve({a, b}, 4);
   ASSERT_EQ(mean.x_star.size(), 4u);
   EXPECT_DOUBLE_EQ(mean.x_star.back(), 1.5);  // b ends there
   EXPECT_NEAR(mean.mu_b[2], (1.0 + 1.0) / 2.0, 1e-12);  // x* = 1: a gives 1, b gives 1
@@ -168,7 +169,7 @@ TEST(SweepCommand, RunsEveryMemberThenResumesOnlyTheUnfinished) {
   EXPECT_NE(second.out.find("start p00_seed2"), std::string::npos) << second.out;
   EXPECT_EQ(second.out.find("start p00_seed1"), std::string::npos) << second.out;
   EXPECT_EQ(fs::last_write_time(out / "members/p00_seed1/summary.json"), kept);
-  EXPECT_TRUE(report::member_finished(out / "members/p00_seed2"));
+  EXPECT_TRUE(study::run_finished(out / "members/p00_seed2"));
 
   // Another study into the same folder is refused.
   fs::create_directories(temp.path() / "other");
@@ -233,13 +234,13 @@ TEST(SweepCommand, SigtermStopsTheMembersAndARerunContinuesThem) {
   EXPECT_NE(rows[1].find(",interrupted"), std::string::npos) << rows[1];
   EXPECT_NE(rows[3].find(",not_run"), std::string::npos) << rows[3];
   EXPECT_NE(read_text(out / "members/p00_seed1/summary.json").find("\"interrupted\": true"), std::string::npos);
-  EXPECT_FALSE(report::member_finished(out / "members/p00_seed1"));
+  EXPECT_FALSE(study::run_finished(out / "members/p00_seed1"));
 
   // The rerun continues the interrupted members (--resume, the log appended) and runs the third.
   const auto rerun = run_shearbox(arguments, temp.path());
   ASSERT_EQ(rerun.exit_code, 0) << rerun.out << rerun.err;
   for (const char* name : {"p00_seed1", "p00_seed2", "p00_seed3"})
-    EXPECT_TRUE(report::member_finished(out / "members" / name)) << name;
+    EXPECT_TRUE(study::run_finished(out / "members" / name)) << name;
   EXPECT_NE(read_text(out / "logs/p00_seed1.log").find("interrupted"), std::string::npos);
 }
 

@@ -17,6 +17,7 @@
 #include "report/compare_report.h"
 #include "report/povray_snapshot.h"
 #include "report/subprocess.h"
+#include "study/run_folder.h"
 #include "scene/packing_state.h"
 
 namespace shearbox::cli {
@@ -52,9 +53,9 @@ std::vector<std::string> split_backends(const std::string& text) {
   return names;
 }
 
-report::RunRequest run_request(const CompareOptions& options, const std::string& backend,
+study::RunRequest run_request(const CompareOptions& options, const std::string& backend,
                                const std::filesystem::path& out) {
-  report::RunRequest request;
+  study::RunRequest request;
   request.executable = report::current_executable();
   request.scene = options.scene_path;
   request.backend = backend;
@@ -104,10 +105,10 @@ int run_compare(const CompareOptions& options) {
 
   if (inputs.shared_packing) {
     const std::filesystem::path packing = out / "packing.json";
-    report::RunRequest request = run_request(options, "dem", out / "runs" / "packing");
+    study::RunRequest request = run_request(options, "dem", out / "runs" / "packing");
     request.arguments.insert(request.arguments.end(), {"--save-state", packing.string()});
     std::fprintf(stderr, "compare: growing and loading the packing (dem)\n");
-    inputs.packing_run = report::run_shearbox(request);
+    inputs.packing_run = study::run_shearbox(request);
     note_failure("packing", *inputs.packing_run);
     if (inputs.packing_run->exit_code != 0 || !std::filesystem::exists(packing))
       throw protocol::NumericalFailure("compare: no packing was made; see " +
@@ -115,7 +116,7 @@ int run_compare(const CompareOptions& options) {
     snapshot_state = packing;
   }
   for (const std::string& backend : backends) {
-    report::RunRequest request = run_request(options, backend, out / "runs" / backend);
+    study::RunRequest request = run_request(options, backend, out / "runs" / backend);
     if (inputs.shared_packing) {
       request.arguments.insert(request.arguments.end(), {"--from-state", snapshot_state.string()});
     } else if (options.seeds == 0) {
@@ -130,7 +131,7 @@ int run_compare(const CompareOptions& options) {
       request.arguments.clear();
       if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
       for (int seed = 1; seed <= options.seeds; ++seed) {
-        report::RunRequest seeded = request;
+        study::RunRequest seeded = request;
         seeded.out = out / "runs" / fmt::format("{}-seed{}", backend, seed);
         seeded.overrides.insert(seeded.overrides.end(), {"/protocol/packing=pour", fmt::format("/seed={}", seed)});
         if (seed == 1 && backend != kLiggghtsBackend && snapshot_state.empty()) {
@@ -138,13 +139,13 @@ int run_compare(const CompareOptions& options) {
           seeded.arguments.insert(seeded.arguments.end(), {"--save-state", snapshot_state.string()});
         }
         std::fprintf(stderr, "compare: %s, seed %d (its own pour)\n", backend.c_str(), seed);
-        run.seed_runs.push_back(report::run_shearbox(seeded));
+        run.seed_runs.push_back(study::run_shearbox(seeded));
         note_failure(fmt::format("{} seed {}", backend, seed), run.seed_runs.back());
       }
       run.run = run.seed_runs.front();
     } else {
       std::fprintf(stderr, "compare: shearing on %s\n", backend.c_str());
-      run.run = report::run_shearbox(request);
+      run.run = study::run_shearbox(request);
       note_failure(backend, run.run);
     }
     if (backend == kLiggghtsBackend) {

@@ -52,7 +52,7 @@ std::array<Eigen::Vector3d, 2> to_region(const std::array<scene::Vec3, 2>& regio
 }
 
 std::string checkpoint_path(const RunOptions& options) {
-  return options.out_directory + "/" + report::kCheckpointFile;
+  return options.out_directory + "/" + study::kCheckpointFile;
 }
 
 // The checkpoint of an unfinished run in the folder, checked against this run; nullopt (the run
@@ -97,32 +97,32 @@ std::optional<report::RunCheckpoint> checkpoint_to_resume(const RunOptions& opti
 // --force on a live run's folder is refused naming the holder), then what it holds decides
 // whether the run goes ahead, continues, or is refused. Returns the lock, or nullptr when there
 // is nothing to do (--resume on a finished run).
-std::unique_ptr<report::RunFolderLock> prepare_out_directory(const RunOptions& options, const scene::SceneSpec& scene,
+std::unique_ptr<study::RunFolderLock> prepare_out_directory(const RunOptions& options, const scene::SceneSpec& scene,
                                                              std::optional<report::RunCheckpoint>& resume) {
   const std::string& out = options.out_directory;
-  auto lock = std::make_unique<report::RunFolderLock>(out, "--out");
-  switch (report::run_folder_state(out)) {
-    case report::RunFolderState::finished:
+  auto lock = std::make_unique<study::RunFolderLock>(out, "--out");
+  switch (study::run_folder_state(out)) {
+    case study::RunFolderState::finished:
       if (options.resume) {
         std::fprintf(stderr, "--resume: %s holds a finished run; nothing to do\n", out.c_str());
         return nullptr;
       }
       if (!options.force)
         throw std::invalid_argument("--out " + out + ": holds a finished run (summary.json); pass --force to overwrite it");
-      report::clear_run_files(out);
+      study::clear_run_files(out);
       break;
-    case report::RunFolderState::unfinished:
+    case study::RunFolderState::unfinished:
       if (options.resume) {
         resume = checkpoint_to_resume(options, scene);
-        if (!resume) report::clear_run_files(out);
+        if (!resume) study::clear_run_files(out);
       } else if (options.force) {
-        report::clear_run_files(out);
+        study::clear_run_files(out);
       } else {
         throw std::invalid_argument("--out " + out + ": holds an unfinished run (no summary.json, or one of an "
                                     "interrupted run); pass --resume to continue it or --force to start afresh");
       }
       break;
-    case report::RunFolderState::empty:
+    case study::RunFolderState::empty:
       if (options.resume) std::fprintf(stderr, "--resume: %s holds no run: starting one\n", out.c_str());
       break;
   }

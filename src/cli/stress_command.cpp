@@ -18,6 +18,7 @@
 #include "protocol/direct_shear_setup.h"
 #include "report/stress_report.h"
 #include "report/subprocess.h"
+#include "study/run_folder.h"
 
 namespace shearbox::cli {
 namespace {
@@ -164,7 +165,7 @@ int run_stress(const StressOptions& options) {
       result.name = c.name;
       result.description = c.description;
       result.backend = backend;
-      report::RunRequest request;
+      study::RunRequest request;
       request.executable = report::current_executable();
       request.scene = options.scene_path;
       request.backend = backend;
@@ -175,7 +176,7 @@ int run_stress(const StressOptions& options) {
       if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
       request.time_limit_s = options.time_limit_s;
       std::fprintf(stderr, "stress: %s on %s\n", c.name.c_str(), backend.c_str());
-      result.run = report::run_shearbox(request);
+      result.run = study::run_shearbox(request);
       if (options.skip_elementary) {
         result.elementary_note = "";
       } else if (!c.elementary) {

@@ -26,6 +26,7 @@
 #include "cli/interrupts.h"
 #include "report/atomic_file.h"
 #include "study/run_directory.h"
+#include "study/run_folder.h"
 #include "study/study_spec.h"
 #include "report/subprocess.h"
 #include "study/sweep_report.h"
@@ -43,8 +44,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using report::MemberOutcome;
-using report::MemberStatus;
+using study::MemberOutcome;
+using study::MemberStatus;
 
 // Some members failed (the others ran): the sweep's own exit code.
 constexpr int kExitMembersFailed = 4;
@@ -64,8 +65,8 @@ struct MemberScene {
 };
 
 // Loads every member's scene (base + overrides) so a bad override stops the sweep before any run.
-std::vector<MemberScene> check_member_scenes(const report::StudySpec& study,
-                                             const std::vector<report::StudyMember>& members) {
+std::vector<MemberScene> check_member_scenes(const study::StudySpec& study,
+                                             const std::vector<study::StudyMember>& members) {
   std::vector<MemberScene> scenes;
   std::vector<scene::SceneIssue> issues;
   for (const auto& member : members) {
@@ -88,7 +89,7 @@ std::vector<MemberScene> check_member_scenes(const report::StudySpec& study,
 
 // The members' arguments as JSON: what makes two sweeps into one DIR the same sweep; and, under
 // "scene_hashes", each member's resolved scene, which tells a changed scene file from the same.
-nlohmann::json describe_sweep(const report::StudySpec& study, const std::vector<report::StudyMember>& members,
+nlohmann::json describe_sweep(const study::StudySpec& study, const std::vector<study::StudyMember>& members,
                               const std::vector<MemberScene>& scenes) {
   nlohmann::json description{
       {"scene", study.scene_path.string()}, {"backend", study.backend}, {"run_arguments", study.run_arguments}};
@@ -155,7 +156,7 @@ std::string expand_placeholders(std::string text, const std::vector<std::pair<st
 // Starts `shearbox run` for the member; an unfinished run in its folder is continued (--resume)
 // and its log appended to, unless `afresh` (its scene changed: --force). The member dies with
 // the sweep, so no orphan writes on after a `kill -9` of the sweep.
-pid_t spawn_member(const report::StudySpec& study, const report::StudyMember& member, const fs::path& directory,
+pid_t spawn_member(const study::StudySpec& study, const study::StudyMember& member, const fs::path& directory,
                    bool afresh) {
   const fs::path out = directory / "members" / member.name;
   const fs::path log = directory / "logs" / (member.name + ".log");
@@ -203,7 +204,7 @@ MemberOutcome outcome_of(int status, double wall_time_s) {
 // Runs `mine` (member indices) `jobs` at a time; on SIGINT/SIGTERM forwards the signal to the
 // running members, waits for them, starts no other. `on_done(member)` follows each member's end.
 template <typename OnDone>
-void run_members(const report::StudySpec& study, const std::vector<report::StudyMember>& members,
+void run_members(const study::StudySpec& study, const std::vector<study::StudyMember>& members,
                  const std::vector<std::size_t>& mine, const std::vector<bool>& afresh, const fs::path& directory,
                  int jobs, const std::string& rank_tag,
                  std::vector<MemberOutcome>& outcomes, const std::atomic<int>& stop, OnDone&& on_done) {
@@ -233,9 +234,9 @@ void run_members(const report::StudySpec& study, const std::vector<report::Study
       }
       const double wall_time = std::chrono::duration<double>(Clock::now() - child->start).count();
       outcomes[child->member] = outcome_of(status, wall_time);
-      report::write_exit_record(directory / "logs" / (members[child->member].name + ".json"), outcomes[child->member]);
+      study::write_exit_record(directory / "logs" / (members[child->member].name + ".json"), outcomes[child->member]);
       std::cout << fmt::format("sweep{}: {} {} after {:.1f} s (exit {})", rank_tag, members[child->member].name,
-                               report::status_name(outcomes[child->member].status), wall_time,
+                               study::status_name(outcomes[child->member].status), wall_time,
                                outcomes[child->member].exit_code)
                 << std::endl;
       on_done(child->member);
@@ -326,12 +327,12 @@ std::string regenerate_command(const SweepOptions& options) {
 }
 
 int sweep(const SweepOptions& options) {
-  const report::StudySpec study = report::load_study(options.study_path);
+  const study::StudySpec study = study::load_study(options.study_path);
   const std::vector<std::string> backends = backend_names();
   if (std::find(backends.begin(), backends.end(), study.backend) == backends.end())
     throw scene::SceneError(std::vector<scene::SceneIssue>{{"/backend", "must be one of " + fmt::format("{}", fmt::join(backends, ", ")) +
                                               " (got \"" + study.backend + "\")"}});
-  const std::vector<report::StudyMember> members = report::expand_members(study);
+  const std::vector<study::StudyMember> members = study::expand_members(study);
   const std::vector<MemberScene> scenes = check_member_scenes(study, members);
 
   Ranks ranks;
@@ -344,13 +345,13 @@ int sweep(const SweepOptions& options) {
   std::vector<std::string> live;
   for (std::size_t m = 0; m < members.size(); ++m) {
     afresh[m] = std::find(changed.begin(), changed.end(), members[m].name) != changed.end();
-    if (report::run_folder_locked((directory / "members" / members[m].name).string())) live.push_back(members[m].name);
+    if (study::run_folder_locked((directory / "members" / members[m].name).string())) live.push_back(members[m].name);
   }
   if (!live.empty())
     throw std::invalid_argument(fmt::format("--out: {}: member{} {} still running (another sweep's process holds {}); "
                                             "wait for it to end or stop it, then rerun",
                                             directory.string(), live.size() > 1 ? "s are" : " is",
-                                            fmt::join(live, ", "), report::kLockFile));
+                                            fmt::join(live, ", "), study::kLockFile));
 
   // This rank's members; finished ones are kept as they are.
   std::vector<MemberOutcome> outcomes(members.size());
@@ -358,8 +359,8 @@ int sweep(const SweepOptions& options) {
   for (std::size_t m = 0; m < members.size(); ++m) {
     if (static_cast<int>(m % static_cast<std::size_t>(ranks.size())) != ranks.rank()) continue;
     mine.push_back(m);
-    if (!afresh[m] && report::member_finished(directory / "members" / members[m].name)) {
-      outcomes[m] = report::read_exit_record(directory / "logs" / (members[m].name + ".json")).value_or(MemberOutcome{});
+    if (!afresh[m] && study::run_finished(directory / "members" / members[m].name)) {
+      outcomes[m] = study::read_exit_record(directory / "logs" / (members[m].name + ".json")).value_or(MemberOutcome{});
       outcomes[m].status = MemberStatus::finished;
       outcomes[m].exit_code = kExitOk;
     } else {
@@ -374,9 +375,9 @@ int sweep(const SweepOptions& options) {
   const auto publish = [&] {
     for (std::size_t m = 0; m < members.size(); ++m)
       if (outcomes[m].status == MemberStatus::finished && !outcomes[m].figures)
-        outcomes[m].figures = report::read_member_figures(directory / "members" / members[m].name,
+        outcomes[m].figures = study::read_member_figures(directory / "members" / members[m].name,
                                                           scenes[m].average_window, scenes[m].box_area);
-    report::write_sweep_table(directory / "table.csv", study, members, outcomes);
+    study::write_sweep_table(directory / "table.csv", study, members, outcomes);
   };
   const std::string rank_tag = ranks.size() > 1 ? fmt::format(" [rank {}]", ranks.rank()) : std::string();
   run_members(study, members, to_run, afresh, directory, options.jobs, rank_tag, outcomes, stop, [&](std::size_t) {
@@ -387,7 +388,7 @@ int sweep(const SweepOptions& options) {
   const int signal_number = ranks.max_over_ranks(stop.load());
   if (ranks.rank() == 0) {
     publish();
-    report::write_sweep_report(directory, regenerate_command(options), study, members, outcomes);
+    study::write_sweep_report(directory, regenerate_command(options), study, members, outcomes);
     std::cout << "sweep: wrote " << (directory / "table.csv").string() << " and "
               << (directory / "report.md").string() << std::endl;
   }

@@ -11,6 +11,8 @@
 #include "cli/commands.h"
 #include "report/subprocess.h"
 #include "report/tradeoff_report.h"
+#include "study/run_folder.h"
+#include "study/tradeoff_assessment.h"
 
 namespace shearbox::cli {
 namespace {
@@ -126,7 +128,7 @@ int run_tradeoff(const TradeoffOptions& options) {
     if (setting.float32 && !has_float32) continue;
     report::TradeoffSettingRuns runs{setting, {}};
     for (const std::uint64_t seed : inputs.seeds) {
-      report::RunRequest request;
+      study::RunRequest request;
       request.executable = setting.float32 ? float32 : executable;
       request.scene = options.scene_path;
       request.backend = setting.backend;
@@ -137,13 +139,14 @@ int run_tradeoff(const TradeoffOptions& options) {
       if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
       request.time_limit_s = options.time_limit_s;
       std::fprintf(stderr, "tradeoff: %s seed %llu\n", setting.name.c_str(), static_cast<unsigned long long>(seed));
-      runs.runs.push_back(report::run_shearbox(request));
+      runs.runs.push_back(study::run_shearbox(request));
       if (runs.runs.back().exit_code != 0)
         std::fprintf(stderr, "tradeoff: %s seed %llu failed (exit %d): see %s/stderr.txt\n", setting.name.c_str(),
                      static_cast<unsigned long long>(seed), runs.runs.back().exit_code, request.out.c_str());
     }
     inputs.settings.push_back(std::move(runs));
   }
+  inputs.assessments = study::assess_tradeoff(inputs.settings, inputs.reference);
   report::write_tradeoff_report(out, inputs);
   std::fprintf(stderr, "tradeoff: %s written\n", (out / "report.md").c_str());
   return kExitOk;

@@ -13,39 +13,37 @@
 namespace shearbox::report {
 namespace {
 
-// Linear interpolation of y(x) at `at`, x increasing (repeated x allowed); NaN outside.
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  if (x.empty() || at < x.front() || at > x.back()) return NAN;
-  const auto upper = std::lower_bound(x.begin(), x.end(), at);
-  const std::size_t i = static_cast<std::size_t>(upper - x.begin());
-  if (i == 0) return y.front();
-  const double span = x[i] - x[i - 1];
-  const double w = span > 0.0 ? (at - x[i - 1]) / span : 1.0;
-  return y[i - 1] + w * (y[i] - y[i - 1]);
-}
-
-// The figures of the table: JSON pointer in summary.json and label.
+// The figures of the table: the key compare.json gives it, its label, and the summary's member.
 struct Figure {
-  const char* pointer;
+  const char* key;
   const char* label;
+  double (*value)(const RunSummary&);
 };
 constexpr Figure kResultFigures[] = {
-    {"/mu_b_mean", "mu_b, window mean"},
-    {"/mu_b_peak", "mu_b, peak"},
-    {"/x_star_at_peak", "x* at the peak"},
-    {"/dilation_final", "final dilation z*"},
-    {"/packing_fraction", "packing fraction after loading"},
-    {"/coordination_number", "coordination number after loading"},
-    {"/plate_z_after_loading", "plate height after loading (m)"},
-    {"/reequilibration_plate_change", "plate change in re-equilibration (m)"},
-    {"/max_overlap_ratio", "largest overlap / radius"},
+    {"mu_b_mean", "mu_b, window mean", [](const RunSummary& s) { return s.mu_b_mean; }},
+    {"mu_b_peak", "mu_b, peak", [](const RunSummary& s) { return s.mu_b_peak; }},
+    {"x_star_at_peak", "x* at the peak", [](const RunSummary& s) { return s.x_star_at_peak; }},
+    {"dilation_final", "final dilation z*", [](const RunSummary& s) { return s.dilation_final; }},
+    {"packing_fraction", "packing fraction after loading", [](const RunSummary& s) { return s.packing_fraction; }},
+    {"coordination_number", "coordination number after loading",
+     [](const RunSummary& s) { return s.coordination_number; }},
+    {"plate_z_after_loading", "plate height after loading (m)",
+     [](const RunSummary& s) { return s.plate_z_after_loading; }},
+    {"reequilibration_plate_change", "plate change in re-equilibration (m)",
+     [](const RunSummary& s) { return s.reequilibration_plate_change; }},
+    {"max_overlap_ratio", "largest overlap / radius", [](const RunSummary& s) { return s.max_overlap_ratio; }},
 };
 constexpr Figure kCostFigures[] = {
-    {"/wall_time_s", "wall time (s)"},
-    {"/steps", "steps"},
-    {"/time_step", "time step (s)"},
-    {"/sphere_steps_per_s", "sphere-steps per second"},
+    {"wall_time_s", "wall time (s)", [](const RunSummary& s) { return s.wall_time_s; }},
+    {"steps", "steps", [](const RunSummary& s) { return static_cast<double>(s.steps); }},
+    {"time_step", "time step (s)", [](const RunSummary& s) { return s.time_step; }},
+    {"sphere_steps_per_s", "sphere-steps per second", [](const RunSummary& s) { return s.sphere_steps_per_s; }},
 };
+
+// A figure of a run, NaN without a summary.
+double figure_of(const RunOutcome& run, double (*value)(const RunSummary&)) {
+  return run.folder.summary ? value(*run.folder.summary) : NAN;
+}
 
 std::string status_text(const RunOutcome& run) {
   if (run.exit_code == 0) return "finished";
@@ -55,18 +53,17 @@ std::string status_text(const RunOutcome& run) {
 std::string figure_rows(const CompareInputs& inputs, const Figure* begin, const Figure* end,
                         nlohmann::json& figures) {
   std::string text;
-  const nlohmann::json& reference = inputs.backends.front().run.folder.summary;
   for (const Figure* f = begin; f != end; ++f) {
     std::vector<std::string> cells{f->label};
-    const double ref = summary_number(reference, f->pointer);
+    const double ref = figure_of(inputs.backends.front().run, f->value);
     nlohmann::json entry;
     for (const CompareBackendRun& b : inputs.backends) {
-      const double value = summary_number(b.run.folder.summary, f->pointer);
+      const double value = figure_of(b.run, f->value);
       cells.push_back(number_text(value));
       entry[b.backend] = std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
     }
     for (std::size_t i = 1; i < inputs.backends.size(); ++i) {
-      const double value = summary_number(inputs.backends[i].run.folder.summary, f->pointer);
+      const double value = figure_of(inputs.backends[i].run, f->value);
       const double difference = value - ref;
       const double relative = ref != 0.0 ? difference / std::abs(ref) : NAN;
       cells.push_back(number_text(difference));
@@ -74,7 +71,7 @@ std::string figure_rows(const CompareInputs& inputs, const Figure* begin, const 
       entry["difference_" + inputs.backends[i].backend] = std::isnan(difference) ? nlohmann::json(nullptr)
                                                                                  : nlohmann::json(difference);
     }
-    figures[std::string(f->pointer).substr(1)] = entry;
+    figures[f->key] = entry;
     text += table_row(cells);
   }
   return text;
@@ -154,29 +151,31 @@ std::string seed_section(const CompareInputs& inputs, nlohmann::json& out) {
   for (std::size_t i = 1; i < inputs.backends.size(); ++i)
     header.push_back(inputs.backends[i].backend + " - " + reference.backend + " [95 % CI] (nu)");
   text += table_header(header);
-  const auto sample = [](const CompareBackendRun& b, const char* pointer) {
+  const auto sample = [](const CompareBackendRun& b, double (*value)(const RunSummary&)) {
     std::vector<double> values;
     for (const RunOutcome& run : b.seed_runs)
       if (run.exit_code == 0)
-        if (const double v = summary_number(run.folder.summary, pointer); !std::isnan(v)) values.push_back(v);
+        if (const double v = figure_of(run, value); !std::isnan(v)) values.push_back(v);
     return summarize(values);
   };
   std::vector<Figure> figures(std::begin(kResultFigures), std::end(kResultFigures));
-  figures.push_back({"/checks/plate_force_error", "plate force against P + W_P"});
-  figures.push_back({"/wall_time_s", "wall time (s)"});
+  figures.push_back({"checks/plate_force_error", "plate force against P + W_P", [](const RunSummary& s) {
+                       return s.checks ? s.checks->plate_force_error : kNotMeasured;
+                     }});
+  figures.push_back(kCostFigures[0]);
   for (const Figure& f : figures) {
     std::vector<std::string> cells{f.label};
-    const SampleSummary ref = sample(reference, f.pointer);
+    const SampleSummary ref = sample(reference, f.value);
     nlohmann::json entry;
     for (const CompareBackendRun& b : inputs.backends) {
-      const SampleSummary s = sample(b, f.pointer);
+      const SampleSummary s = sample(b, f.value);
       cells.push_back(s.count ? fmt::format("{} +- {} ({})", number_text(s.mean, 3), number_text(s.standard_deviation, 2),
                                             s.count)
                               : "-");
       entry[b.backend] = {{"n", s.count}, {"mean", s.mean}, {"sd", s.standard_deviation}};
     }
     for (std::size_t i = 1; i < inputs.backends.size(); ++i) {
-      const WelchDifference d = welch_difference(ref, sample(inputs.backends[i], f.pointer));
+      const WelchDifference d = welch_difference(ref, sample(inputs.backends[i], f.value));
       const bool differ = d.defined && std::abs(d.difference) > d.half_width;
       cells.push_back(d.defined ? fmt::format("{} [{}, {}] ({:.1f}){}", number_text(d.difference, 3),
                                               number_text(d.difference - d.half_width, 3),
@@ -187,7 +186,7 @@ std::string seed_section(const CompareInputs& inputs, nlohmann::json& out) {
           {"difference", d.difference}, {"half_width_95", d.defined ? nlohmann::json(d.half_width) : nlohmann::json(nullptr)},
           {"degrees_of_freedom", d.degrees_of_freedom}, {"differ", differ}};
     }
-    out[std::string(f.pointer).substr(1)] = entry;
+    out[f.key] = entry;
     text += table_row(cells);
   }
   text += "\nAbsent figures (-) are those an engine does not measure (docs/liggghts.md) or runs that failed.\n";
@@ -261,13 +260,15 @@ void write_compare_report(const std::filesystem::path& directory, const CompareI
   md += figure_rows(inputs, std::begin(kResultFigures), std::end(kResultFigures), json["figures"]);
   md += "\n## Cost\n\n" + table_header(header);
   md += figure_rows(inputs, std::begin(kCostFigures), std::end(kCostFigures), json["figures"]);
-  const double reference_time = summary_number(reference.run.folder.summary, "/wall_time_s");
-  const double reference_rate = summary_number(reference.run.folder.summary, "/sphere_steps_per_s");
+  const auto wall_time = [](const RunSummary& s) { return s.wall_time_s; };
+  const auto rate = [](const RunSummary& s) { return s.sphere_steps_per_s; };
+  const double reference_time = figure_of(reference.run, wall_time);
+  const double reference_rate = figure_of(reference.run, rate);
   md += "\n";
   for (std::size_t i = 1; i < inputs.backends.size(); ++i) {
     const CompareBackendRun& b = inputs.backends[i];
-    const double time_ratio = reference_time / summary_number(b.run.folder.summary, "/wall_time_s");
-    const double rate_ratio = summary_number(b.run.folder.summary, "/sphere_steps_per_s") / reference_rate;
+    const double time_ratio = reference_time / figure_of(b.run, wall_time);
+    const double rate_ratio = figure_of(b.run, rate) / reference_rate;
     const CurveDifference d = curve_difference(reference.run.folder.shear, b.run.folder.shear);
     md += fmt::format(
         "- {} against {}: speed ratio (wall time of {} / wall time of {}) {}; sphere-steps per second ratio {}; RMS "

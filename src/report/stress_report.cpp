@@ -26,21 +26,20 @@ nlohmann::json number_json(double value) { return std::isnan(value) ? nlohmann::
 
 StressFigures stress_figures(const StressCaseResult& result) {
   StressFigures f;
-  const nlohmann::json& summary = result.run.folder.summary;
-  f.finished = result.run.exit_code == 0 && result.run.folder.has_summary && !summary.value("interrupted", false);
+  f.finished = result.run.finished();
   f.nan = result.run.folder.series_has_nan || result.run.error_text.find("NaN") != std::string::npos;
-  f.max_overlap = summary_number(summary, "/max_overlap_ratio");
-  f.max_p99 = summary_number(summary, "/max_overlap_ratio_p99");
-  if (summary.is_object() && summary.contains("stages"))
-    for (const auto& [name, stage] : summary["stages"].items()) {
-      const double p99 = summary_number(stage, "/max_overlap_ratio_p99");
+  if (const std::optional<RunSummary>& summary = result.run.folder.summary) {
+    f.max_overlap = summary->max_overlap_ratio;
+    f.max_p99 = summary->max_overlap_ratio_p99.value_or(NAN);
+    for (const auto& [name, stage] : summary->stages) {
+      const double p99 = stage.max_overlap_ratio_p99;
       if (std::isfinite(p99)) f.max_p99 = std::isnan(f.max_p99) ? p99 : std::max(f.max_p99, p99);
     }
-  if (summary.is_object() && summary.contains("model_range"))
-    f.out_of_model_range = summary["model_range"].value("overlap_above_10_percent", false) ||
-                           summary["model_range"].value("max_overlap_above_10_percent", false);
-  f.mu_b_mean = summary_number(summary, "/mu_b_mean");
-  f.dilation_final = summary_number(summary, "/dilation_final");
+    f.out_of_model_range = summary->model_range.overlap_above_10_percent ||
+                           summary->model_range.max_overlap_above_10_percent;
+    f.mu_b_mean = summary->mu_b_mean;
+    f.dilation_final = summary->dilation_final;
+  }
   for (const protocol::ElementaryResult& r : result.elementary) {
     if (!r.finished) {
       ++f.elementary_failed;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "protocol/elementary_cases.h"
-#include "study/run_folder.h"
+#include "report/run_outcome.h"
 
 namespace shearbox::report {
 

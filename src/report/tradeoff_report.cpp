@@ -11,72 +11,9 @@
 #include "report/plot.h"
 
 namespace shearbox::report {
-namespace {
-
-struct Sample {
-  double mean = NAN, spread = NAN;
-};
-
-// Mean and sample standard deviation (n - 1) of the finite values; spread NaN below two.
-Sample sample_of(const std::vector<double>& values) {
-  std::vector<double> finite;
-  for (const double v : values)
-    if (std::isfinite(v)) finite.push_back(v);
-  Sample s;
-  if (finite.empty()) return s;
-  double sum = 0.0;
-  for (const double v : finite) sum += v;
-  s.mean = sum / static_cast<double>(finite.size());
-  if (finite.size() < 2) return s;
-  double squares = 0.0;
-  for (const double v : finite) squares += (v - s.mean) * (v - s.mean);
-  s.spread = std::sqrt(squares / static_cast<double>(finite.size() - 1));
-  return s;
-}
-
-std::vector<double> finished_values(const TradeoffSettingRuns& setting, const std::string& key) {
-  std::vector<double> values;
-  for (const RunOutcome& run : setting.runs)
-    if (run.exit_code == 0) values.push_back(summary_number(run.folder.summary, "/" + key));
-  return values;
-}
-
-}  // namespace
-
-std::vector<SettingAssessment> assess_tradeoff(const std::vector<TradeoffSettingRuns>& settings,
-                                               std::size_t reference) {
-  std::vector<Sample> reference_samples;
-  for (const char* metric : kTradeoffMetrics)
-    reference_samples.push_back(sample_of(finished_values(settings.at(reference), metric)));
-  std::vector<SettingAssessment> assessments;
-  for (const TradeoffSettingRuns& setting : settings) {
-    SettingAssessment a;
-    a.name = setting.setting.name;
-    a.backend = setting.setting.backend;
-    a.runs = static_cast<int>(setting.runs.size());
-    for (const RunOutcome& run : setting.runs) a.finished += run.exit_code == 0 ? 1 : 0;
-    a.wall_time_s = sample_of(finished_values(setting, "wall_time_s")).mean;
-    a.within_tolerance = a.finished == a.runs && a.runs > 0;
-    for (std::size_t m = 0; m < std::size(kTradeoffMetrics); ++m) {
-      const Sample s = sample_of(finished_values(setting, kTradeoffMetrics[m]));
-      const Sample& ref = reference_samples[m];
-      MetricError e;
-      e.mean = s.mean;
-      e.spread = s.spread;
-      e.error = std::abs(s.mean - ref.mean);
-      e.tolerance = std::max(std::isnan(ref.spread) ? 0.0 : ref.spread, kTradeoffRelativeTolerance * std::abs(ref.mean));
-      const double normalised = e.tolerance > 0.0 ? e.error / e.tolerance : NAN;
-      a.worst_normalised_error = std::isnan(normalised) ? NAN : std::max(a.worst_normalised_error, normalised);
-      if (!(e.error <= e.tolerance)) a.within_tolerance = false;  // NaN fails too
-      a.metrics.push_back(e);
-    }
-    assessments.push_back(a);
-  }
-  return assessments;
-}
 
 void write_tradeoff_report(const std::filesystem::path& directory, const TradeoffInputs& inputs) {
-  const std::vector<SettingAssessment> assessments = assess_tradeoff(inputs.settings, inputs.reference);
+  const std::vector<SettingAssessment>& assessments = inputs.assessments;
   const SettingAssessment& ref = assessments.at(inputs.reference);
   nlohmann::json json;
   json["scene"] = inputs.scene_path;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "study/run_folder.h"
+#include "report/run_outcome.h"
 
 namespace shearbox::report {
 
@@ -49,13 +49,11 @@ struct SettingAssessment {
   double worst_normalised_error = 0.0;  // max over metrics of error / tolerance
 };
 
-// The assessment of every setting against settings[reference].
-std::vector<SettingAssessment> assess_tradeoff(const std::vector<TradeoffSettingRuns>& settings, std::size_t reference);
-
 struct TradeoffInputs {
   std::string scene_path;
   std::string command_line;
   std::vector<TradeoffSettingRuns> settings;
+  std::vector<SettingAssessment> assessments;  // one per setting (study::assess_tradeoff)
   std::size_t reference = 0;
   std::vector<std::uint64_t> seeds;
   std::string float32_note;  // whether the single-precision executable was found

@@ -1,5 +1,7 @@
 #include "study/run_directory.h"
 
+#include "study/run_folder.h"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -9,12 +11,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 
-namespace shearbox::report {
+namespace shearbox::study {
 namespace {
 
 namespace fs = std::filesystem;
@@ -52,23 +53,11 @@ std::string holder_pid(int file) {
 }
 
 
-// summary.json says the run finished; an unreadable one (cut, not JSON, no such key) does not.
-bool summary_says_finished(const fs::path& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  const nlohmann::json summary = nlohmann::json::parse(text.str(), nullptr, false);
-  if (summary.is_discarded() || !summary.is_object()) return false;
-  const auto interrupted = summary.find("interrupted");
-  return interrupted != summary.end() && interrupted->is_boolean() && !interrupted->get<bool>();
-}
-
 }  // namespace
 
 RunFolderState run_folder_state(const std::string& directory) {
   const fs::path folder(directory);
-  if (fs::exists(folder / kSummaryFile) && summary_says_finished(folder / kSummaryFile))
-    return RunFolderState::finished;
+  if (run_finished(folder)) return RunFolderState::finished;
   for (const char* name : kRunFiles)
     if (fs::exists(folder / name)) return RunFolderState::unfinished;
   return RunFolderState::empty;
@@ -122,4 +111,4 @@ bool run_folder_locked(const std::string& directory) {
   return locked;
 }
 
-}  // namespace shearbox::report
+}  // namespace shearbox::study

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace shearbox::report {
+namespace shearbox::study {
 
 // One writer per run folder: an exclusive flock(2) on DIR/run.lock, held while the object lives
 // (the kernel drops it when the process ends, however it ends). The holder writes its pid into
@@ -45,4 +45,4 @@ void clear_run_files(const std::string& directory);
 inline constexpr const char* kCheckpointFile = "checkpoint.json";
 inline constexpr const char* kSummaryFile = "summary.json";
 
-}  // namespace shearbox::report
+}  // namespace shearbox::study

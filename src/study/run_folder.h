@@ -4,22 +4,28 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "report/shear_curve.h"
+#include "report/run_outcome.h"
 
-namespace shearbox::report {
+namespace shearbox::study {
 
-struct RunFolder {
-  std::filesystem::path directory;
-  bool has_summary = false;
-  nlohmann::json summary;  // summary.json (null when absent)
-  ShearCurve shear;        // empty without a series or before shear
-  std::int64_t series_rows = 0;  // every row of series.csv, all stages
-  bool series_has_nan = false;   // a cell of series.csv reads nan or inf
-};
+using report::RunFolder;
+using report::RunOutcome;
+
+// DIRECTORY/summary.json read through the summary's schema (report/run_summary.h); empty when it
+// is absent or not JSON.
+std::optional<report::RunSummary> read_summary(const std::filesystem::path& directory);
+
+// The one "is this run finished" check (README "The --out folder"): the folder holds a readable
+// summary.json with "interrupted": false.
+bool run_finished(const std::filesystem::path& directory);
+
+// The shear stage of DIRECTORY/series.csv (its complete rows with stage "shear"); empty without
+// the file or its columns stage, x_star, z_star, mu_b.
+report::ShearCurve read_shear_curve(const std::filesystem::path& directory);
 
 // Reads what there is: a missing file is an empty part, not an error.
 RunFolder read_run_folder(const std::filesystem::path& directory);
@@ -34,23 +40,8 @@ struct RunRequest {
   double time_limit_s = 0.0;            // 0 = none; past it the run is interrupted (exit 143)
 };
 
-struct RunOutcome {
-  int exit_code = -1;     // the run's (README "Exit codes"); -1 if a signal ended it
-  bool timed_out = false;
-  double wall_time_s = 0.0;  // of the process
-  std::string command;       // the command line, for reports
-  std::string error_text;    // its stderr (kept in OUT/stderr.txt too)
-  RunFolder folder;
-};
-
 // Runs `EXECUTABLE run SCENE --backend B --out OUT --force [--set ...] [ARGUMENTS]`, stdout and
 // stderr into OUT/stdout.txt and OUT/stderr.txt, and reads the folder back.
 RunOutcome run_shearbox(const RunRequest& request);
 
-// A number of a summary by JSON pointer ("/stages/shear/steps"), NaN when absent or not a number.
-double summary_number(const nlohmann::json& summary, const std::string& pointer);
-
-// A command line for a report: arguments with spaces or shell characters single-quoted.
-std::string shell_command(const std::vector<std::string>& argv);
-
-}  // namespace shearbox::report
+}  // namespace shearbox::study

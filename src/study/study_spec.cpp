@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-namespace shearbox::report {
+namespace shearbox::study {
 namespace {
 
 using scene::Json;
@@ -164,4 +164,4 @@ std::vector<StudyMember> expand_members(const StudySpec& study) {
   return members;
 }
 
-}  // namespace shearbox::report
+}  // namespace shearbox::study

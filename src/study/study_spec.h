@@ -29,7 +29,7 @@
 
 #include "scene/json_reader.h"
 
-namespace shearbox::report {
+namespace shearbox::study {
 
 // One point of the study: a value (JSON) for some of the study's axes.
 struct StudyPoint {
@@ -71,4 +71,4 @@ StudySpec parse_study(const std::string& json_text, const std::filesystem::path&
 // Points x packings, point-major: members[point * packings + k] has seed first_seed + k.
 std::vector<StudyMember> expand_members(const StudySpec& study);
 
-}  // namespace shearbox::report
+}  // namespace shearbox::study

@@ -9,23 +9,19 @@
 
 #include "report/atomic_file.h"
 #include "report/plot.h"
+#include "study/run_folder.h"
 
-namespace shearbox::report {
+namespace shearbox::study {
+
+using report::PlotCurve;
+using report::PlotSpec;
+using report::ShearCurve;
+
 namespace {
 
 namespace fs = std::filesystem;
 
 constexpr std::size_t kCurveSamples = 60;
-
-// y(x) by linear interpolation in a curve sorted by x (records in shear are, x* grows with time).
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  const auto upper = std::lower_bound(x.begin(), x.end(), at);
-  if (upper == x.begin()) return y.front();
-  if (upper == x.end()) return y.back();
-  const std::size_t i = static_cast<std::size_t>(upper - x.begin());
-  const double w = (at - x[i - 1]) / (x[i] - x[i - 1]);
-  return y[i - 1] + w * (y[i] - y[i - 1]);
-}
 
 std::string point_label(const StudySpec& study, std::size_t point) { return study.points[point].label(); }
 
@@ -59,7 +55,7 @@ std::vector<Figure> write_figures(const fs::path& directory, const StudySpec& st
       std::vector<ShearCurve> curves;
       for (std::size_t m = 0; m < members.size(); ++m)
         if (members[m].point == p && outcomes[m].figures)
-          curves.push_back(read_shear_curve(directory / "members" / members[m].name / "series.csv"));
+          curves.push_back(read_shear_curve(directory / "members" / members[m].name));
       const MeanCurve mean = mean_shear_curve(curves, kCurveSamples);
       if (mean.x_star.empty()) continue;
       const std::string label = point_label(study, p) + fmt::format(" (n={})", curves.size());
@@ -212,8 +208,10 @@ MeanCurve mean_shear_curve(const std::vector<ShearCurve>& curves, std::size_t sa
     const double x = end * static_cast<double>(i) / static_cast<double>(samples - 1);
     double mu_b = 0.0, z_star = 0.0;
     for (const auto& curve : curves) {
-      mu_b += interpolate(curve.x_star, curve.mu_b, x);
-      z_star += interpolate(curve.x_star, curve.z_star, x);
+      // Before a curve's first record its first value (the records start past x* = 0).
+      const double at = std::clamp(x, curve.x_star.front(), curve.x_star.back());
+      mu_b += report::interpolate(curve.x_star, curve.mu_b, at);
+      z_star += report::interpolate(curve.x_star, curve.z_star, at);
     }
     mean.x_star.push_back(x);
     mean.mu_b.push_back(mu_b / static_cast<double>(curves.size()));
@@ -271,7 +269,7 @@ void write_sweep_report(const fs::path& directory, const std::string& command, c
   for (const Figure& figure : figures) text += fmt::format("![{}]({})\n\n", figure.caption, figure.file);
   if (!problem.empty()) text += "Figures not drawn: " + problem + "\n";
   text += "\nPer member: `table.csv`; each member's run in `members/NAME/`, its output in `logs/NAME.log`.\n";
-  write_file_atomically((directory / "report.md").string(), text);
+  report::write_file_atomically((directory / "report.md").string(), text);
 }
 
-}  // namespace shearbox::report
+}  // namespace shearbox::study

@@ -5,48 +5,17 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "report/atomic_file.h"
+#include "study/csv_table.h"
+#include "study/run_directory.h"
+#include "study/run_folder.h"
 
-namespace shearbox::report {
+namespace shearbox::study {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
-  return cells;
-}
-
-std::size_t column_index(const std::vector<std::string>& header, const std::string& name, const fs::path& path) {
-  for (std::size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return i;
-  throw std::runtime_error(path.string() + ": no column \"" + name + "\"");
-}
-
-// Calls row(cells) for each shear-stage row of series.csv, with the indices of `names`.
-template <typename Row>
-void for_each_shear_row(const fs::path& series_csv, const std::vector<std::string>& names, Row&& row) {
-  std::ifstream file(series_csv);
-  if (!file) throw std::runtime_error("cannot read " + series_csv.string());
-  std::string line;
-  std::getline(file, line);
-  const std::vector<std::string> header = split_csv_line(line);
-  const std::size_t stage = column_index(header, "stage", series_csv);
-  std::vector<std::size_t> columns;
-  for (const auto& name : names) columns.push_back(column_index(header, name, series_csv));
-  std::vector<double> values(names.size());
-  while (std::getline(file, line)) {
-    const std::vector<std::string> cells = split_csv_line(line);
-    if (cells.size() != header.size() || cells[stage] != "shear") continue;  // a row being written
-    for (std::size_t i = 0; i < columns.size(); ++i) values[i] = std::stod(cells[columns[i]]);
-    row(values);
-  }
-}
 
 nlohmann::json read_json_file(const fs::path& path) {
   std::ifstream file(path);
@@ -81,61 +50,51 @@ const char* status_name(MemberStatus status) {
   return "not_run";
 }
 
-bool member_finished(const fs::path& member_directory) {
-  const fs::path summary = member_directory / "summary.json";
-  if (!fs::exists(summary)) return false;
-  try {
-    const nlohmann::json json = read_json_file(summary);
-    return json.contains("interrupted") && json["interrupted"].is_boolean() && !json["interrupted"].get<bool>();
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 MemberFigures read_member_figures(const fs::path& member_directory, const std::array<double, 2>& window,
                                   double area) {
-  const nlohmann::json summary = read_json_file(member_directory / "summary.json");
+  const std::optional<report::RunSummary> read = read_summary(member_directory);
+  if (!read) throw std::runtime_error("cannot read " + (member_directory / kSummaryFile).string());
+  const report::RunSummary& summary = *read;
   MemberFigures figures;
-  figures.mu_b_mean = summary.at("mu_b_mean").get<double>();
-  figures.mu_b_peak = summary.at("mu_b_peak").get<double>();
-  figures.x_star_at_peak = summary.at("x_star_at_peak").get<double>();
-  figures.dilation_final = summary.at("dilation_final").get<double>();
-  figures.packing_fraction = summary.at("packing_fraction").get<double>();
-  figures.max_overlap_ratio = summary.at("max_overlap_ratio").get<double>();
+  figures.mu_b_mean = summary.mu_b_mean;
+  figures.mu_b_peak = summary.mu_b_peak;
+  figures.x_star_at_peak = summary.x_star_at_peak;
+  figures.dilation_final = summary.dilation_final;
+  figures.packing_fraction = summary.packing_fraction;
+  figures.max_overlap_ratio = summary.max_overlap_ratio;
   // The figures of blocks a summary may lack (force chains of an interrupted run, the final
   // fabric likewise; every block the lab figures added, in a summary written before them): NaN then.
-  struct BlockFigure {
-    double MemberFigures::*field;
-    std::vector<const char*> path;  // keys from the summary's root
-  };
-  const BlockFigure block_figures[] = {
-      {&MemberFigures::strong_fraction, {"force_chains", "strong_fraction"}},
-      {&MemberFigures::tail_decay_rate, {"force_chains", "tail_decay_rate"}},
-      {&MemberFigures::mean_chain_bodies, {"force_chains", "mean_chain_bodies"}},
-      {&MemberFigures::longest_chain_span, {"force_chains", "longest_chain_span"}},
-      {&MemberFigures::tau_peak, {"lab", "tau_peak"}},
-      {&MemberFigures::sigma_peak, {"lab", "sigma_peak"}},
-      {&MemberFigures::phi_peak_deg, {"lab", "phi_peak_deg"}},
-      {&MemberFigures::shear_displacement_at_peak, {"lab", "shear_displacement_at_peak"}},
-      {&MemberFigures::tau_residual, {"lab", "tau_residual"}},
-      {&MemberFigures::sigma_residual, {"lab", "sigma_residual"}},
-      {&MemberFigures::phi_residual_deg, {"lab", "phi_residual_deg"}},
-      {&MemberFigures::psi_max_deg, {"lab", "psi_max_deg"}},
-      {&MemberFigures::fabric_anisotropy, {"fabric", "final", "anisotropy"}},
-      {&MemberFigures::coordination_per_clump, {"fabric", "final", "coordination_per_clump"}},
-  };
-  for (const BlockFigure& figure : block_figures) {
-    const nlohmann::json* value = &summary;
-    for (const char* key : figure.path) value = value && value->contains(key) ? &(*value)[key] : nullptr;
-    figures.*figure.field = value ? value->get<double>() : std::numeric_limits<double>::quiet_NaN();
-  }
+  const report::ForceChainsSummary chains = summary.force_chains.value_or(report::ForceChainsSummary{});
+  figures.strong_fraction = chains.strong_fraction;
+  figures.tail_decay_rate = chains.tail_decay_rate;
+  figures.mean_chain_bodies = chains.mean_chain_bodies;
+  figures.longest_chain_span = chains.longest_chain_span;
+  const report::LabSummary lab = summary.lab.value_or(report::LabSummary{});
+  figures.tau_peak = lab.tau_peak;
+  figures.sigma_peak = lab.sigma_peak;
+  figures.phi_peak_deg = lab.phi_peak_deg;
+  figures.shear_displacement_at_peak = lab.shear_displacement_at_peak;
+  figures.tau_residual = lab.tau_residual;
+  figures.sigma_residual = lab.sigma_residual;
+  figures.phi_residual_deg = lab.phi_residual_deg;
+  figures.psi_max_deg = lab.psi_max_deg;
+  const report::FabricSummary fabric =
+      summary.fabric && summary.fabric->final ? *summary.fabric->final : report::FabricSummary{};
+  figures.fabric_anisotropy = fabric.anisotropy;
+  figures.coordination_per_clump = fabric.coordination_per_clump;
+  const CsvTable series = read_csv(member_directory / "series.csv");
+  if (series.header.empty()) throw std::runtime_error("cannot read " + series.path.string());
+  const std::size_t stage = series.required_column("stage"), displacement = series.required_column("shear_displacement"),
+                    normal_force = series.required_column("F_N");
   double force_sum = 0.0;
   std::size_t records = 0;
-  for_each_shear_row(member_directory / "series.csv", {"shear_displacement", "F_N"}, [&](const std::vector<double>& v) {
-    if (v[0] < window[0] || v[0] > window[1]) return;
-    force_sum += v[1];
+  for (const auto& cells : series.rows) {
+    if (!series.complete(cells) || cells[stage] != "shear") continue;  // a row being written
+    const double x = csv_number(cells[displacement]);
+    if (x < window[0] || x > window[1]) continue;
+    force_sum += csv_number(cells[normal_force]);
     ++records;
-  });
+  }
   figures.normal_stress = records > 0 ? force_sum / static_cast<double>(records) / area : 0.0;
   return figures;
 }
@@ -143,7 +102,7 @@ MemberFigures read_member_figures(const fs::path& member_directory, const std::a
 void write_exit_record(const fs::path& path, const MemberOutcome& outcome) {
   const nlohmann::json record{{"exit_code", outcome.exit_code}, {"wall_time_s", outcome.wall_time_s},
                               {"status", status_name(outcome.status)}};
-  write_file_atomically(path.string(), record.dump(2) + "\n");
+  report::write_file_atomically(path.string(), record.dump(2) + "\n");
 }
 
 std::optional<MemberOutcome> read_exit_record(const fs::path& path) {
@@ -183,7 +142,7 @@ void write_sweep_table(const fs::path& path, const StudySpec& study, const std::
     }
     text += fmt::format(",{:.6g},{},{}\n", outcome.wall_time_s, outcome.exit_code, status_name(outcome.status));
   }
-  write_file_atomically(path.string(), text);
+  report::write_file_atomically(path.string(), text);
 }
 
 std::vector<PointAggregate> aggregate_points(const StudySpec& study, const std::vector<StudyMember>& members,
@@ -241,14 +200,4 @@ std::optional<MohrCoulombFit> fit_mohr_coulomb(const std::vector<double>& sigma,
   return fit;
 }
 
-ShearCurve read_shear_curve(const fs::path& series_csv) {
-  ShearCurve curve;
-  for_each_shear_row(series_csv, {"x_star", "mu_b", "z_star"}, [&](const std::vector<double>& v) {
-    curve.x_star.push_back(v[0]);
-    curve.mu_b.push_back(v[1]);
-    curve.z_star.push_back(v[2]);
-  });
-  return curve;
-}
-
-}  // namespace shearbox::report
+}  // namespace shearbox::study

@@ -11,7 +11,7 @@
 #include "report/shear_curve.h"
 #include "study/study_spec.h"
 
-namespace shearbox::report {
+namespace shearbox::study {
 
 // summary.json's figures of one direct-shear run (README "Outputs"), and the normal stress.
 struct MemberFigures {
@@ -43,9 +43,6 @@ struct MemberOutcome {
   double wall_time_s = 0.0;  // spawn to exit, as the sweep measured it
   std::optional<MemberFigures> figures;  // when finished
 };
-
-// The member's --out folder is finished iff it holds summary.json with "interrupted" false.
-bool member_finished(const std::filesystem::path& member_directory);
 
 // The figures of a finished member: summary.json, and series.csv for the normal stress over
 // the window [from, to] of shear displacement (m) on a box of `area` (m^2).
@@ -82,7 +79,4 @@ struct MohrCoulombFit {
 // Needs two distinct normal stresses; std::nullopt otherwise.
 std::optional<MohrCoulombFit> fit_mohr_coulomb(const std::vector<double>& sigma, const std::vector<double>& tau);
 
-// The shear stage of series.csv.
-ShearCurve read_shear_curve(const std::filesystem::path& series_csv);
-
-}  // namespace shearbox::report
+}  // namespace shearbox::study
