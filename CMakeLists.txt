@@ -168,8 +168,8 @@ target_compile_definitions(shearbox_speed PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_S
 # ---- MPI for `shearbox sweep` under mpirun (issue 7): optional; without it a sweep runs on one machine. ----
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  target_link_libraries(shearbox_cli PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(shearbox_cli PRIVATE SHEARBOX_HAVE_MPI=1)
+  target_link_libraries(shearbox_study PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(shearbox_study PRIVATE SHEARBOX_HAVE_MPI=1)  # study/sweep.cpp
   if(MPIEXEC_EXECUTABLE)
     # tests/sweep_test.cpp then also sweeps a tiny study on two ranks.
     target_compile_definitions(shearbox_tests PRIVATE SHEARBOX_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -55,6 +55,25 @@ TEST(CompareCommand, BadBackendIsBadInputNamingTheOption) {
   EXPECT_NE(result.err.find("--backends: unknown backend 'nope'"), std::string::npos) << result.err;
 }
 
+// compare, tradeoff and stress take the engine list the same way: one option, --backends, split
+// and checked by CLI11 before any work (run keeps --backend, one engine).
+TEST(BackendsOption, IsOneOptionCheckedTheSameWayByEveryCommand) {
+  const TempDirectory directory("backends_option");
+  const std::string out = " --out " + quoted((directory.path() / "out").string());
+  for (const std::string& command : {"compare " + kTiny, "tradeoff " + kTiny, "stress --scene " + kTiny}) {
+    const auto unknown = run_shearbox(command + " --backends dem,nope" + out, directory.path());
+    EXPECT_EQ(unknown.exit_code, 2) << command;
+    EXPECT_NE(unknown.err.find("--backends: unknown backend 'nope' (known: dem, bullet, liggghts)"), std::string::npos)
+        << command << ": " << unknown.err;
+    const auto twice = run_shearbox(command + " --backends dem,dem" + out, directory.path());
+    EXPECT_EQ(twice.exit_code, 2) << command;
+    EXPECT_NE(twice.err.find("--backends: 'dem' is given twice"), std::string::npos) << command << ": " << twice.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(directory.path() / "out"));  // refused before any work
+  const auto old_name = run_shearbox("tradeoff " + kTiny + " --backend dem" + out, directory.path());
+  EXPECT_EQ(old_name.exit_code, 2);
+}
+
 TEST(CompareReport, CurveDifferenceInterpolatesOverTheCommonRange) {
   // other = reference + 0.1 on mu_b, z* identical; the other curve covers only x* in [0.5, 2].
   report::ShearCurve reference{
@@ -110,7 +129,7 @@ TEST(TradeoffReport, NoiseFloorToleranceAndCheapestSetting) {
 TEST(TradeoffCommand, RunsEachSettingOnEverySeedAndNamesTheReference) {
   const TempDirectory directory("tradeoff");
   const auto out = directory.path() / "out";
-  const auto result = run_shearbox("tradeoff " + kTiny + " --backend dem --seeds 2 --reference-fraction 0.1 "
+  const auto result = run_shearbox("tradeoff " + kTiny + " --backends dem --seeds 2 --reference-fraction 0.1 "
                                    "--settings dem-f0.2 --out " + quoted(out.string()) + kShort,
                                    directory.path());
   ASSERT_EQ(result.exit_code, 0) << result.err;

@@ -1,5 +1,9 @@
 #include "cli/backends.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
@@ -10,6 +14,24 @@
 namespace shearbox::cli {
 
 std::vector<std::string> backend_names() { return {"dem", "bullet", "liggghts"}; }
+
+CLI::Option* add_backends_option(CLI::App& command, std::vector<std::string>& backends, const std::string& description) {
+  const CLI::Validator known(
+      [](std::string& name) {
+        const std::vector<std::string> names = backend_names();
+        if (std::find(names.begin(), names.end(), name) != names.end()) return std::string();
+        return fmt::format("unknown backend '{}' (known: {})", name, fmt::join(names, ", "));
+      },
+      "BACKEND");
+  return command.add_option("--backends", backends, description)->delimiter(',')->check(known)->capture_default_str();
+}
+
+void check_distinct_backends(const std::vector<std::string>& backends) {
+  for (std::size_t i = 0; i < backends.size(); ++i)
+    if (std::find(backends.begin(), backends.begin() + static_cast<std::ptrdiff_t>(i), backends[i]) !=
+        backends.begin() + static_cast<std::ptrdiff_t>(i))
+      throw std::invalid_argument(fmt::format("--backends: '{}' is given twice", backends[i]));
+}
 
 std::unique_ptr<protocol::Engine> make_engine(const std::string& backend, const protocol::WorldDefinition& world,
                                               const scene::SceneSpec& scene, int threads) {

@@ -8,6 +8,7 @@
 
 #include "cli/backends.h"
 #include "cli/commands.h"
+#include "study/scene_overrides.h"
 #include "protocol/direct_shear_setup.h"
 #include "protocol/step_counts.h"
 
@@ -25,7 +26,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   command->add_option("SCENE", options->scene_path, "Scene file (JSON)")->required();
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] {
-    const scene::SceneSpec scene = scene::load_scene(options->scene_path, to_overrides(options->overrides));
+    const scene::SceneSpec scene = scene::load_scene(options->scene_path, study::scene_overrides(options->overrides));
     if (scene.protocol.type == scene::ProtocolType::direct_shear) {
       const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
       protocol::check_step_counts(scene, make_engine("dem", world.built.world, scene, 1)->time_step());

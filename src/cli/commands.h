@@ -7,21 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene_parser.h"
+#include "study/exit_codes.h"
 
 namespace shearbox::cli {
 
 // Exit codes (README "Exit codes").
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitNumericalFailure = 3;
-// An exception no command expected (out of memory, a logic error): a bug, not bad input (70 is
-// EX_SOFTWARE of sysexits.h).
-inline constexpr int kExitInternalError = 70;
+using study::kExitBadInput;
+using study::kExitInternalError;
+using study::kExitNumericalFailure;
+using study::kExitOk;
 
-// Adds `--set POINTER=VALUE` (repeatable) to a subcommand.
+// Adds `--set POINTER=VALUE` (repeatable) to a subcommand (study::scene_overrides reads them).
 void add_override_option(CLI::App& command, std::vector<std::string>& overrides);
-std::vector<scene::Override> to_overrides(const std::vector<std::string>& texts);
 
 void add_check_command(CLI::App& app, int& exit_code);
 void add_clump_command(CLI::App& app, int& exit_code);

@@ -10,7 +10,6 @@
 
 #include "cli/backends.h"
 #include "cli/commands.h"
-#include "cli/interrupts.h"
 #include "liggghts/liggghts_backend.h"
 #include "protocol/direct_shear_setup.h"
 #include "protocol/free_protocol.h"
@@ -20,7 +19,9 @@
 #include "report/atomic_file.h"
 #include "report/output_writer.h"
 #include "report/run_checkpoint.h"
+#include "study/interrupts.h"
 #include "study/run_directory.h"
+#include "study/scene_overrides.h"
 #include "report/run_summary.h"
 #include "scene/json_reader.h"
 #include "scene/packing_state.h"
@@ -55,78 +56,16 @@ std::string checkpoint_path(const RunOptions& options) {
   return options.out_directory + "/" + study::kCheckpointFile;
 }
 
-// The checkpoint of an unfinished run in the folder, checked against this run; nullopt (the run
-// restarts, as said on stderr) when the run stopped before its first checkpoint.
-std::optional<report::RunCheckpoint> checkpoint_to_resume(const RunOptions& options, const scene::SceneSpec& scene) {
-  const std::string path = checkpoint_path(options);
-  if (!std::filesystem::exists(path)) {
-    std::fprintf(stderr, "--resume: %s holds no checkpoint: the run restarts from the beginning\n",
-                 options.out_directory.c_str());
-    return std::nullopt;
-  }
-  report::RunCheckpoint checkpoint;
-  try {
-    checkpoint = report::parse_run_checkpoint(scene::read_text_file(path, "checkpoint"));
-  } catch (const scene::SceneError& error) {
-    std::string reasons;
-    for (const auto& issue : error.issues()) reasons += "\n  " + issue.text();
-    throw std::invalid_argument("--resume: " + path + " is not a readable checkpoint (pass --force to start afresh):" +
-                                reasons);
-  }
-  const std::string hash = scene::scene_hash(scene);
-  if (checkpoint.scene_hash != hash)
-    throw std::invalid_argument("--resume: " + path + " is of another scene (scene_hash " + checkpoint.scene_hash +
-                                ", this one " + hash + "; the same file and --set options are needed), or pass --force");
-  if (checkpoint.backend != options.backend)
-    throw std::invalid_argument("--resume: " + path + " is of the " + checkpoint.backend + " backend, not " +
-                                options.backend + "; pass --backend " + checkpoint.backend + " or --force");
-  if (checkpoint.from_state != !options.from_state_path.empty())
-    throw std::invalid_argument(std::string("--resume: the run in ") + options.out_directory +
-                                (checkpoint.from_state ? " sheared a packing from --from-state; pass it again"
-                                                       : " grew its own packing; drop --from-state") +
-                                ", or pass --force");
-  if (options.vtk || options.vtk_contacts)
-    throw std::invalid_argument("--resume: the VTK series is not continued by a checkpoint; drop --vtk, or pass --force");
-  if (options.backend != "dem")
-    std::fprintf(stderr, "--resume: the %s backend continues only approximately (its contact impulses are not in the "
-                 "checkpoint)\n", options.backend.c_str());
-  return checkpoint;
-}
-
-// Locks the folder (one writer per folder, to the process's end: a second run, --resume or
-// --force on a live run's folder is refused naming the holder), then what it holds decides
-// whether the run goes ahead, continues, or is refused. Returns the lock, or nullptr when there
-// is nothing to do (--resume on a finished run).
+// Locks and prepares the --out folder (study/run_directory.h decides what it holds allows);
+// nullptr when there is nothing to do. `exact_resume`: the engine's capability.
 std::unique_ptr<study::RunFolderLock> prepare_out_directory(const RunOptions& options, const scene::SceneSpec& scene,
-                                                             std::optional<report::RunCheckpoint>& resume) {
-  const std::string& out = options.out_directory;
-  auto lock = std::make_unique<study::RunFolderLock>(out, "--out");
-  switch (study::run_folder_state(out)) {
-    case study::RunFolderState::finished:
-      if (options.resume) {
-        std::fprintf(stderr, "--resume: %s holds a finished run; nothing to do\n", out.c_str());
-        return nullptr;
-      }
-      if (!options.force)
-        throw std::invalid_argument("--out " + out + ": holds a finished run (summary.json); pass --force to overwrite it");
-      study::clear_run_files(out);
-      break;
-    case study::RunFolderState::unfinished:
-      if (options.resume) {
-        resume = checkpoint_to_resume(options, scene);
-        if (!resume) study::clear_run_files(out);
-      } else if (options.force) {
-        study::clear_run_files(out);
-      } else {
-        throw std::invalid_argument("--out " + out + ": holds an unfinished run (no summary.json, or one of an "
-                                    "interrupted run); pass --resume to continue it or --force to start afresh");
-      }
-      break;
-    case study::RunFolderState::empty:
-      if (options.resume) std::fprintf(stderr, "--resume: %s holds no run: starting one\n", out.c_str());
-      break;
-  }
-  return lock;
+                                                            bool exact_resume,
+                                                            std::optional<report::RunCheckpoint>& resume) {
+  const study::OutFolderRequest request{options.out_directory,          options.force,
+                                        options.resume,                 options.backend,
+                                        !options.from_state_path.empty(), options.vtk || options.vtk_contacts,
+                                        exact_resume};
+  return study::prepare_out_directory(request, scene::scene_hash(scene), resume);
 }
 
 // Each builds the world and the engine (every check that needs the time step is done), then
@@ -139,15 +78,15 @@ int run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) 
     protocol::insert_population(scene, p, to_region(*scene.particles[p].insertion_region), 1.0, random, built);
   const auto engine = make_engine(options.backend, built.world, scene, options.threads);
   std::optional<report::RunCheckpoint> no_checkpoint;
-  const auto lock = prepare_out_directory(options, scene, no_checkpoint);
+  const auto lock = prepare_out_directory(options, scene, engine->capabilities().exact_resume, no_checkpoint);
   if (!lock) return kExitOk;
   report::OutputWriter writer(options.out_directory, scene, built);
-  writer.set_stop_flag(&install_interrupt_handlers());
+  writer.set_stop_flag(&study::install_interrupt_handlers());
   if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
   const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
-  return result.interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
+  return result.interrupted ? study::interrupted_exit_code(study::install_interrupt_handlers().load()) : kExitOk;
 }
 
 int run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene,
@@ -157,7 +96,7 @@ int run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec&
   protocol::check_step_counts(scene, engine->time_step());
   protocol::DirectShearOptions shear_options = protocol::prepare_engine(*engine, world, scene);
   std::optional<report::RunCheckpoint> resumed;
-  const auto lock = prepare_out_directory(options, scene, resumed);
+  const auto lock = prepare_out_directory(options, scene, engine->capabilities().exact_resume, resumed);
   if (!lock) return kExitOk;
   const report::RunCheckpoint* resume = resumed ? &*resumed : nullptr;
   if (!options.save_state_path.empty())
@@ -166,7 +105,7 @@ int run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec&
                                     scene::print_packing_state(protocol::packing_state(loaded, world, scene, plate_velocity)));
     };
   report::OutputWriter writer(options.out_directory, scene, world.built, resume ? &resume->outputs : nullptr);
-  writer.set_stop_flag(&install_interrupt_handlers());
+  writer.set_stop_flag(&study::install_interrupt_handlers());
   if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
   const std::string hash = scene::scene_hash(scene);
   shear_options.checkpoint_every = options.checkpoint_every;
@@ -183,13 +122,13 @@ int run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec&
     std::fprintf(stderr, "interrupted: %s written; continue with --resume\n", checkpoint_path(options).c_str());
   else
     std::filesystem::remove(checkpoint_path(options));  // a finished run needs none
-  return result.interrupted ? interrupted_exit_code(install_interrupt_handlers().load()) : kExitOk;
+  return result.interrupted ? study::interrupted_exit_code(study::install_interrupt_handlers().load()) : kExitOk;
 }
 
 // The exit code.
 int run(const RunOptions& options) {
-  install_interrupt_handlers();  // from the start: a signal during the set-up stops the run at its first step
-  const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
+  study::install_interrupt_handlers();  // from the start: a signal during the set-up stops the run at its first step
+  const scene::SceneSpec scene = scene::load_scene(options.scene_path, study::scene_overrides(options.overrides));
   const bool state_options = !options.save_state_path.empty() || !options.from_state_path.empty();
   const bool free = scene.protocol.type == scene::ProtocolType::free;
   if (state_options && free)
@@ -201,8 +140,8 @@ int run(const RunOptions& options) {
                                              options.resume, options.checkpoint_every > 0.0,
                                              options.vtk || options.vtk_contacts},
                                      options.liggghts);
-    std::optional<report::RunCheckpoint> no_checkpoint;
-    const auto lock = prepare_out_directory(options, scene, no_checkpoint);
+    std::optional<report::RunCheckpoint> no_checkpoint;  // check_liggghts_request refuses --resume
+    const auto lock = prepare_out_directory(options, scene, false, no_checkpoint);
     if (!lock) return kExitOk;
     liggghts::run_liggghts_direct_shear(scene, options.out_directory, options.liggghts);
     return kExitOk;

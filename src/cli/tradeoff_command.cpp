@@ -1,168 +1,18 @@
-// `shearbox tradeoff SCENE --backend dem,bullet --out DIR`: each backend's accuracy knobs against
-// wall time, every setting on --seeds packings, errors against the finest DEM run and its noise
-// floor (report/tradeoff_report.h). Every run is a child `shearbox run` in DIR/runs/SETTING/seed-K;
-// the single-precision Bullet setting runs `shearbox-float32` when it is beside this executable.
-#include <fmt/format.h>
-
-#include <filesystem>
-#include <memory>
-
+// `shearbox tradeoff`: its options; the work is study/tradeoff.h.
 #include "cli/backends.h"
 #include "cli/commands.h"
-#include "report/subprocess.h"
-#include "report/tradeoff_report.h"
-#include "study/run_folder.h"
-#include "study/tradeoff_assessment.h"
+#include "study/tradeoff.h"
 
 namespace shearbox::cli {
-namespace {
-
-struct TradeoffOptions {
-  std::string scene_path;
-  std::string backends = "dem,bullet";
-  std::string out_directory;
-  int seeds = 3;
-  double reference_fraction = 0.02;
-  std::vector<std::string> only;  // setting names to run (the reference always runs)
-  int threads = 0;
-  double time_limit_s = 1800.0;
-  std::vector<std::string> overrides;
-};
-
-std::string fraction_override(double fraction) { return fmt::format("/numerics/dem/time_step_fraction={:g}", fraction); }
-
-// The knobs, each varied alone from the scene's values.
-std::vector<report::TradeoffSetting> all_settings(double reference_fraction, const scene::SceneSpec& scene) {
-  std::vector<report::TradeoffSetting> settings;
-  settings.push_back({fmt::format("dem-f{:g}", reference_fraction), "dem",
-                      fmt::format("time_step_fraction {:g} (reference)", reference_fraction),
-                      {fraction_override(reference_fraction)}, false});
-  for (const double fraction : {0.05, 0.1, 0.2, 0.4})
-    if (fraction != reference_fraction)
-      settings.push_back({fmt::format("dem-f{:g}", fraction), "dem", fmt::format("time_step_fraction {:g}", fraction),
-                          {fraction_override(fraction)}, false});
-  // The other knobs at the scene's own time steps, so that each differs from the default in one thing.
-  settings.push_back({"dem-linear", "dem", "linear contact law", {"/numerics/dem/contact_law=linear"}, false});
-  settings.push_back({"dem-paper-euler", "dem", "paper_euler rotation", {"/numerics/dem/rotation_scheme=paper_euler"},
-                      false});
-  settings.push_back({"bullet-default", "bullet", "the scene's Bullet numerics", {}, false});
-  const double bullet_step = scene.numerics.bullet.time_step;
-  for (const double factor : {0.5, 2.0}) {
-    const double step = factor * bullet_step;
-    settings.push_back({fmt::format("bullet-dt{:g}", step), "bullet", fmt::format("time_step {:g} s", step),
-                        {fmt::format("/numerics/bullet/time_step={:g}", step)}, false});
-  }
-  for (const int iterations : {5, 20, 50, 200})
-    if (iterations != scene.numerics.bullet.solver_iterations)
-      settings.push_back({fmt::format("bullet-it{}", iterations), "bullet", fmt::format("{} solver iterations", iterations),
-                          {fmt::format("/numerics/bullet/solver_iterations={}", iterations)}, false});
-  // The other contact model than the scene's.
-  if (scene.numerics.bullet.contact == scene::BulletContact::soft)
-    settings.push_back({"bullet-rigid", "bullet", "rigid contacts", {"/numerics/bullet/contact=rigid"}, false});
-  else
-    settings.push_back({"bullet-soft", "bullet", "soft contacts", {"/numerics/bullet/contact=soft"}, false});
-  settings.push_back({"bullet-float32", "bullet", "single precision (shearbox-float32)", {}, true});
-  return settings;
-}
-
-std::string command_line(const TradeoffOptions& options) {
-  std::vector<std::string> argv{"shearbox", "tradeoff", options.scene_path, "--backend", options.backends, "--out",
-                                options.out_directory, "--seeds", std::to_string(options.seeds)};
-  if (options.reference_fraction != 0.02)
-    argv.insert(argv.end(), {"--reference-fraction", fmt::format("{:g}", options.reference_fraction)});
-  if (!options.only.empty()) argv.insert(argv.end(), {"--settings", fmt::format("{}", fmt::join(options.only, ","))});
-  if (options.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(options.threads)});
-  for (const std::string& set : options.overrides) argv.insert(argv.end(), {"--set", set});
-  return report::shell_command(argv);
-}
-
-bool contains(const std::string& list, const std::string& name) {
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    if (list.substr(start, comma - start) == name) return true;
-    start = comma + 1;
-  }
-  return false;
-}
-
-int run_tradeoff(const TradeoffOptions& options) {
-  const scene::SceneSpec scene = scene::load_scene(options.scene_path, to_overrides(options.overrides));
-  if (scene.protocol.type != scene::ProtocolType::direct_shear)
-    throw std::invalid_argument("tradeoff: " + options.scene_path + ": /protocol/type must be \"direct_shear\"");
-  if (scene.numerics.dem.time_step)
-    throw std::invalid_argument("tradeoff: " + options.scene_path +
-                                ": /numerics/dem/time_step is set; the sweep sets time_step_fraction instead");
-  for (std::size_t start = 0; start <= options.backends.size();) {
-    const std::size_t comma = std::min(options.backends.find(',', start), options.backends.size());
-    const std::string name = options.backends.substr(start, comma - start);
-    const auto known = backend_names();
-    if (std::find(known.begin(), known.end(), name) == known.end())
-      throw std::invalid_argument(fmt::format("--backend: unknown backend '{}' (known: {})", name, fmt::join(known, ", ")));
-    start = comma + 1;
-  }
-  const std::vector<report::TradeoffSetting> settings = all_settings(options.reference_fraction, scene);
-  for (const std::string& name : options.only)
-    if (std::none_of(settings.begin(), settings.end(), [&](const auto& s) { return s.name == name; }))
-      throw std::invalid_argument("--settings: unknown setting '" + name + "'");
-
-  const std::filesystem::path executable = report::current_executable();
-  const std::filesystem::path float32 = executable.parent_path() / "shearbox-float32";
-  const bool has_float32 = std::filesystem::exists(float32);
-  report::TradeoffInputs inputs;
-  inputs.scene_path = options.scene_path;
-  inputs.command_line = command_line(options);
-  inputs.float32_note = has_float32 ? "Single precision: `" + float32.filename().string() +
-                                          "` found beside the executable; `bullet-float32` ran it."
-                                    : "Single precision: no `shearbox-float32` beside " + executable.string() +
-                                          "; `bullet-float32` was not run.";
-  for (int k = 1; k <= options.seeds; ++k) inputs.seeds.push_back(static_cast<std::uint64_t>(k));
-  const std::filesystem::path out = options.out_directory;
-  for (std::size_t i = 0; i < settings.size(); ++i) {
-    const report::TradeoffSetting& setting = settings[i];
-    const bool is_reference = i == 0;
-    if (!is_reference && !contains(options.backends, setting.backend)) continue;
-    if (!is_reference && !options.only.empty() &&
-        std::find(options.only.begin(), options.only.end(), setting.name) == options.only.end())
-      continue;
-    if (setting.float32 && !has_float32) continue;
-    report::TradeoffSettingRuns runs{setting, {}};
-    for (const std::uint64_t seed : inputs.seeds) {
-      study::RunRequest request;
-      request.executable = setting.float32 ? float32 : executable;
-      request.scene = options.scene_path;
-      request.backend = setting.backend;
-      request.out = out / "runs" / setting.name / fmt::format("seed-{}", seed);
-      request.overrides = options.overrides;
-      request.overrides.push_back(fmt::format("/seed={}", seed));
-      request.overrides.insert(request.overrides.end(), setting.overrides.begin(), setting.overrides.end());
-      if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
-      request.time_limit_s = options.time_limit_s;
-      std::fprintf(stderr, "tradeoff: %s seed %llu\n", setting.name.c_str(), static_cast<unsigned long long>(seed));
-      runs.runs.push_back(study::run_shearbox(request));
-      if (runs.runs.back().exit_code != 0)
-        std::fprintf(stderr, "tradeoff: %s seed %llu failed (exit %d): see %s/stderr.txt\n", setting.name.c_str(),
-                     static_cast<unsigned long long>(seed), runs.runs.back().exit_code, request.out.c_str());
-    }
-    inputs.settings.push_back(std::move(runs));
-  }
-  inputs.assessments = study::assess_tradeoff(inputs.settings, inputs.reference);
-  report::write_tradeoff_report(out, inputs);
-  std::fprintf(stderr, "tradeoff: %s written\n", (out / "report.md").c_str());
-  return kExitOk;
-}
-
-}  // namespace
 
 void add_tradeoff_command(CLI::App& app, int& exit_code) {
-  const auto options = std::make_shared<TradeoffOptions>();
+  const auto options = std::make_shared<study::TradeoffRequest>();
   CLI::App* command = app.add_subcommand(
       "tradeoff", "Sweep each backend's accuracy knobs on several packings: error against wall time");
   command->add_option("scene", options->scene_path, "Scene file (JSON, direct_shear protocol)")
       ->required()
       ->check(CLI::ExistingFile);
-  command->add_option("--backend", options->backends, "Backends to sweep, comma-separated (the DEM reference always runs)")
-      ->capture_default_str();
+  add_backends_option(*command, options->backends, "Backends to sweep, comma-separated (the DEM reference always runs)");
   command->add_option("--out", options->out_directory, "Output folder (report.md, runs/, charts)")->required();
   command->add_option("--seeds", options->seeds, "Packings per setting (scene seeds 1..N)")
       ->capture_default_str()
@@ -178,7 +28,10 @@ void add_tradeoff_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   add_override_option(*command, options->overrides);
-  command->callback([options, &exit_code] { exit_code = run_tradeoff(*options); });
+  command->callback([options, &exit_code] {
+    check_distinct_backends(options->backends);
+    exit_code = study::run_tradeoff(*options);
+  });
 }
 
 }  // namespace shearbox::cli

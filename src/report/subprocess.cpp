@@ -84,39 +84,51 @@ pid_t spawn_process(const std::vector<std::string>& argv, const ProcessOptions& 
   return child;
 }
 
-ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
-  const auto start = Clock::now();
-  const pid_t child = spawn_process(argv, options);
-  const std::string& program = argv.front();
-  const bool use_path = program.find('/') == std::string::npos;
-  ProcessResult result;
+RunningProcess start_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
+  RunningProcess process;
+  process.start = Clock::now();
+  process.pid = spawn_process(argv, options);
+  process.program = argv.front();
+  process.time_limit_s = options.time_limit_s;
+  return process;
+}
+
+std::optional<ProcessResult> poll_process(RunningProcess& process) {
   int status = 0;
-  bool terminated = false;
-  while (true) {
-    const pid_t done = waitpid(child, &status, options.time_limit_s > 0.0 ? WNOHANG : 0);
-    if (done == child) break;
-    if (done < 0 && errno != EINTR) throw std::runtime_error("waiting for " + program + ": " + std::strerror(errno));
-    if (options.time_limit_s <= 0.0) continue;
-    const double elapsed = seconds_since(start);
-    if (!terminated && elapsed > options.time_limit_s) {
-      kill(child, SIGTERM);  // shearbox stops after the step under way and writes its summary
-      terminated = true;
-      result.timed_out = true;
-    } else if (terminated && elapsed > options.time_limit_s + 10.0) {
-      kill(child, SIGKILL);
+  const pid_t done = waitpid(process.pid, &status, WNOHANG);
+  if (done < 0 && errno != EINTR)
+    throw std::runtime_error("waiting for " + process.program + ": " + std::strerror(errno));
+  if (done != process.pid) {
+    if (process.time_limit_s <= 0.0) return std::nullopt;
+    const double elapsed = seconds_since(process.start);
+    if (!process.terminated && elapsed > process.time_limit_s) {
+      kill(process.pid, SIGTERM);  // shearbox stops after the step under way and writes its summary
+      process.terminated = true;
+    } else if (process.terminated && elapsed > process.time_limit_s + 10.0) {
+      kill(process.pid, SIGKILL);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return std::nullopt;
   }
-  result.wall_time_s = seconds_since(start);
+  ProcessResult result;
+  result.timed_out = process.terminated;
+  result.wall_time_s = seconds_since(process.start);
   if (WIFEXITED(status)) {
     result.exit_code = WEXITSTATUS(status);
-    // posix_spawnp reports exec failures as exit code 127 of the child.
-    if (result.exit_code == 127 && use_path)
-      throw std::runtime_error("cannot start " + program + " (exit 127: not found? see scripts/setup.sh)");
+    // A child that cannot exec exits 127 (exec_in_child), as posix_spawnp's do.
+    if (result.exit_code == 127 && process.program.find('/') == std::string::npos)
+      throw std::runtime_error("cannot start " + process.program + " (exit 127: not found? see scripts/setup.sh)");
   } else if (WIFSIGNALED(status)) {
     result.signal = WTERMSIG(status);
   }
   return result;
+}
+
+ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
+  RunningProcess process = start_process(argv, options);
+  while (true) {
+    if (std::optional<ProcessResult> result = poll_process(process)) return *result;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 std::filesystem::path current_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }

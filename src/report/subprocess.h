@@ -4,7 +4,9 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +37,25 @@ struct ProcessResult {
 // std::runtime_error naming the program if it cannot be started.
 pid_t spawn_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
 
-// spawn_process, then waits for the child within the time limit.
+// A child started by start_process, with what its time limit needs.
+struct RunningProcess {
+  pid_t pid = 0;
+  std::string program;             // argv[0] as given
+  std::chrono::steady_clock::time_point start;
+  double time_limit_s = 0.0;       // 0 = none
+  bool terminated = false;         // SIGTERM sent at the time limit
+};
+
+// spawn_process, remembering the start and the time limit.
+RunningProcess start_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
+
+// Reaps the child if it has ended (without waiting), else applies its time limit (SIGTERM past
+// it, SIGKILL 10 s later) and returns nullopt. The one wait of every child: run_process and the
+// study layer's pool both poll with it. Throws std::runtime_error if waitpid fails, or (exit 127
+// of a program looked up in PATH) when the program could not be started.
+std::optional<ProcessResult> poll_process(RunningProcess& process);
+
+// start_process, then polls the child every 20 ms until it ends.
 // Throws std::runtime_error naming the program if it cannot be started (e.g. not installed).
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
 

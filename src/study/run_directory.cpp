@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdio>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +15,9 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+
+#include "scene/json_reader.h"
+#include "scene/scene_error.h"
 
 namespace shearbox::study {
 namespace {
@@ -52,6 +56,43 @@ std::string holder_pid(int file) {
   return pid.empty() ? std::string("unknown") : pid;
 }
 
+
+// The checkpoint of an unfinished run in the folder, checked against this run; nullopt (the run
+// restarts, as said on stderr) when the run stopped before its first checkpoint.
+std::optional<report::RunCheckpoint> checkpoint_to_resume(const OutFolderRequest& options, const std::string& hash) {
+  const std::string path = options.directory + "/" + kCheckpointFile;
+  if (!std::filesystem::exists(path)) {
+    std::fprintf(stderr, "--resume: %s holds no checkpoint: the run restarts from the beginning\n",
+                 options.directory.c_str());
+    return std::nullopt;
+  }
+  report::RunCheckpoint checkpoint;
+  try {
+    checkpoint = report::parse_run_checkpoint(scene::read_text_file(path, "checkpoint"));
+  } catch (const scene::SceneError& error) {
+    std::string reasons;
+    for (const auto& issue : error.issues()) reasons += "\n  " + issue.text();
+    throw std::invalid_argument("--resume: " + path + " is not a readable checkpoint (pass --force to start afresh):" +
+                                reasons);
+  }
+  if (checkpoint.scene_hash != hash)
+    throw std::invalid_argument("--resume: " + path + " is of another scene (scene_hash " + checkpoint.scene_hash +
+                                ", this one " + hash + "; the same file and --set options are needed), or pass --force");
+  if (checkpoint.backend != options.backend)
+    throw std::invalid_argument("--resume: " + path + " is of the " + checkpoint.backend + " backend, not " +
+                                options.backend + "; pass --backend " + checkpoint.backend + " or --force");
+  if (checkpoint.from_state != options.from_state)
+    throw std::invalid_argument(std::string("--resume: the run in ") + options.directory +
+                                (checkpoint.from_state ? " sheared a packing from --from-state; pass it again"
+                                                       : " grew its own packing; drop --from-state") +
+                                ", or pass --force");
+  if (options.vtk)
+    throw std::invalid_argument("--resume: the VTK series is not continued by a checkpoint; drop --vtk, or pass --force");
+  if (!options.exact_resume)
+    std::fprintf(stderr, "--resume: the %s backend continues only approximately (its contact impulses are not in the "
+                 "checkpoint)\n", options.backend.c_str());
+  return checkpoint;
+}
 
 }  // namespace
 
@@ -109,6 +150,38 @@ bool run_folder_locked(const std::string& directory) {
   const bool locked = ::flock(file, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(file);
   return locked;
+}
+
+std::unique_ptr<RunFolderLock> prepare_out_directory(const OutFolderRequest& options, const std::string& scene_hash,
+                                                     std::optional<report::RunCheckpoint>& resume) {
+  const std::string& out = options.directory;
+  auto lock = std::make_unique<RunFolderLock>(out, "--out");
+  switch (run_folder_state(out)) {
+    case RunFolderState::finished:
+      if (options.resume) {
+        std::fprintf(stderr, "--resume: %s holds a finished run; nothing to do\n", out.c_str());
+        return nullptr;
+      }
+      if (!options.force)
+        throw std::invalid_argument("--out " + out + ": holds a finished run (summary.json); pass --force to overwrite it");
+      clear_run_files(out);
+      break;
+    case RunFolderState::unfinished:
+      if (options.resume) {
+        resume = checkpoint_to_resume(options, scene_hash);
+        if (!resume) clear_run_files(out);
+      } else if (options.force) {
+        clear_run_files(out);
+      } else {
+        throw std::invalid_argument("--out " + out + ": holds an unfinished run (no summary.json, or one of an "
+                                    "interrupted run); pass --resume to continue it or --force to start afresh");
+      }
+      break;
+    case RunFolderState::empty:
+      if (options.resume) std::fprintf(stderr, "--resume: %s holds no run: starting one\n", out.c_str());
+      break;
+  }
+  return lock;
 }
 
 }  // namespace shearbox::study

@@ -7,7 +7,11 @@
 // --resume or --force; --force clears the run's own files (and only those) first.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
+
+#include "report/run_checkpoint.h"
 
 namespace shearbox::study {
 
@@ -43,6 +47,25 @@ RunFolderState run_folder_state(const std::string& directory);
 void clear_run_files(const std::string& directory);
 
 inline constexpr const char* kCheckpointFile = "checkpoint.json";
+
+struct OutFolderRequest {
+  std::string directory;     // --out
+  bool force = false;        // --force
+  bool resume = false;       // --resume
+  std::string backend;       // --backend of this run
+  bool from_state = false;   // --from-state given
+  bool vtk = false;          // --vtk or --vtk-contacts
+  bool exact_resume = false; // the engine's EngineCapabilities::exact_resume
+};
+
+// Locks the folder (one writer per folder, to the process's end: a second run, --resume or
+// --force on a live run's folder is refused naming the holder), then what it holds decides
+// whether the run goes ahead (afresh: the run's own files cleared), continues from the checkpoint
+// put in `resume`, or is refused (std::invalid_argument naming --out or --resume and the reason).
+// Returns the lock, or nullptr when there is nothing to do (--resume on a finished run).
+std::unique_ptr<RunFolderLock> prepare_out_directory(const OutFolderRequest& request, const std::string& scene_hash,
+                                                     std::optional<report::RunCheckpoint>& resume);
+
 inline constexpr const char* kSummaryFile = "summary.json";
 
 }  // namespace shearbox::study

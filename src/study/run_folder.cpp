@@ -5,6 +5,7 @@
 
 #include "report/subprocess.h"
 #include "study/csv_table.h"
+#include "study/process_pool.h"
 #include "study/run_directory.h"
 
 namespace shearbox::study {
@@ -83,7 +84,9 @@ RunOutcome run_shearbox(const RunRequest& request) {
   options.stdout_path = stream_base.string() + "stdout.txt";
   options.stderr_path = stream_base.string() + "stderr.txt";
   options.time_limit_s = request.time_limit_s;
-  const report::ProcessResult process = report::run_process(argv, options);
+  report::ProcessResult process;
+  run_pool({{"", argv, options}}, 1, nullptr,
+           {nullptr, [&process](std::size_t, const report::ProcessResult& result) { process = result; }});
 
   RunOutcome outcome;
   outcome.exit_code = process.exit_code;

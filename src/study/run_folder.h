@@ -30,6 +30,10 @@ report::ShearCurve read_shear_curve(const std::filesystem::path& directory);
 // Reads what there is: a missing file is an empty part, not an error.
 RunFolder read_run_folder(const std::filesystem::path& directory);
 
+// The backend that is a separate program (adapters/liggghts): `shearbox run` hands it the whole
+// run; it has no in-process Engine (no elementary cases) and cannot shear another engine's packing.
+inline constexpr const char* kLiggghtsBackend = "liggghts";
+
 struct RunRequest {
   std::filesystem::path executable;  // a shearbox executable
   std::string scene;                 // scene file

@@ -1,8 +1,8 @@
-#include "cli/interrupts.h"
+#include "study/interrupts.h"
 
 #include <csignal>
 
-namespace shearbox::cli {
+namespace shearbox::study {
 namespace {
 
 std::atomic<int> g_signal{0};  // lock-free, so the handler may write it
@@ -19,4 +19,4 @@ const std::atomic<int>& install_interrupt_handlers() {
   return g_signal;
 }
 
-}  // namespace shearbox::cli
+}  // namespace shearbox::study

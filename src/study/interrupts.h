@@ -4,7 +4,7 @@
 
 #include <atomic>
 
-namespace shearbox::cli {
+namespace shearbox::study {
 
 // Installs the handlers (once) and returns the flag they set: 0, or the signal's number.
 const std::atomic<int>& install_interrupt_handlers();
@@ -12,4 +12,4 @@ const std::atomic<int>& install_interrupt_handlers();
 // 128 + signal, the shell's convention (130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP).
 inline int interrupted_exit_code(int signal_number) { return 128 + signal_number; }
 
-}  // namespace shearbox::cli
+}  // namespace shearbox::study
