@@ -8,6 +8,7 @@
 #include "cli_test_support.h"
 #include "report/compare_report.h"
 #include "report/tradeoff_report.h"
+#include "study/tradeoff_assessment.h"
 
 namespace shearbox {
 namespace {
@@ -54,6 +55,25 @@ TEST(CompareCommand, BadBackendIsBadInputNamingTheOption) {
   EXPECT_NE(result.err.find("--backends: unknown backend 'nope'"), std::string::npos) << result.err;
 }
 
+// compare, tradeoff and stress take the engine list the same way: one option, --backends, split
+// and checked by CLI11 before any work (run keeps --backend, one engine).
+TEST(BackendsOption, IsOneOptionCheckedTheSameWayByEveryCommand) {
+  const TempDirectory directory("backends_option");
+  const std::string out = " --out " + quoted((directory.path() / "out").string());
+  for (const std::string& command : {"compare " + kTiny, "tradeoff " + kTiny, "stress --scene " + kTiny}) {
+    const auto unknown = run_shearbox(command + " --backends dem,nope" + out, directory.path());
+    EXPECT_EQ(unknown.exit_code, 2) << command;
+    EXPECT_NE(unknown.err.find("--backends: unknown backend 'nope' (known: dem, bullet, liggghts)"), std::string::npos)
+        << command << ": " << unknown.err;
+    const auto twice = run_shearbox(command + " --backends dem,dem" + out, directory.path());
+    EXPECT_EQ(twice.exit_code, 2) << command;
+    EXPECT_NE(twice.err.find("--backends: 'dem' is given twice"), std::string::npos) << command << ": " << twice.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(directory.path() / "out"));  // refused before any work
+  const auto old_name = run_shearbox("tradeoff " + kTiny + " --backend dem" + out, directory.path());
+  EXPECT_EQ(old_name.exit_code, 2);
+}
+
 TEST(CompareReport, CurveDifferenceInterpolatesOverTheCommonRange) {
   // other = reference + 0.1 on mu_b, z* identical; the other curve covers only x* in [0.5, 2].
   report::ShearCurve reference{
@@ -70,9 +90,9 @@ TEST(CompareReport, CurveDifferenceInterpolatesOverTheCommonRange) {
 report::RunOutcome fake_run(double mu_mean, double mu_peak, double dilation, double wall, int exit_code = 0) {
   report::RunOutcome run;
   run.exit_code = exit_code;
-  run.folder.has_summary = true;
-  run.folder.summary = {{"mu_b_mean", mu_mean}, {"mu_b_peak", mu_peak}, {"dilation_final", dilation},
-                        {"wall_time_s", wall}};
+  run.folder.summary = report::parse_run_summary({{"mu_b_mean", mu_mean}, {"mu_b_peak", mu_peak},
+                                                  {"dilation_final", dilation}, {"wall_time_s", wall},
+                                                  {"protocol", "direct_shear"}, {"interrupted", false}});
   return run;
 }
 
@@ -92,7 +112,7 @@ TEST(TradeoffReport, NoiseFloorToleranceAndCheapestSetting) {
   report::TradeoffSettingRuns failed{{"failed", "dem", "", {}, false},
                                      {fake_run(0.6, 1.0, 0.10, 0.5), fake_run(0.6, 1.0, 0.10, 0.5),
                                       fake_run(0.6, 1.0, 0.10, 0.5, 3)}};
-  const auto a = report::assess_tradeoff({reference, close, cheap, failed}, 0);
+  const auto a = study::assess_tradeoff({reference, close, cheap, failed}, 0);
   ASSERT_EQ(a.size(), 4u);
   EXPECT_NEAR(a[0].metrics[0].spread, 0.1, 1e-12);      // sample standard deviation of 0.5, 0.6, 0.7
   EXPECT_NEAR(a[0].metrics[0].tolerance, 0.1, 1e-12);   // the noise floor beats 5 % of 0.6
@@ -109,7 +129,7 @@ TEST(TradeoffReport, NoiseFloorToleranceAndCheapestSetting) {
 TEST(TradeoffCommand, RunsEachSettingOnEverySeedAndNamesTheReference) {
   const TempDirectory directory("tradeoff");
   const auto out = directory.path() / "out";
-  const auto result = run_shearbox("tradeoff " + kTiny + " --backend dem --seeds 2 --reference-fraction 0.1 "
+  const auto result = run_shearbox("tradeoff " + kTiny + " --backends dem --seeds 2 --reference-fraction 0.1 "
                                    "--settings dem-f0.2 --out " + quoted(out.string()) + kShort,
                                    directory.path());
   ASSERT_EQ(result.exit_code, 0) << result.err;

@@ -7,9 +7,13 @@
 // --resume or --force; --force clears the run's own files (and only those) first.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
 
-namespace shearbox::report {
+#include "report/run_checkpoint.h"
+
+namespace shearbox::study {
 
 // One writer per run folder: an exclusive flock(2) on DIR/run.lock, held while the object lives
 // (the kernel drops it when the process ends, however it ends). The holder writes its pid into
@@ -43,6 +47,25 @@ RunFolderState run_folder_state(const std::string& directory);
 void clear_run_files(const std::string& directory);
 
 inline constexpr const char* kCheckpointFile = "checkpoint.json";
+
+struct OutFolderRequest {
+  std::string directory;     // --out
+  bool force = false;        // --force
+  bool resume = false;       // --resume
+  std::string backend;       // --backend of this run
+  bool from_state = false;   // --from-state given
+  bool vtk = false;          // --vtk or --vtk-contacts
+  bool exact_resume = false; // the engine's EngineCapabilities::exact_resume
+};
+
+// Locks the folder (one writer per folder, to the process's end: a second run, --resume or
+// --force on a live run's folder is refused naming the holder), then what it holds decides
+// whether the run goes ahead (afresh: the run's own files cleared), continues from the checkpoint
+// put in `resume`, or is refused (std::invalid_argument naming --out or --resume and the reason).
+// Returns the lock, or nullptr when there is nothing to do (--resume on a finished run).
+std::unique_ptr<RunFolderLock> prepare_out_directory(const OutFolderRequest& request, const std::string& scene_hash,
+                                                     std::optional<report::RunCheckpoint>& resume);
+
 inline constexpr const char* kSummaryFile = "summary.json";
 
-}  // namespace shearbox::report
+}  // namespace shearbox::study
