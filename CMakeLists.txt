@@ -76,7 +76,7 @@ target_link_libraries(shearbox_bullet PRIVATE PkgConfig::BULLET)
 # Debian's `liggghts` as a separate process. It links no LIGGGHTS code (GPL at arm's length). Unlike
 # Bullet it is not an in-process engine: the deck runs the whole protocol, so the layer sits beside
 # the protocol and uses the report's writers for the same outputs (README "Architecture"). ----
-shearbox_layer(liggghts adapters/liggghts shearbox_report shearbox_protocol shearbox_dem)
+shearbox_layer(liggghts adapters/liggghts shearbox_report shearbox_protocol)
 target_compile_definitions(shearbox_liggghts PRIVATE
   SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
 
@@ -138,6 +138,8 @@ shearbox_layering_case(BulletCannotIncludeTheDem    bullet   dem/dem_model.h    
 shearbox_layering_case(ProtocolSeesTheCore          protocol core/engine.h             allowed)
 shearbox_layering_case(ProtocolCannotIncludeTheDem  protocol dem/dem_engine.h          forbidden)
 shearbox_layering_case(ReportCannotIncludeTheDem    report   dem/dem_engine.h          forbidden)
+shearbox_layering_case(LiggghtsSeesTheCore          liggghts core/time_step.h          allowed)
+shearbox_layering_case(LiggghtsCannotIncludeTheDem  liggghts dem/dem_engine.h          forbidden)
 
 # The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each): their own executable, so they
 # carry the `slow` label too. They need Debian's liggghts (scripts/setup.sh installs it).

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
+#include <stdexcept>
 
 namespace shearbox::core {
 namespace {
@@ -127,6 +129,19 @@ CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, cons
       consider(extremes[a], static_cast<int>(a), wall.material, true);
   }
   return result;
+}
+
+double chosen_time_step(const scene::DemNumerics& numerics, double limit) {
+  if (!numerics.time_step) return numerics.time_step_fraction.value_or(scene::kDefaultTimeStepFraction) * limit;
+  if (*numerics.time_step > limit && !numerics.force_time_step) {
+    std::ostringstream message;
+    message.precision(4);
+    message << "/numerics/dem/time_step: " << *numerics.time_step << " s is above the stability limit " << limit
+            << " s (README \"Time step\"); lower it, use time_step_fraction, "
+            << "or set /numerics/dem/force_time_step to true";
+    throw std::invalid_argument(message.str());
+  }
+  return *numerics.time_step;
 }
 
 }  // namespace shearbox::core

@@ -18,6 +18,7 @@
 
 #include "core/contact_parameters.h"
 #include "core/engine.h"
+#include "scene/scene_spec.h"
 
 namespace shearbox::core {
 
@@ -30,5 +31,11 @@ struct CriticalTimeStep {
 // interactions; reference_overlap of the smaller radius (the stiffness is taken there).
 CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, const ContactTable& contacts,
                                     double reference_overlap);
+
+// The step a soft-contact engine runs at, s: `numerics.time_step` if given (std::invalid_argument
+// naming /numerics/dem/time_step when it is above `limit` and force_time_step is false), else
+// time_step_fraction (default kDefaultTimeStepFraction) x `limit`. The DEM engine and the LIGGGHTS
+// deck both take their step from here, so they run at the same one.
+double chosen_time_step(const scene::DemNumerics& numerics, double limit);
 
 }  // namespace shearbox::core

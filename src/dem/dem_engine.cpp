@@ -269,19 +269,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   defined_radius_ = model_.sphere_radius;
   defined_offset_ = model_.sphere_offset;
   critical_step_ = core::critical_time_step(world, model_.contacts, model_.reference_overlap);
-  if (numerics.time_step) {
-    model_.time_step = *numerics.time_step;
-    if (model_.time_step > critical_step_.limit && !numerics.force_time_step) {
-      std::ostringstream message;
-      message.precision(4);
-      message << "/numerics/dem/time_step: " << model_.time_step << " s is above the stability limit "
-              << critical_step_.limit << " s (README \"Time step\"); lower it, use time_step_fraction, "
-              << "or set /numerics/dem/force_time_step to true";
-      throw std::invalid_argument(message.str());
-    }
-  } else {
-    model_.time_step = numerics.time_step_fraction.value_or(scene::kDefaultTimeStepFraction) * critical_step_.limit;
-  }
+  model_.time_step = core::chosen_time_step(numerics, critical_step_.limit);
   threads_ = numerics.threads > 0 ? numerics.threads : omp_get_max_threads();
 
   const auto body_count = world.bodies.size();
