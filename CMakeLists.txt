@@ -105,7 +105,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
-list(FILTER SHEARBOX_TEST_SOURCES EXCLUDE REGEX "liggghts_run_test\\.cpp$")
+list(FILTER SHEARBOX_TEST_SOURCES EXCLUDE REGEX "liggghts_(run|elementary)_test\\.cpp$")
 add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
 target_link_libraries(shearbox_tests PRIVATE shearbox_report shearbox_dem shearbox_bullet shearbox_liggghts GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_tests PRIVATE
@@ -141,14 +141,16 @@ shearbox_layering_case(ReportCannotIncludeTheDem    report   dem/dem_engine.h   
 shearbox_layering_case(LiggghtsSeesTheCore          liggghts core/time_step.h          allowed)
 shearbox_layering_case(LiggghtsCannotIncludeTheDem  liggghts dem/dem_engine.h          forbidden)
 
-# The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each): their own executable, so they
-# carry the `slow` label too. They need Debian's liggghts (scripts/setup.sh installs it).
-add_executable(shearbox_liggghts_tests tests/liggghts_run_test.cpp)
-target_link_libraries(shearbox_liggghts_tests PRIVATE shearbox_report GTest::gtest GTest::gtest_main)
+# The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each; tests/liggghts_elementary_test.cpp,
+# the elementary cases as decks): their own executable, so they carry the `slow` label too. They
+# need Debian's liggghts (scripts/setup.sh installs it).
+set(SHEARBOX_LIGGGHTS_TEST_SOURCES tests/liggghts_run_test.cpp tests/liggghts_elementary_test.cpp)
+add_executable(shearbox_liggghts_tests ${SHEARBOX_LIGGGHTS_TEST_SOURCES})
+target_link_libraries(shearbox_liggghts_tests PRIVATE shearbox_liggghts GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_liggghts_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_liggghts_tests shearbox)
-gtest_add_tests(TARGET shearbox_liggghts_tests SOURCES tests/liggghts_run_test.cpp TEST_LIST SHEARBOX_LIGGGHTS_TESTS)
+gtest_add_tests(TARGET shearbox_liggghts_tests SOURCES ${SHEARBOX_LIGGGHTS_TEST_SOURCES} TEST_LIST SHEARBOX_LIGGGHTS_TESTS)
 set_tests_properties(${SHEARBOX_LIGGGHTS_TESTS} PROPERTIES LABELS "unit;slow" TIMEOUT 900)
 
 file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)

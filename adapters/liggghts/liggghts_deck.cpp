@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <stdexcept>
 
-#include "core/restitution_damping.h"
+#include "liggghts/liggghts_materials.h"
 #include "protocol/shear_box.h"
 #include "protocol/world_builder.h"
 #include "scene/scene_parser.h"
@@ -16,9 +15,6 @@
 namespace shearbox::liggghts {
 namespace {
 
-// A rigid scene material becomes a very stiff LIGGGHTS one (LIGGGHTS has no rigid walls): this
-// many times the stiffest elastic material, which changes E* of a contact by about 1/factor.
-constexpr double kRigidStiffnessFactor = 1.0e4;
 // Bins of a uniform size distribution: one template per bin (LIGGGHTS draws from a discrete list).
 constexpr int kSizeBins = 5;
 // The servo plate's proportional gain: a load error of 1/kServoGain of the target moves it at
@@ -38,18 +34,6 @@ std::int64_t prime_seed(std::uint64_t seed, int k) {
   std::int64_t n = 100003 + static_cast<std::int64_t>(seed % 1000000) * 1000 + 37 * k;
   while (!is_prime(n)) ++n;
   return n;
-}
-
-// The coefficient LIGGGHTS must be given so that its closed-form damping equals the calibrated
-// one of the DEM (restitution_damping.h). LIGGGHTS's Hertz damping is gamma = -2 sqrt(5/6) beta
-// sqrt(S_n m*), beta = ln e / sqrt(ln^2 e + pi^2), the DEM's eta sqrt(S_n m*); with the force
-// clipped at zero (limitForce on) the DEM's eta gives the requested e, so
-//   beta = -eta / (2 sqrt(5/6)),  ln e_L = beta pi / sqrt(1 - beta^2).
-double liggghts_restitution(double restitution) {
-  const double eta = core::damping_for_restitution(scene::ContactLaw::hertz_mindlin, restitution);
-  const double beta = -eta / (2.0 * std::sqrt(5.0 / 6.0));
-  if (beta <= -1.0) throw std::invalid_argument("restitution: too small for LIGGGHTS's damping law");
-  return std::exp(beta * std::numbers::pi / std::sqrt(1.0 - beta * beta));
 }
 
 // A panel as two triangles, facing along its normal.
@@ -94,27 +78,6 @@ std::vector<SizeBin> size_bins(const scene::SizeDistribution& distribution) {
   return bins;
 }
 
-// A per-type-pair matrix of an interaction property, row by row, for fix property/global.
-template <class Value>
-std::string pair_matrix(const protocol::WorldDefinition& world, Value value) {
-  const std::size_t n = world.materials.size();
-  std::string text;
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = 0; b < n; ++b) {
-      double entry = 0.0;  // pairs that never touch (two rigid materials) get a neutral 0 / 1
-      bool found = false;
-      for (const auto& interaction : world.interactions)
-        if ((interaction.material_a == static_cast<int>(a) && interaction.material_b == static_cast<int>(b)) ||
-            (interaction.material_a == static_cast<int>(b) && interaction.material_b == static_cast<int>(a))) {
-          entry = value(interaction);
-          found = true;
-        }
-      if (!found) entry = value(protocol::InteractionDefinition{});
-      text += fmt::format(" {:.17g}", entry);
-    }
-  return text;
-}
-
 }  // namespace
 
 std::string force_record_file(const std::string& stage) { return "records/" + stage + "_forces.txt"; }
@@ -137,14 +100,6 @@ LiggghtsDeck write_liggghts_deck(const scene::SceneSpec& scene, const protocol::
   const auto steps = [&](double duration) { return std::max<std::int64_t>(1, std::llround(duration / time_step)); };
 
   // Materials: atom type = scene material index + 1.
-  double stiffest = 0.0;
-  for (const auto& material : definition.materials)
-    if (!material.rigid) stiffest = std::max(stiffest, material.youngs_modulus);
-  std::string youngs, poisson;
-  for (const auto& material : definition.materials) {
-    youngs += fmt::format(" {:.17g}", material.rigid ? kRigidStiffnessFactor * stiffest : material.youngs_modulus);
-    poisson += fmt::format(" {:.17g}", material.rigid ? 0.3 : material.poisson_ratio);
-  }
   const std::size_t types = definition.materials.size();
   const int particle_type = protocol::material_index(scene, population.material) + 1;
   const double density = definition.materials[static_cast<std::size_t>(particle_type - 1)].density;
@@ -232,17 +187,7 @@ LiggghtsDeck write_liggghts_deck(const scene::SceneSpec& scene, const protocol::
       "create_box {} domain\nneighbor {:.17g} bin\nneigh_modify delay 0\n",
       SHEARBOX_VERSION, scene::scene_hash(scene), -reach_x - margin, reach_x + margin, -0.5 * box.width - margin,
       0.5 * box.width + margin, levels.bottom - margin, std::max(upper_wall_top, column_top) + margin, types, skin);
-  s += "# materials (atom type = scene material); a rigid one is " + fmt::format("{:g}", kRigidStiffnessFactor) +
-       " times the stiffest\n";
-  s += "hard_particles yes\nfix m1 all property/global youngsModulus peratomtype" + youngs + "\n";
-  s += "fix m2 all property/global poissonsRatio peratomtype" + poisson + "\n";
-  s += fmt::format("fix m3 all property/global coefficientRestitution peratomtypepair {}{}\n", types,
-                   pair_matrix(definition, [](const protocol::InteractionDefinition& i) {
-                     return i.restitution > 0.0 ? liggghts_restitution(i.restitution) : 1.0;
-                   }));
-  s += fmt::format("fix m4 all property/global coefficientFriction peratomtypepair {}{}\n", types,
-                   pair_matrix(definition, [](const protocol::InteractionDefinition& i) { return i.friction; }));
-  s += "pair_style gran model hertz tangential history limitForce on\npair_coeff * *\n";
+  s += liggghts_contact_model(definition);
   s += fmt::format("timestep {:.17g}\n", time_step);
   s += fmt::format("fix gravity all gravity {:.17g} vector {:.17g} {:.17g} {:.17g}\n", g, g_direction.x(),
                    g_direction.y(), g_direction.z());

@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/elementary_runner.h"
 #include "core/engine.h"
+#include "liggghts/liggghts_elementary.h"
 #include "report/compare_report.h"
 #include "report/povray_snapshot.h"
 #include "report/subprocess.h"
@@ -147,11 +148,13 @@ int run_compare(const CompareOptions& options) {
       run.run = report::run_shearbox(request);
       note_failure(backend, run.run);
     }
-    if (backend == kLiggghtsBackend) {
-      std::fprintf(stderr, "compare: no elementary cases on liggghts (they need an in-process engine)\n");
-    } else if (!options.skip_elementary) {
+    if (!options.skip_elementary) {
       std::fprintf(stderr, "compare: elementary cases on %s\n", backend.c_str());
-      run.elementary = run_elementary_cases_on(backend, scene, protocol::ElementaryParameters{});
+      // LIGGGHTS runs each case as a deck of its own in DIR/runs/liggghts-elementary.
+      run.elementary = backend == kLiggghtsBackend
+                           ? liggghts::run_liggghts_elementary_cases({}, scene.numerics.dem, {},
+                                                                     out / "runs" / "liggghts-elementary")
+                           : run_elementary_cases_on(backend, scene, protocol::ElementaryParameters{});
     }
     inputs.backends.push_back(std::move(run));
   }

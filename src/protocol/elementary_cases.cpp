@@ -16,6 +16,8 @@ constexpr double kGravity = 9.81;  // m/s^2
 // The flat clump's centre of mass is D/4 above the plane and D/4 inside its outer feet (their
 // centres): it tips over rather than slides once tan theta > 1, whatever the friction.
 constexpr double kTippingTangent = 1.0;
+// The column is settled when its kinetic energy is below this fraction of W r (W its weight, r the radius).
+constexpr double kQuietFraction = 1e-6;
 
 // ---- worlds ----
 
@@ -74,52 +76,6 @@ WallDefinition plane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal
   return wall;
 }
 
-// ---- running ----
-
-// Records the largest overlap ratio of every step; stops the step call when `done` says so.
-class CaseHook : public StepHook {
- public:
-  std::function<bool(const Engine&)> done;
-  double max_overlap_ratio = 0.0;
-  bool finished_early = false;
-
-  bool after_step(Engine& engine) override {
-    max_overlap_ratio = std::max(max_overlap_ratio, engine.contact_statistics().max_overlap_ratio);
-    if (done && done(engine)) {
-      finished_early = true;
-      return false;
-    }
-    return true;
-  }
-};
-
-// Runs `body` (which builds and steps an engine, filling `result`), timing it and turning an
-// engine failure into an unfinished result.
-template <class Body>
-void run_case(ElementaryResult& result, Body&& body) {
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    body();
-  } catch (const std::exception& error) {
-    result.finished = false;
-    result.note = error.what();
-  }
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (result.finished) {
-    result.error = result.reference > 0.0 ? std::abs(result.measured - result.expected) / result.reference : NAN;
-    if (!std::isfinite(result.measured)) {
-      result.finished = false;
-      result.note = "the measured value is not finite";
-    }
-  }
-}
-
-void finish(ElementaryResult& result, const Engine& engine, const CaseHook& hook) {
-  result.steps = engine.steps_taken();
-  result.time_step = engine.time_step();
-  result.max_overlap_ratio = hook.max_overlap_ratio;
-}
-
 // Hertz's impact duration of a sphere on a rigid plane (Johnson ch. 11), s: the scale of the
 // simulated time a bounce needs.
 double hertz_duration(double radius, double mass, double effective_modulus, double speed) {
@@ -127,59 +83,40 @@ double hertz_duration(double radius, double mass, double effective_modulus, doub
   return 2.9432 * peak / speed;
 }
 
-struct Bounce {
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
-};
+// ---- the cases ----
 
-// A sphere starting 2 % of its radius above a rigid floor, moving at `velocity`, no gravity;
-// stepped until it has touched and left the floor (or 100 Hertz durations have passed).
-Bounce bounce_on_floor(const EngineFactory& make_engine, const ElementaryParameters& p, double friction,
-                       double restitution, const Eigen::Vector3d& velocity, ElementaryResult& result) {
+// A sphere starting 2 % of its radius above a rigid floor, moving at `velocity`, no gravity; it
+// runs until it has touched and left the floor, at most 100 Hertz durations.
+ElementaryCase bounce_case(ElementaryKind kind, const ElementaryParameters& p, double friction, double restitution,
+                           const Eigen::Vector3d& velocity) {
+  ElementaryCase c;
+  c.kind = kind;
   const double radius = 0.5 * p.diameter * p.alpha;
-  WorldDefinition world = base_world(p, friction, restitution);
-  world.gravity = Eigen::Vector3d::Zero();
+  c.world = base_world(p, friction, restitution);
+  c.world.gravity = Eigen::Vector3d::Zero();
   BodyDefinition ball = sphere_body(radius, p.density, {0.0, 0.0, 1.02 * radius});
   ball.velocity = velocity;
-  world.bodies = {ball};
-  world.walls = {plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), "floor")};
+  c.world.bodies = {ball};
+  c.world.walls = {plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), "floor")};
   const double modulus = p.youngs_modulus * p.alpha / (1.0 - p.poisson_ratio * p.poisson_ratio);
   const double speed = -velocity.z();
-  const double time_limit = 0.02 * radius / speed + 100.0 * hertz_duration(radius, ball.mass, modulus, speed);
-
-  const std::unique_ptr<Engine> engine = make_engine(world);
-  CaseHook hook;
-  bool touched = false;
-  hook.done = [&touched](const Engine& e) {
-    const bool in_contact = e.contact_statistics().contact_count > 0;
-    touched = touched || in_contact;
-    return touched && !in_contact && e.bodies().velocity[0].z() > 0.0;
-  };
-  engine->step(std::max<std::int64_t>(1, std::llround(time_limit / engine->time_step())), &hook);
-  finish(result, *engine, hook);
-  if (!hook.finished_early) result.note = "did not leave the floor within 100 contact durations";
-  return {engine->bodies().velocity[0], engine->bodies().angular_velocity[0]};
+  c.duration = 0.02 * radius / speed + 100.0 * hertz_duration(radius, ball.mass, modulus, speed);
+  return c;
 }
 
-std::vector<ElementaryResult> drop_cases(const EngineFactory& make_engine, const ElementaryParameters& p) {
-  std::vector<ElementaryResult> results;
+ElementaryCase drop_case(const ElementaryParameters& p, double e) {
   const double speed = 0.5 * std::sqrt(p.alpha);
-  for (const double e : p.drop_restitutions) {
-    ElementaryResult r;
-    r.name = fmt::format("drop e={:g}", e);
-    r.quantity = "restitution (rebound / approach speed)";
-    r.expected = e;
-    r.reference = e;
-    run_case(r, [&] {
-      const Bounce bounce = bounce_on_floor(make_engine, p, 0.0, e, {0.0, 0.0, -speed}, r);
-      r.measured = bounce.velocity.z() / speed;
-    });
-    results.push_back(r);
-  }
-  return results;
+  ElementaryCase c = bounce_case(ElementaryKind::drop, p, 0.0, e, {0.0, 0.0, -speed});
+  ElementaryResult r;
+  r.name = fmt::format("drop e={:g}", e);
+  r.quantity = "restitution (rebound / approach speed)";
+  r.expected = e;
+  r.reference = e;
+  c.rows = {r};
+  return c;
 }
 
-std::vector<ElementaryResult> oblique_cases(const EngineFactory& make_engine, const ElementaryParameters& p) {
+ElementaryCase oblique_case(const ElementaryParameters& p) {
   const double mu = p.impact_friction, e = p.impact_restitution;
   const double normal_speed = 0.5 * std::sqrt(p.alpha), tangential_speed = 2.0 * std::sqrt(p.alpha);
   const double radius = 0.5 * p.diameter * p.alpha;
@@ -198,50 +135,32 @@ std::vector<ElementaryResult> oblique_cases(const EngineFactory& make_engine, co
   speed_change.reference = change > 0.0 ? change : tangential_speed;
   spin_result.reference = spin > 0.0 ? spin : tangential_speed / radius;
   if (change == 0.0) speed_change.note = spin_result.note = "error relative to v_t (resp. v_t / r): expected 0";
-  Bounce bounce;
-  run_case(speed_change, [&] {
-    bounce = bounce_on_floor(make_engine, p, mu, e, {tangential_speed, 0.0, -normal_speed}, speed_change);
-    speed_change.measured = tangential_speed - bounce.velocity.x();
-  });
-  spin_result.steps = speed_change.steps;
-  spin_result.time_step = speed_change.time_step;
-  spin_result.max_overlap_ratio = speed_change.max_overlap_ratio;
-  spin_result.finished = speed_change.finished;
-  if (!speed_change.note.empty()) spin_result.note = speed_change.note;
-  spin_result.measured = bounce.angular_velocity.y();
-  if (spin_result.finished) spin_result.error = std::abs(spin_result.measured - spin) / spin_result.reference;
-  return {speed_change, spin_result};
+  ElementaryCase c = bounce_case(ElementaryKind::oblique, p, mu, e, {tangential_speed, 0.0, -normal_speed});
+  c.rows = {speed_change, spin_result};
+  return c;
 }
-
-struct InclineMotion {
-  double drift = 0.0;         // m along the slope over the window
-  double acceleration = 0.0;  // m/s^2 along the slope over the window
-};
 
 // The flat clump on the floor under gravity tilted by atan(tan_theta) about y (down-slope = +x):
 // settles for `settle` s, then its motion over the next `window` s.
-InclineMotion incline_motion(const EngineFactory& make_engine, const ElementaryParameters& p, double tan_theta,
-                             double settle, double window, ElementaryResult& result) {
+ElementaryCase incline_case(ElementaryKind kind, const ElementaryParameters& p, double tan_theta, double settle,
+                            double window) {
+  ElementaryCase c;
+  c.kind = kind;
   const double theta = std::atan(tan_theta);
-  WorldDefinition world = base_world(p, p.incline_friction, 0.5);
-  world.gravity = kGravity * Eigen::Vector3d(std::sin(theta), 0.0, -std::cos(theta));
-  world.bodies = {flat_square_clump(2.0 * p.diameter * p.alpha, p.density)};
-  world.walls = {plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), "floor")};
-  const std::unique_ptr<Engine> engine = make_engine(world);
-  CaseHook hook;
-  const double dt = engine->time_step();
-  engine->step(std::llround(settle / dt), &hook);
-  const double x1 = engine->bodies().position[0].x(), v1 = engine->bodies().velocity[0].x(), t1 = engine->time();
-  engine->step(std::llround(window / dt), &hook);
-  finish(result, *engine, hook);
-  return {engine->bodies().position[0].x() - x1, (engine->bodies().velocity[0].x() - v1) / (engine->time() - t1)};
+  c.world = base_world(p, p.incline_friction, 0.5);
+  c.world.gravity = kGravity * Eigen::Vector3d(std::sin(theta), 0.0, -std::cos(theta));
+  c.world.bodies = {flat_square_clump(2.0 * p.diameter * p.alpha, p.density)};
+  c.world.walls = {plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), "floor")};
+  c.settle = settle;
+  c.duration = window;
+  return c;
 }
 
-std::vector<ElementaryResult> incline_cases(const EngineFactory& make_engine, const ElementaryParameters& p) {
+std::vector<ElementaryCase> incline_cases(const ElementaryParameters& p) {
   const double mu = p.incline_friction;
   const double time_scale = std::sqrt(p.alpha);
   const double foot_radius = 0.5 * p.diameter * p.alpha;
-  std::vector<ElementaryResult> results;
+  std::vector<ElementaryCase> cases;
   if (mu > 0.0) {
     ElementaryResult stick;
     stick.name = fmt::format("incline mu={:g} tan={:g} (sticks)", mu, 0.8 * mu);
@@ -250,10 +169,9 @@ std::vector<ElementaryResult> incline_cases(const EngineFactory& make_engine, co
     stick.reference = foot_radius;
     stick.note = "error relative to the foot radius";
     if (0.8 * mu > kTippingTangent) stick.note += "; tan theta > 1: the clump tips over, the closed form does not apply";
-    run_case(stick, [&] {
-      stick.measured = incline_motion(make_engine, p, 0.8 * mu, 0.2 * time_scale, 0.3 * time_scale, stick).drift;
-    });
-    results.push_back(stick);
+    cases.push_back(
+        incline_case(ElementaryKind::incline_stick, p, 0.8 * mu, 0.2 * time_scale, 0.3 * time_scale));
+    cases.back().rows = {stick};
   }
   const double tan_theta = mu > 0.0 ? 1.5 * mu : 0.5;
   const double theta = std::atan(tan_theta);
@@ -263,83 +181,200 @@ std::vector<ElementaryResult> incline_cases(const EngineFactory& make_engine, co
   slide.expected = kGravity * (std::sin(theta) - mu * std::cos(theta));
   slide.reference = slide.expected;
   if (tan_theta > kTippingTangent) slide.note = "tan theta > 1: the clump tips over, the closed form does not apply";
-  run_case(slide, [&] {
-    slide.measured =
-        incline_motion(make_engine, p, tan_theta, 0.05 * time_scale, 0.2 * time_scale, slide).acceleration;
-  });
-  results.push_back(slide);
-  return results;
+  cases.push_back(incline_case(ElementaryKind::incline_slide, p, tan_theta, 0.05 * time_scale, 0.2 * time_scale));
+  cases.back().rows = {slide};
+  return cases;
 }
 
 // 36 spheres (3 x 3 x 4, jittered) dropped into a 7 r square column; settled until the kinetic
 // energy is below 1e-6 W r (or 0.5 s x alpha^(1/2)); the floor's pressure against W / A.
-ElementaryResult column_case(const EngineFactory& make_engine, const ElementaryParameters& p) {
+ElementaryCase column_case(const ElementaryParameters& p) {
+  ElementaryCase c;
+  c.kind = ElementaryKind::column;
   ElementaryResult r;
   r.name = fmt::format("column 36 spheres mu={:g} e={:g}", p.column_friction, p.column_restitution);
   r.quantity = "floor pressure (Pa)";
-  run_case(r, [&] {
-    const double radius = 0.5 * p.diameter * p.alpha;
-    const double width = 7.0 * radius;
-    WorldDefinition world = base_world(p, p.column_friction, p.column_restitution);
-    MaterialDefinition side;
-    side.name = "side";
-    side.rigid = true;
-    world.materials.push_back(side);
-    world.interactions.push_back({0, 2, 0.0, p.column_restitution});
-    world.walls = {plane({0, 0, 0}, Eigen::Vector3d::UnitZ(), "floor"), plane({0, 0, 0}, Eigen::Vector3d::UnitX(), "x-"),
-                   plane({width, 0, 0}, -Eigen::Vector3d::UnitX(), "x+"),
-                   plane({0, 0, 0}, Eigen::Vector3d::UnitY(), "y-"),
-                   plane({0, width, 0}, -Eigen::Vector3d::UnitY(), "y+")};
-    for (int w = 1; w < 5; ++w) world.walls[w].material = 2;
-    clump::Random random(7);
-    for (int layer = 0; layer < 4; ++layer)
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i)
-          world.bodies.push_back(sphere_body(radius, p.density,
-                                             radius * Eigen::Vector3d(1.1 + 2.3 * i + random.uniform(-0.1, 0.1),
-                                                                      1.1 + 2.3 * j + random.uniform(-0.1, 0.1),
-                                                                      1.2 + 2.3 * layer)));
-    double weight = 0.0;
-    for (const BodyDefinition& body : world.bodies) weight += body.mass * kGravity;
-    r.expected = weight / (width * width);
-    r.reference = r.expected;
+  const double radius = 0.5 * p.diameter * p.alpha;
+  const double width = 7.0 * radius;
+  WorldDefinition& world = c.world;
+  world = base_world(p, p.column_friction, p.column_restitution);
+  MaterialDefinition side;
+  side.name = "side";
+  side.rigid = true;
+  world.materials.push_back(side);
+  world.interactions.push_back({0, 2, 0.0, p.column_restitution});
+  world.walls = {plane({0, 0, 0}, Eigen::Vector3d::UnitZ(), "floor"), plane({0, 0, 0}, Eigen::Vector3d::UnitX(), "x-"),
+                 plane({width, 0, 0}, -Eigen::Vector3d::UnitX(), "x+"), plane({0, 0, 0}, Eigen::Vector3d::UnitY(), "y-"),
+                 plane({0, width, 0}, -Eigen::Vector3d::UnitY(), "y+")};
+  for (int w = 1; w < 5; ++w) world.walls[w].material = 2;
+  clump::Random random(7);
+  for (int layer = 0; layer < 4; ++layer)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        world.bodies.push_back(sphere_body(radius, p.density,
+                                           radius * Eigen::Vector3d(1.1 + 2.3 * i + random.uniform(-0.1, 0.1),
+                                                                    1.1 + 2.3 * j + random.uniform(-0.1, 0.1),
+                                                                    1.2 + 2.3 * layer)));
+  double weight = 0.0;
+  for (const BodyDefinition& body : world.bodies) weight += body.mass * kGravity;
+  c.floor_area = width * width;
+  r.expected = weight / c.floor_area;
+  r.reference = r.expected;
+  c.rows = {r};
+  c.quiet_energy = kQuietFraction * weight * radius;
+  c.duration = 0.5 * std::sqrt(p.alpha);
+  c.chunk = 1e-3 * std::sqrt(p.alpha);
+  return c;
+}
 
-    const std::unique_ptr<Engine> engine = make_engine(world);
-    CaseHook hook;
-    const double quiet = 1e-6 * weight * radius;
-    const double time_limit = 0.5 * std::sqrt(p.alpha);
-    auto kinetic_energy = [&] {
-      const BodyStateView s = engine->bodies();
-      double energy = 0.0;
-      for (std::size_t b = 0; b < s.position.size(); ++b) {
-        const Eigen::Vector3d w = s.orientation[b].conjugate() * s.angular_velocity[b];
-        energy += 0.5 * world.bodies[b].mass * s.velocity[b].squaredNorm() +
-                  0.5 * w.dot(world.bodies[b].principal_moments.cwiseProduct(w));
-      }
-      return energy;
-    };
-    const auto chunk = std::max<std::int64_t>(1, std::llround(1e-3 * std::sqrt(p.alpha) / engine->time_step()));
-    double energy = kinetic_energy();
-    while (engine->time() < time_limit) {
-      engine->step(chunk, &hook);
-      energy = kinetic_energy();
-      if (energy < quiet) break;
+// ---- running in process ----
+
+// Records the largest overlap ratio of every step; stops the step call when `done` says so.
+class CaseHook : public StepHook {
+ public:
+  std::function<bool(const Engine&)> done;
+  double max_overlap_ratio = 0.0;
+  bool finished_early = false;
+
+  bool after_step(Engine& engine) override {
+    max_overlap_ratio = std::max(max_overlap_ratio, engine.contact_statistics().max_overlap_ratio);
+    if (done && done(engine)) {
+      finished_early = true;
+      return false;
     }
-    finish(r, *engine, hook);
-    r.measured = -engine->wall_force(0).z() / (width * width);
-    if (energy >= quiet) r.note = fmt::format("not settled: kinetic energy {:.2e} W r at the end", energy / (weight * radius));
-  });
-  return r;
+    return true;
+  }
+};
+
+double kinetic_energy(const Engine& engine, const WorldDefinition& world) {
+  const BodyStateView s = engine.bodies();
+  double energy = 0.0;
+  for (std::size_t b = 0; b < s.position.size(); ++b) {
+    const Eigen::Vector3d w = s.orientation[b].conjugate() * s.angular_velocity[b];
+    energy += 0.5 * world.bodies[b].mass * s.velocity[b].squaredNorm() +
+              0.5 * w.dot(world.bodies[b].principal_moments.cwiseProduct(w));
+  }
+  return energy;
+}
+
+// Steps the case's engine as its kind says and returns what it saw.
+ElementaryObservation observe(Engine& engine, const ElementaryCase& c, CaseHook& hook) {
+  ElementaryObservation seen;
+  const double dt = engine.time_step();
+  switch (c.kind) {
+    case ElementaryKind::drop:
+    case ElementaryKind::oblique: {
+      bool touched = false;
+      hook.done = [&touched](const Engine& e) {
+        const bool in_contact = e.contact_statistics().contact_count > 0;
+        touched = touched || in_contact;
+        return touched && !in_contact && e.bodies().velocity[0].z() > 0.0;
+      };
+      engine.step(std::max<std::int64_t>(1, std::llround(c.duration / dt)), &hook);
+      seen.velocity = engine.bodies().velocity[0];
+      seen.angular_velocity = engine.bodies().angular_velocity[0];
+      seen.completed = hook.finished_early;
+      break;
+    }
+    case ElementaryKind::incline_stick:
+    case ElementaryKind::incline_slide: {
+      engine.step(std::llround(c.settle / dt), &hook);
+      const double x1 = engine.bodies().position[0].x(), v1 = engine.bodies().velocity[0].x(), t1 = engine.time();
+      engine.step(std::llround(c.duration / dt), &hook);
+      seen.drift = engine.bodies().position[0].x() - x1;
+      seen.acceleration = (engine.bodies().velocity[0].x() - v1) / (engine.time() - t1);
+      break;
+    }
+    case ElementaryKind::column: {
+      const auto chunk = std::max<std::int64_t>(1, std::llround(c.chunk / dt));
+      seen.kinetic_energy = kinetic_energy(engine, c.world);
+      while (engine.time() < c.duration) {
+        engine.step(chunk, &hook);
+        seen.kinetic_energy = kinetic_energy(engine, c.world);
+        if (seen.kinetic_energy < c.quiet_energy) break;
+      }
+      seen.floor_force_z = engine.wall_force(0).z();
+      seen.completed = seen.kinetic_energy < c.quiet_energy;
+      break;
+    }
+  }
+  return seen;
 }
 
 }  // namespace
 
+std::vector<ElementaryCase> elementary_cases(const ElementaryParameters& parameters) {
+  std::vector<ElementaryCase> cases;
+  for (const double e : parameters.drop_restitutions) cases.push_back(drop_case(parameters, e));
+  cases.push_back(oblique_case(parameters));
+  for (ElementaryCase& c : incline_cases(parameters)) cases.push_back(std::move(c));
+  cases.push_back(column_case(parameters));
+  return cases;
+}
+
+void set_measured(ElementaryCase& c, const ElementaryObservation& seen) {
+  std::vector<ElementaryResult>& rows = c.rows;
+  switch (c.kind) {
+    case ElementaryKind::drop:
+      rows[0].measured = seen.velocity.z() / -c.world.bodies[0].velocity.z();
+      break;
+    case ElementaryKind::oblique:
+      rows[0].measured = c.world.bodies[0].velocity.x() - seen.velocity.x();
+      rows[1].measured = seen.angular_velocity.y();
+      break;
+    case ElementaryKind::incline_stick:
+      rows[0].measured = seen.drift;
+      break;
+    case ElementaryKind::incline_slide:
+      rows[0].measured = seen.acceleration;
+      break;
+    case ElementaryKind::column: {
+      rows[0].measured = -seen.floor_force_z / c.floor_area;
+      if (!seen.completed)
+        rows[0].note = fmt::format("not settled: kinetic energy {:.2e} W r at the end",
+                                   kQuietFraction * seen.kinetic_energy / c.quiet_energy);
+      break;
+    }
+  }
+  if (!seen.completed && (c.kind == ElementaryKind::drop || c.kind == ElementaryKind::oblique))
+    for (ElementaryResult& r : rows) r.note = "did not leave the floor within 100 contact durations";
+  for (ElementaryResult& r : rows) {
+    if (!r.finished) continue;
+    r.error = r.reference > 0.0 ? std::abs(r.measured - r.expected) / r.reference : NAN;
+    if (!std::isfinite(r.measured)) {
+      r.finished = false;
+      r.note = "the measured value is not finite";
+    }
+  }
+}
+
 std::vector<ElementaryResult> run_elementary_cases(const EngineFactory& make_engine,
                                                    const ElementaryParameters& parameters) {
-  std::vector<ElementaryResult> results = drop_cases(make_engine, parameters);
-  for (auto&& cases : {oblique_cases(make_engine, parameters), incline_cases(make_engine, parameters)})
-    results.insert(results.end(), cases.begin(), cases.end());
-  results.push_back(column_case(make_engine, parameters));
+  std::vector<ElementaryResult> results;
+  for (ElementaryCase& c : elementary_cases(parameters)) {
+    const auto start = std::chrono::steady_clock::now();
+    CaseHook hook;
+    try {
+      const std::unique_ptr<Engine> engine = make_engine(c.world);
+      const ElementaryObservation seen = observe(*engine, c, hook);
+      for (ElementaryResult& r : c.rows) {
+        r.steps = engine->steps_taken();
+        r.time_step = engine->time_step();
+        r.max_overlap_ratio = hook.max_overlap_ratio;
+      }
+      set_measured(c, seen);
+    } catch (const std::exception& error) {
+      for (ElementaryResult& r : c.rows) {
+        r.finished = false;
+        r.note = error.what();
+      }
+    }
+    const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (ElementaryResult& r : c.rows) {
+      r.wall_time_s = wall_time;
+      results.push_back(r);
+    }
+  }
   return results;
 }
 

@@ -57,6 +57,48 @@ struct ElementaryResult {
   double max_overlap_ratio = 0.0;  // largest overlap / smaller radius over the case
 };
 
+// One case as data: its world at the start, how long it runs, and the rows it reports with their
+// closed forms. The in-process runner (run_elementary_cases) and LIGGGHTS's decks
+// (adapters/liggghts/liggghts_elementary.h) run these same set-ups and score what they observed
+// through set_measured, so the closed forms and the measures are written once.
+enum class ElementaryKind {
+  drop,           // body 0 bounces on wall 0 (no gravity) until it has left it, at most `duration`
+  oblique,        // the same with a tangential speed; two rows: loss of tangential speed, spin about y
+  incline_stick,  // settle for `settle`, then body 0's drift along x over `duration`
+  incline_slide,  // settle for `settle`, then body 0's mean acceleration along x over `duration`
+  column,         // stepped in chunks of `chunk` until the kinetic energy is below `quiet_energy`
+                  // (at most `duration`); the pressure on wall 0 (the floor)
+};
+
+struct ElementaryCase {
+  ElementaryKind kind = ElementaryKind::drop;
+  WorldDefinition world;
+  std::vector<ElementaryResult> rows;  // name, quantity, expected, reference, note; measured by set_measured
+  double settle = 0.0;                 // s, incline: before the window
+  double duration = 0.0;               // s: the time limit (drop, oblique, column) or the window (incline)
+  double chunk = 0.0;                  // s, column: how often the kinetic energy is checked
+  double quiet_energy = 0.0;           // J, column: settled below this kinetic energy
+  double floor_area = 0.0;             // m^2, column: the floor pressure is -F_z / floor_area
+};
+
+// The cases in the order above, with their closed forms.
+std::vector<ElementaryCase> elementary_cases(const ElementaryParameters& parameters);
+
+// What an engine saw in a case (the fields its kind uses).
+struct ElementaryObservation {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // m/s, body 0 at the end (drop, oblique)
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, body 0 at the end, world frame (oblique)
+  double drift = 0.0;                                          // m, body 0 along x over the window (incline)
+  double acceleration = 0.0;                                   // m/s^2, body 0 along x over the window (incline)
+  double floor_force_z = 0.0;                                  // N, wall 0's force along z at the end (column)
+  double kinetic_energy = 0.0;                                 // J, at the end (column)
+  bool completed = true;  // drop, oblique: left the floor within `duration`; column: settled
+};
+
+// Fills the rows' measured values, errors and notes from the observation; a non-finite measured
+// value leaves its row unfinished. Rows already unfinished (the engine failed) are left as they are.
+void set_measured(ElementaryCase& elementary_case, const ElementaryObservation& observation);
+
 // Every case for one engine, in the order above. Never throws for an engine failure: the case
 // is reported unfinished.
 std::vector<ElementaryResult> run_elementary_cases(const EngineFactory& make_engine,
