@@ -191,9 +191,10 @@ CaseDeck case_deck(const protocol::ElementaryCase& c, const scene::DemNumerics& 
            "variable energy equal c_ke+c_rotation\nvariable floor_z equal -c_floor\n"
            "thermo_style custom step time atoms v_energy v_floor_z\nthermo_modify lost ignore norm no\nthermo 0\n"
            "run 0\n";
-      // As the in-process loop: while t < duration, a chunk, then stop once quiet.
+      // As the in-process loop: while t < duration, a chunk, then stop once quiet. `pre no post
+      // no`: the chunks continue one run without LIGGGHTS's set-up and statistics each time.
       s += fmt::format(
-          "label chunk\nif \"${{now}} >= {:.17g}\" then \"jump SELF settled\"\nrun {}\n"
+          "label chunk\nif \"${{now}} >= {:.17g}\" then \"jump SELF settled\"\nrun {} pre no post no\n"
           "if \"${{energy}} < {:.17g}\" then \"jump SELF settled\"\njump SELF chunk\nlabel settled\n",
           c.duration, std::max<std::int64_t>(1, steps(c.chunk)), c.quiet_energy);
       s += "print \"shearbox-observe ${floor_z} ${energy} ${step_now}\"\n";
