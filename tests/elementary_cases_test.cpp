@@ -8,6 +8,7 @@
 #include "bullet/bullet_engine.h"
 #include "dem/dem_engine.h"
 #include "protocol/elementary_cases.h"
+#include "elementary_tolerance.h"
 
 namespace shearbox {
 namespace {
@@ -33,13 +34,7 @@ std::vector<protocol::ElementaryResult> run_on(const std::string& backend, const
   return results;
 }
 
-// Tolerance of a case by the start of its name.
-double tolerance(const std::string& name, const std::vector<std::pair<std::string, double>>& table) {
-  for (const auto& [prefix, bound] : table)
-    if (name.rfind(prefix, 0) == 0) return bound;
-  ADD_FAILURE() << "no tolerance for " << name;
-  return 0.0;
-}
+using testing_support::elementary_tolerance;
 
 TEST(ElementaryCases, DemMeetsTheClosedForms) {
   const auto results = run_on("dem", {});
@@ -52,7 +47,7 @@ TEST(ElementaryCases, DemMeetsTheClosedForms) {
       {"drop", 0.04}, {"oblique", 0.02}, {"incline mu=0.5 tan=0.4", 1e-3}, {"incline", 0.02}, {"column", 0.005}};
   for (const auto& r : results) {
     EXPECT_TRUE(r.finished) << r.name << ": " << r.note;
-    EXPECT_LT(r.error, tolerance(r.name, table)) << r.name << " " << r.quantity << ": measured " << r.measured
+    EXPECT_LT(r.error, elementary_tolerance(r.name, table)) << r.name << " " << r.quantity << ": measured " << r.measured
                                                  << ", expected " << r.expected;
     EXPECT_GT(r.steps, 0);
   }
@@ -67,7 +62,7 @@ TEST(ElementaryCases, BulletMeetsTheClosedForms) {
       {"drop", 1e-6}, {"oblique", 0.05}, {"incline mu=0.5 tan=0.4", 1e-2}, {"incline", 0.03}, {"column", 0.06}};
   for (const auto& r : results) {
     EXPECT_TRUE(r.finished) << r.name << ": " << r.note;
-    EXPECT_LT(r.error, tolerance(r.name, table)) << r.name << " " << r.quantity << ": measured " << r.measured
+    EXPECT_LT(r.error, elementary_tolerance(r.name, table)) << r.name << " " << r.quantity << ": measured " << r.measured
                                                  << ", expected " << r.expected;
   }
 }

@@ -8,17 +8,12 @@
 
 #include "cli_test_support.h"
 #include "liggghts/liggghts_elementary.h"
+#include "elementary_tolerance.h"
 
 namespace shearbox {
 namespace {
 
-// Tolerance of a case by the start of its name.
-double tolerance(const std::string& name, const std::vector<std::pair<std::string, double>>& table) {
-  for (const auto& [prefix, bound] : table)
-    if (name.rfind(prefix, 0) == 0) return bound;
-  ADD_FAILURE() << "no tolerance for " << name;
-  return 0.0;
-}
+using testing_support::elementary_tolerance;
 
 TEST(LiggghtsElementary, EveryCaseMeetsItsClosedForm) {
   testing_support::TempDirectory scratch("liggghts_elementary");
@@ -38,7 +33,7 @@ TEST(LiggghtsElementary, EveryCaseMeetsItsClosedForm) {
                 r.name.c_str(), r.quantity.c_str(), r.expected, r.measured, r.error, static_cast<long long>(r.steps),
                 r.note.c_str());
     EXPECT_TRUE(r.finished) << r.name << ": " << r.note;
-    EXPECT_LT(r.error, tolerance(r.name, table)) << r.name << " " << r.quantity << ": measured " << r.measured
+    EXPECT_LT(r.error, elementary_tolerance(r.name, table)) << r.name << " " << r.quantity << ": measured " << r.measured
                                                  << ", expected " << r.expected;
     EXPECT_GT(r.steps, 0) << r.name;
     EXPECT_TRUE(std::isnan(r.max_overlap_ratio)) << r.name << ": not measured on LIGGGHTS, so absent";
