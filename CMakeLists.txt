@@ -77,7 +77,7 @@ target_link_libraries(shearbox_bullet PRIVATE PkgConfig::BULLET)
 # Debian's `liggghts` as a separate process. It links no LIGGGHTS code (GPL at arm's length). Unlike
 # Bullet it is not an in-process engine: the deck runs the whole protocol, so the layer sits beside
 # the protocol and uses the report's writers for the same outputs (README "Architecture"). ----
-shearbox_layer(liggghts adapters/liggghts shearbox_report shearbox_protocol shearbox_dem)
+shearbox_layer(liggghts adapters/liggghts shearbox_report shearbox_protocol)
 target_compile_definitions(shearbox_liggghts PRIVATE
   SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
 
@@ -106,7 +106,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 file(GLOB SHEARBOX_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
-list(FILTER SHEARBOX_TEST_SOURCES EXCLUDE REGEX "liggghts_run_test\\.cpp$")
+list(FILTER SHEARBOX_TEST_SOURCES EXCLUDE REGEX "liggghts_(run|elementary)_test\\.cpp$")
 add_executable(shearbox_tests ${SHEARBOX_TEST_SOURCES})
 target_link_libraries(shearbox_tests PRIVATE shearbox_study shearbox_dem shearbox_bullet shearbox_liggghts GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_tests PRIVATE
@@ -143,15 +143,19 @@ shearbox_layering_case(ReportCannotIncludeTheStudy  report   study/study_spec.h 
 shearbox_layering_case(StudySeesTheReport           study    report/run_outcome.h      allowed)
 shearbox_layering_case(StudyCannotIncludeTheCli     study    cli/commands.h            forbidden)
 shearbox_layering_case(StudyCannotIncludeTheDem     study    dem/dem_engine.h          forbidden)
+shearbox_layering_case(LiggghtsSeesTheCore          liggghts core/time_step.h          allowed)
+shearbox_layering_case(LiggghtsCannotIncludeTheDem  liggghts dem/dem_engine.h          forbidden)
 
-# The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each): their own executable, so they
-# carry the `slow` label too. They need Debian's liggghts (scripts/setup.sh installs it).
-add_executable(shearbox_liggghts_tests tests/liggghts_run_test.cpp)
-target_link_libraries(shearbox_liggghts_tests PRIVATE shearbox_report GTest::gtest GTest::gtest_main)
+# The LIGGGHTS runs (tests/liggghts_run_test.cpp, about 30 s each; tests/liggghts_elementary_test.cpp,
+# the elementary cases as decks): their own executable, so they carry the `slow` label too. They
+# need Debian's liggghts (scripts/setup.sh installs it).
+set(SHEARBOX_LIGGGHTS_TEST_SOURCES tests/liggghts_run_test.cpp tests/liggghts_elementary_test.cpp)
+add_executable(shearbox_liggghts_tests ${SHEARBOX_LIGGGHTS_TEST_SOURCES})
+target_link_libraries(shearbox_liggghts_tests PRIVATE shearbox_liggghts GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearbox_liggghts_tests PRIVATE
   SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_EXECUTABLE="$<TARGET_FILE:shearbox>")
 add_dependencies(shearbox_liggghts_tests shearbox)
-gtest_add_tests(TARGET shearbox_liggghts_tests SOURCES tests/liggghts_run_test.cpp TEST_LIST SHEARBOX_LIGGGHTS_TESTS)
+gtest_add_tests(TARGET shearbox_liggghts_tests SOURCES ${SHEARBOX_LIGGGHTS_TEST_SOURCES} TEST_LIST SHEARBOX_LIGGGHTS_TESTS)
 set_tests_properties(${SHEARBOX_LIGGGHTS_TESTS} PROPERTIES LABELS "unit;slow" TIMEOUT 900)
 
 file(GLOB SHEARBOX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)

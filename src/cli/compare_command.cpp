@@ -2,6 +2,7 @@
 #include "cli/backends.h"
 #include "cli/commands.h"
 #include "cli/elementary_runner.h"
+#include "liggghts/liggghts_elementary.h"
 #include "study/compare.h"
 
 namespace shearbox::cli {
@@ -27,7 +28,14 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   add_override_option(*command, options->overrides);
   command->callback([options, &exit_code] {
     check_distinct_backends(options->backends);
-    options->elementary = run_elementary_cases_on;
+    // LIGGGHTS runs each case as a deck of its own in DIR/runs/liggghts-elementary.
+    const std::filesystem::path liggghts_cases = std::filesystem::path(options->out_directory) / "runs" / "liggghts-elementary";
+    options->elementary = [liggghts_cases](const std::string& backend, const scene::SceneSpec& scene,
+                                           const protocol::ElementaryParameters& parameters) {
+      return backend == kLiggghtsBackend
+                 ? liggghts::run_liggghts_elementary_cases(parameters, scene.numerics.dem, {}, liggghts_cases)
+                 : run_elementary_cases_on(backend, scene, parameters);
+    };
     exit_code = study::run_compare(*options);
   });
 }

@@ -115,9 +115,7 @@ int run_compare(const CompareRequest& options) {
       run.run = run_shearbox(request);
       note_failure(backend, run.run);
     }
-    if (backend == kLiggghtsBackend) {
-      std::fprintf(stderr, "compare: no elementary cases on liggghts (they need an in-process engine)\n");
-    } else if (!options.skip_elementary) {
+    if (!options.skip_elementary) {
       std::fprintf(stderr, "compare: elementary cases on %s\n", backend.c_str());
       run.elementary = options.elementary(backend, scene, protocol::ElementaryParameters{});
     }
