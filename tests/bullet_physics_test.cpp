@@ -422,23 +422,24 @@ TEST(BulletWalls, MovingPanelDragsAGrainByFriction) {
   EXPECT_NEAR(engine.bodies().velocity[0].z(), -9.81 * 1e-4, 1e-9);
 }
 
-TEST(BulletState, ExactStateRoundTrips) {
+// The blob carries the bodies, the walls and the size scale; one of another engine is refused.
+TEST(BulletState, StateRoundTrips) {
   const protocol::WorldDefinition world = small_world();
   BulletEngine a(world, numerics());
   a.step(50);
-  const scene::ExactEngineState state = a.exact_state();
-  EXPECT_EQ(state.backend, "bullet");
-  EXPECT_TRUE(state.springs.empty());
+  const scene::EngineState state = a.save_state();
+  EXPECT_EQ(state.engine, "bullet");
   BulletEngine b(world, numerics());
-  b.restore_exact_state(state);
+  b.restore_state(state);
   EXPECT_EQ(b.steps_taken(), 50);
   for (std::size_t i = 0; i < world.bodies.size(); ++i) {
     EXPECT_EQ(b.bodies().position[i], a.bodies().position[i]);
     EXPECT_EQ(b.bodies().velocity[i], a.bodies().velocity[i]);
   }
-  scene::ExactEngineState wrong = state;
-  wrong.backend = "dem";
-  EXPECT_THROW(b.restore_exact_state(wrong), std::invalid_argument);
+  for (int w = 0; w < static_cast<int>(world.walls.size()); ++w) EXPECT_EQ(b.wall_point(w), a.wall_point(w));
+  scene::EngineState wrong = state;
+  wrong.engine = "dem";
+  EXPECT_THROW(b.restore_state(wrong), std::invalid_argument);
 }
 
 }  // namespace

@@ -581,7 +581,7 @@ TEST(Checkpoint, AChangedDigitIsRefusedByTheChecksum) {
   ASSERT_EQ(stopped.checkpoints.size(), 1u);
   nlohmann::ordered_json json = nlohmann::ordered_json::parse(stopped.checkpoints[0].text);  // keys kept in order
   ASSERT_NO_THROW(report::parse_run_checkpoint(json.dump()));
-  json["engine"]["position"][3][2] = json["engine"]["position"][3][2].get<double>() * (1.0 + 1e-9);
+  json["engine"]["reals"]["position"][11] = json["engine"]["reals"]["position"][11].get<double>() * (1.0 + 1e-9);
   try {
     report::parse_run_checkpoint(json.dump());
     FAIL() << "a changed checkpoint was read";

@@ -15,6 +15,7 @@
 #include "bullet/soft_contact.h"
 #include "core/contact_parameters.h"
 #include "core/restitution_damping.h"
+#include "core/state_fields.h"
 
 namespace shearbox::bullet {
 namespace {
@@ -737,49 +738,58 @@ void BulletEngine::set_external_force(int body, const Eigen::Vector3d& force) {
   impl_->external_force[static_cast<std::size_t>(body)] = force;
 }
 
-scene::ExactEngineState BulletEngine::exact_state() const {
-  const Impl& m = *impl_;
-  scene::ExactEngineState state;
-  state.backend = backend_name();
-  state.time = time();
-  state.steps = m.steps;
-  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
-    const Eigen::Vector3d& x = m.position[b];
-    const Eigen::Quaterniond& q = m.orientation[b];
-    const Eigen::Vector3d& v = m.velocity[b];
-    const Eigen::Vector3d& w = m.angular_velocity[b];  // space frame
-    state.position.push_back({x.x(), x.y(), x.z()});
-    state.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
-    state.velocity.push_back({v.x(), v.y(), v.z()});
-    state.angular_velocity.push_back({w.x(), w.y(), w.z()});
-    state.force.push_back({0.0, 0.0, 0.0});  // Bullet keeps no force between steps
-    state.torque.push_back({0.0, 0.0, 0.0});
-  }
-  return state;  // no springs: rigid contacts keep none (the warm-start impulses are not saved)
+namespace {
+
+constexpr std::int64_t kStateVersion = 1;  // of the "bullet" state
+
+// The state's fields once, for saving and restoring (core/state_fields.h).
+template <class Step, class Real, class Vectors, class Quaternions, class Visit>
+void visit_state(Step& steps, Real& size_scale, Vectors& position, Quaternions& orientation, Vectors& velocity,
+                 Vectors& angular_velocity, Vectors& wall_point, Vectors& wall_velocity, Visit&& visit) {
+  visit("steps", steps);
+  visit("size_scale", size_scale);
+  visit("position", position);
+  visit("orientation", orientation);
+  visit("velocity", velocity);
+  visit("angular_velocity", angular_velocity);  // rad/s, space frame
+  visit("wall_point", wall_point);
+  visit("wall_velocity", wall_velocity);
 }
 
-void BulletEngine::restore_exact_state(const scene::ExactEngineState& state) {
+}  // namespace
+
+scene::EngineState BulletEngine::save_state() const {
+  const Impl& m = *impl_;
+  scene::EngineState state;
+  visit_state(m.steps, m.size_scale, m.position, m.orientation, m.velocity, m.angular_velocity, m.wall_point,
+              m.wall_velocity, core::StateWriter(state, backend_name(), kStateVersion));
+  return state;
+}
+
+void BulletEngine::restore_state(const scene::EngineState& state) {
   Impl& m = *impl_;
-  if (state.backend != backend_name() || state.position.size() != m.bodies.size() ||
-      state.orientation.size() != m.bodies.size() || state.velocity.size() != m.bodies.size() ||
-      state.angular_velocity.size() != m.bodies.size())
-    throw std::invalid_argument("state file: the exact state is of backend '" + state.backend + "' with " +
-                                std::to_string(state.position.size()) + " bodies, not of this engine ('" +
-                                backend_name() + "', " + std::to_string(m.bodies.size()) + " bodies)");
-  if (!state.springs.empty()) throw std::invalid_argument("state file: the Bullet backend keeps no contact springs");
-  m.steps = state.steps;
+  std::int64_t steps = 0;
+  double size_scale = 1.0;
+  std::vector<Eigen::Vector3d> position = m.position, velocity = m.velocity, angular_velocity = m.angular_velocity;
+  std::vector<Eigen::Quaterniond> orientation = m.orientation;
+  std::vector<Eigen::Vector3d> wall_point = m.wall_point, wall_velocity = m.wall_velocity;
+  core::StateReader reader(state, backend_name(), kStateVersion);
+  visit_state(steps, size_scale, position, orientation, velocity, angular_velocity, wall_point, wall_velocity, reader);
+  reader.finish();
+  m.steps = steps;
+  set_size_scale(size_scale);
+  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    move_wall(static_cast<int>(w), wall_point[w]);
+    set_wall_velocity(static_cast<int>(w), wall_velocity[w]);
+  }
   for (std::size_t b = 0; b < m.bodies.size(); ++b) {
-    const auto& x = state.position[b];
-    const auto& q = state.orientation[b];
-    const btTransform t(btQuaternion(bt(q[1]), bt(q[2]), bt(q[3]), bt(q[0])),
-                        to_bt(Eigen::Vector3d(x[0], x[1], x[2]), m.units.length));
+    const Eigen::Quaterniond& q = orientation[b];
+    const btTransform t(btQuaternion(bt(q.x()), bt(q.y()), bt(q.z()), bt(q.w())), to_bt(position[b], m.units.length));
     btRigidBody& body = *m.bodies[b];
     body.setCenterOfMassTransform(t);
     body.setInterpolationWorldTransform(t);
-    const auto& v = state.velocity[b];
-    const auto& w = state.angular_velocity[b];
-    body.setLinearVelocity(to_bt(Eigen::Vector3d(v[0], v[1], v[2]), m.units.velocity()));
-    body.setAngularVelocity(to_bt(Eigen::Vector3d(w[0], w[1], w[2]), m.units.angular_velocity()));
+    body.setLinearVelocity(to_bt(velocity[b], m.units.velocity()));
+    body.setAngularVelocity(to_bt(angular_velocity[b], m.units.angular_velocity()));
     body.setInterpolationLinearVelocity(body.getLinearVelocity());
     body.setInterpolationAngularVelocity(body.getAngularVelocity());
     m.world->updateSingleAabb(&body);

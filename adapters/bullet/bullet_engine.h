@@ -79,8 +79,10 @@ class BulletEngine final : public protocol::Engine {
   bool float_wall(int wall, double mass, double downward_force) override;
   double wall_velocity_z(int wall) const override;
 
-  scene::ExactEngineState exact_state() const override;
-  void restore_exact_state(const scene::ExactEngineState& state) override;
+  // The "bullet" state: the step count, the size scale, the bodies and the walls (no contact
+  // cache: a restore is another realisation, capabilities().exact_resume is false).
+  scene::EngineState save_state() const override;
+  void restore_state(const scene::EngineState& state) override;
 
   protocol::ContactStatistics contact_statistics() const override;
   void collect_overlap_ratios(std::vector<double>& ratios) const override;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/packing_state.h"
+#include "scene/engine_state.h"
 
 namespace shearbox::protocol {
 
@@ -102,7 +102,7 @@ inline constexpr int kWallBody = -1;
 
 // What an engine can do beyond the minimum, declared rather than signalled by zeros.
 struct EngineCapabilities {
-  // restore_exact_state() continues bit for bit, as if never stopped (else a restored run is
+  // restore_state() continues bit for bit, as if never stopped (else a restored run is
   // another realisation of the same scene: Bullet's contact cache is not part of its state).
   bool exact_resume = false;
   // elastic_energy() is the energy stored in the contacts (else it is not known: rigid or
@@ -163,14 +163,18 @@ class Engine {
 
   // Multiplies every sphere radius and offset by `factor` relative to the definition (the growth
   // stage). Masses and inertias keep their full-size values, so the stable time step does not
-  // shrink while the particles are small.
+  // shrink while the particles are small. The scale is part of the engine's state, not of its
+  // model.
   virtual void set_size_scale(double factor) = 0;
 
-  // Exact restart: the engine's own state (bodies in its frames, the last step's forces, contact
-  // springs), so that the same engine continues bit for bit from a state file.
-  virtual scene::ExactEngineState exact_state() const = 0;
-  // Called on an engine built from the same bodies; throws std::invalid_argument on a mismatch.
-  virtual void restore_exact_state(const scene::ExactEngineState& state) = 0;
+  // The engine's complete state as one versioned blob (scene/engine_state.h: MuJoCo's
+  // mj_getState, Jolt's SaveState): bodies, walls (points and velocities), the size scale,
+  // contact history, the step count and whatever else the next step reads. restore_state on an
+  // engine built from the same world continues as the saved one would have: bit for bit where
+  // capabilities().exact_resume. Throws std::invalid_argument for a blob of another engine or
+  // format version, or of another world (a field of another length).
+  virtual scene::EngineState save_state() const = 0;
+  virtual void restore_state(const scene::EngineState& state) = 0;
 
   // Capability (default: none): the engine integrates a wall itself as a body free to translate
   // along z only, of `mass` (kg), under gravity, its contacts and `downward_force` (N) -- the

@@ -73,8 +73,8 @@ void pair_forces(const DemModel& model, DemData& data) {
   for (std::int64_t p = 0; p < pair_count; ++p) {
     ContactSlot& slot = data.pairs[p];
     const Eigen::Vector3d between = data.sphere_position[slot.b] - data.sphere_position[slot.a];
-    const double radius_a = model.sphere_radius[slot.a];
-    const double radius_b = model.sphere_radius[slot.b];
+    const double radius_a = data.sphere_radius[slot.a];
+    const double radius_b = data.sphere_radius[slot.b];
     const double reach = radius_a + radius_b;
     const double distance_squared = between.squaredNorm();
     if (distance_squared >= reach * reach) {
@@ -127,7 +127,7 @@ void wall_forces(const DemModel& model, DemData& data) {
     ContactSlot& slot = data.wall_contacts[c];
     const std::int32_t sphere = slot.b;
     const std::int32_t wall = slot.a;
-    const double radius = model.sphere_radius[sphere];
+    const double radius = data.sphere_radius[sphere];
     WallProximity proximity;
     if (!wall_proximity(model.wall_geometry[wall], data.sphere_position[sphere] - data.wall_point[wall], radius,
                         proximity)) {
@@ -266,8 +266,8 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
                 *std::min_element(model_.sphere_radius.begin(), model_.sphere_radius.end());
 
   force_stage_ = force_stage(model_);
-  defined_radius_ = model_.sphere_radius;
-  defined_offset_ = model_.sphere_offset;
+  data_.sphere_radius = model_.sphere_radius;  // at size scale 1
+  data_.sphere_offset = model_.sphere_offset;
   critical_step_ = core::critical_time_step(world, model_.contacts, model_.reference_overlap);
   if (numerics.time_step) {
     model_.time_step = *numerics.time_step;
@@ -298,7 +298,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 
 void DemEngine::rebuild_neighbour_lists() {
   build_neighbour_lists(model_, data_);
-  size_scale_at_build_ = size_scale_;
+  data_.size_scale_at_build = data_.size_scale;
 }
 
 void DemEngine::set_body_frames() {
@@ -310,12 +310,16 @@ void DemEngine::set_body_frames() {
   }
 }
 
-void DemEngine::set_size_scale(double factor) {
-  size_scale_ = factor;
-  for (std::size_t s = 0; s < defined_radius_.size(); ++s) {
-    model_.sphere_radius[s] = defined_radius_[s] * factor;
-    model_.sphere_offset[s] = defined_offset_[s] * factor;
+void DemEngine::scale_spheres(double factor) {
+  data_.size_scale = factor;
+  for (std::int64_t s = 0; s < model_.sphere_count(); ++s) {
+    data_.sphere_radius[s] = model_.sphere_radius[s] * factor;
+    data_.sphere_offset[s] = model_.sphere_offset[s] * factor;
   }
+}
+
+void DemEngine::set_size_scale(double factor) {
+  scale_spheres(factor);
   if (in_step_) return;  // the next drift places the spheres
   // Between steps the forces of the last step must be those of the new sizes, as the first half
   // kick of the next step uses them.
@@ -342,7 +346,7 @@ void DemEngine::update_sphere_positions() {
 #pragma omp for schedule(static)
   for (std::int64_t s = 0; s < sphere_count; ++s) {
     const std::int32_t b = model_.sphere_body[s];
-    data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * model_.sphere_offset[s];
+    data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
   }
 }
 
@@ -356,7 +360,7 @@ void DemEngine::place_spheres_and_track_moves() {
   for (std::int64_t s = 0; s < sphere_count; ++s) {
     const std::int32_t b = model_.sphere_body[s];
     if constexpr (kClumps)
-      data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * model_.sphere_offset[s];
+      data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
     else
       data_.sphere_position[s] = data_.position[b];
     const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
@@ -431,7 +435,7 @@ void DemEngine::kick() {
     }
     // A body that crosses its smallest sphere's radius in one step has run away.
     const double travel = data_.velocity[b].norm() * dt;
-    if (!(travel < model_.sphere_radius[model_.body_smallest_sphere[b]]) ||
+    if (!(travel < data_.sphere_radius[model_.body_smallest_sphere[b]]) ||
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
       failed_body = std::min(failed_body, b);
   }
@@ -533,103 +537,6 @@ void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   if (hook_error) std::rethrow_exception(hook_error);
 }
 
-namespace {
-scene::Vec3 to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d to_vector(const scene::Vec3& v) { return {v[0], v[1], v[2]}; }
-}  // namespace
-
-scene::ExactEngineState DemEngine::exact_state() const {
-  scene::ExactEngineState state;
-  state.backend = backend_name();
-  state.time = data_.time;
-  state.steps = data_.steps;
-  for (std::int64_t b = 0; b < model_.body_count(); ++b) {
-    state.position.push_back(to_array(data_.position[b]));
-    const Eigen::Quaterniond& q = data_.orientation[b];
-    state.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
-    state.velocity.push_back(to_array(data_.velocity[b]));
-    // The integrated angular velocity: body frame for clumps, space frame for spheres.
-    state.angular_velocity.push_back(
-        to_array(model_.features.clumps ? data_.body_angular_velocity[b] : data_.angular_velocity[b]));
-    state.force.push_back(to_array(data_.force[b]));
-    state.torque.push_back(to_array(data_.torque[b]));
-  }
-  for (const auto& slot : data_.pairs)
-    if (slot.touching) state.springs.push_back({slot.a, slot.b, false, to_array(slot.tangential_spring)});
-  for (const auto& slot : data_.wall_contacts)
-    if (slot.touching) state.springs.push_back({slot.b, slot.a, true, to_array(slot.tangential_spring)});
-  scene::ExactEngineState::NeighbourBuild build;
-  build.size_scale = size_scale_at_build_;
-  for (const auto& x : data_.sphere_position_at_build) build.sphere_position.push_back(to_array(x));
-  for (const auto& x : data_.wall_point_at_build) build.wall_point.push_back(to_array(x));
-  build.builds = data_.neighbour_builds;
-  state.neighbour_build = build;
-  return state;
-}
-
-void DemEngine::restore_exact_state(const scene::ExactEngineState& state) {
-  const auto body_count = static_cast<std::size_t>(model_.body_count());
-  if (state.backend != backend_name() || state.position.size() != body_count)
-    throw std::invalid_argument("state file: the exact state is of backend '" + state.backend + "' with " +
-                                std::to_string(state.position.size()) + " bodies, not of this engine ('" +
-                                backend_name() + "', " + std::to_string(body_count) + " bodies)");
-  data_.time = state.time;
-  data_.steps = state.steps;
-  for (std::size_t b = 0; b < body_count; ++b) {
-    data_.position[b] = to_vector(state.position[b]);
-    const auto& q = state.orientation[b];
-    data_.orientation[b] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    data_.velocity[b] = to_vector(state.velocity[b]);
-    data_.angular_velocity[b] = to_vector(state.angular_velocity[b]);
-    if (model_.features.clumps) {
-      data_.body_angular_velocity[b] = data_.angular_velocity[b];
-      data_.rotation[b] = data_.orientation[b].toRotationMatrix();
-      data_.angular_velocity[b] = data_.rotation[b] * data_.body_angular_velocity[b];
-    }
-    data_.force[b] = to_vector(state.force[b]);
-    data_.torque[b] = to_vector(state.torque[b]);
-  }
-  update_sphere_positions();
-  const auto& build = state.neighbour_build;
-  if (build && build->sphere_position.size() == data_.sphere_position.size() &&
-      build->wall_point.size() == data_.wall_point.size()) {
-    // The lists of the last build: built again from its positions, sizes and walls, so that the
-    // same contacts are candidates and the lists expire at the same step as in the run saved.
-    const std::vector<Eigen::Vector3d> sphere_position = data_.sphere_position;
-    const std::vector<Eigen::Vector3d> wall_point = data_.wall_point;
-    const double size_scale = size_scale_;
-    for (std::size_t s = 0; s < sphere_position.size(); ++s) data_.sphere_position[s] = to_vector(build->sphere_position[s]);
-    for (std::size_t w = 0; w < wall_point.size(); ++w) data_.wall_point[w] = to_vector(build->wall_point[w]);
-    for (std::size_t s = 0; s < defined_radius_.size(); ++s) model_.sphere_radius[s] = defined_radius_[s] * build->size_scale;
-    build_neighbour_lists(model_, data_);
-    for (std::size_t s = 0; s < defined_radius_.size(); ++s) model_.sphere_radius[s] = defined_radius_[s] * size_scale;
-    data_.sphere_position = sphere_position;
-    data_.wall_point = wall_point;
-    size_scale_at_build_ = build->size_scale;
-    data_.neighbour_builds = build->builds;
-  } else {
-    rebuild_neighbour_lists();
-  }
-  for (auto& slot : data_.pairs) slot.tangential_spring.setZero();
-  for (auto& slot : data_.wall_contacts) slot.tangential_spring.setZero();
-  // Both lists are sorted: pairs by (a, b), wall contacts by (sphere, wall).
-  auto find = [](std::vector<ContactSlot>& slots, std::int32_t first, std::int32_t second, bool wall) -> ContactSlot* {
-    const auto key = [wall](const ContactSlot& s) { return wall ? std::pair{s.b, s.a} : std::pair{s.a, s.b}; };
-    const auto it = std::lower_bound(slots.begin(), slots.end(), std::pair{first, second},
-                                     [&](const ContactSlot& s, const std::pair<std::int32_t, std::int32_t>& k) {
-                                       return key(s) < k;
-                                     });
-    return it != slots.end() && key(*it) == std::pair{first, second} ? &*it : nullptr;
-  };
-  for (const auto& spring : state.springs) {
-    ContactSlot* slot = find(spring.with_wall ? data_.wall_contacts : data_.pairs, static_cast<std::int32_t>(spring.sphere),
-                             static_cast<std::int32_t>(spring.other), spring.with_wall);
-    if (!slot) throw std::invalid_argument("state file: a contact spring names a contact that is not in reach");
-    slot->tangential_spring = to_vector(spring.spring);
-    slot->touching = true;
-  }
-}
-
 protocol::BodyStateView DemEngine::bodies() const {
   return {data_.position, data_.orientation, data_.velocity, data_.angular_velocity};
 }
@@ -647,7 +554,7 @@ void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
 
 void DemEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
   for (std::int64_t s = 0; s < model_.sphere_count(); ++s)
-    spheres.push_back({data_.sphere_position[s], model_.sphere_radius[s], model_.sphere_body[s]});
+    spheres.push_back({data_.sphere_position[s], data_.sphere_radius[s], model_.sphere_body[s]});
 }
 
 void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) const {
@@ -662,7 +569,7 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
     const ContactSlot& slot = data_.wall_contacts[c];
     if (!slot.touching) continue;
     const Eigen::Vector3d& force = data_.wall_contact_force[c];
-    const double radius = model_.sphere_radius[slot.b];
+    const double radius = data_.sphere_radius[slot.b];
     const Eigen::Vector3d& centre = data_.sphere_position[slot.b];
     // The wall's normal at the contact: along the force's normal part, from the geometry.
     WallProximity proximity;
@@ -687,11 +594,11 @@ double DemEngine::elastic_energy() const {
   for (const auto& slot : data_.pairs)
     if (slot.touching)
       add(model_.contacts(model_.sphere_material[slot.a], model_.sphere_material[slot.b]),
-          model_.sphere_radius[slot.a], model_.sphere_radius[slot.b], slot.overlap_ratio, false);
+          data_.sphere_radius[slot.a], data_.sphere_radius[slot.b], slot.overlap_ratio, false);
   for (const auto& slot : data_.wall_contacts)
     if (slot.touching)
       add(model_.contacts(model_.wall_material[slot.a], model_.sphere_material[slot.b]), 0.0,
-          model_.sphere_radius[slot.b], slot.overlap_ratio, true);
+          data_.sphere_radius[slot.b], slot.overlap_ratio, true);
   return energy;
 }
 

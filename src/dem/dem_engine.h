@@ -48,8 +48,9 @@ class DemEngine final : public protocol::Engine {
   void set_external_force(int body, const Eigen::Vector3d& force) { data_.external_force[body] = force; }
   void set_size_scale(double factor) override;
 
-  scene::ExactEngineState exact_state() const override;
-  void restore_exact_state(const scene::ExactEngineState& state) override;
+  // dem_state.cpp: the blob's fields (kStateVersion of the "dem" format) and their list.
+  scene::EngineState save_state() const override;
+  void restore_state(const scene::EngineState& state) override;
 
   protocol::ContactStatistics contact_statistics() const override;
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
@@ -79,12 +80,9 @@ class DemEngine final : public protocol::Engine {
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
   void rebuild_neighbour_lists();  // and notes the size scale they were built at
 
-  DemModel model_;
-  // The sizes as defined; model_.sphere_radius and sphere_offset are these times the size scale.
-  std::vector<double> defined_radius_;
-  std::vector<Eigen::Vector3d> defined_offset_;
-  double size_scale_ = 1.0;             // of the sizes now
-  double size_scale_at_build_ = 1.0;    // at the last neighbour-list build (exact state)
+  void scale_spheres(double factor);  // data_'s sizes: the model's x factor
+
+  DemModel model_;  // immutable after construction
   DemData data_;
   CriticalTimeStep critical_step_;
   ForceStage force_stage_ = nullptr;  // chosen once from the features

@@ -1,6 +1,6 @@
-// The DEM engine's runtime model (immutable during a run, but for the sizes that the growth
-// stage rescales) and data (all mutable state),
-// in per-field arrays as MuJoCo's mjModel / mjData. Shapes are given in the comments.
+// The DEM engine's runtime model (immutable: built once from the world definition) and data (all
+// mutable state, the growth stage's size scale included), in per-field arrays as MuJoCo's
+// mjModel / mjData. Shapes are given in the comments.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,8 +36,8 @@ struct DemModel {
 
   // spheres [sphere_count]
   std::vector<std::int32_t> sphere_body;
-  std::vector<Eigen::Vector3d> sphere_offset;  // m, body frame
-  std::vector<double> sphere_radius;           // m
+  std::vector<Eigen::Vector3d> sphere_offset;  // m, body frame, full size (as defined)
+  std::vector<double> sphere_radius;           // m, full size (as defined)
   std::vector<std::int32_t> sphere_material;
 
   // bodies [body_count]; a body's spheres are contiguous from body_first_sphere
@@ -84,6 +84,11 @@ struct alignas(64) ThreadPartials {
 struct DemData {
   double time = 0.0;        // s
   std::int64_t steps = 0;
+  double size_scale = 1.0;  // of the spheres now, relative to the model's (the growth stage)
+
+  // spheres [sphere_count], at the size scale: the model's sizes x size_scale
+  std::vector<double> sphere_radius;           // m
+  std::vector<Eigen::Vector3d> sphere_offset;  // m, body frame
 
   // bodies [body_count]
   std::vector<Eigen::Vector3d> position;          // m, centre of mass
@@ -107,6 +112,7 @@ struct DemData {
   std::vector<Eigen::Vector3d> wall_force;     // N, of the particles on the wall
   std::vector<Eigen::Vector3d> wall_point_at_build;
   double largest_radius_at_build = 0.0;  // m, radii grow during the growth stage
+  double size_scale_at_build = 1.0;      // the size scale at the last neighbour rebuild
 
   // contacts
   std::vector<ContactSlot> pairs;          // sorted by (a, b)

@@ -82,7 +82,7 @@ void carry_springs(const std::vector<ContactSlot>& previous, std::vector<Contact
 
 void build_neighbour_lists(const DemModel& model, DemData& data) {
   const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
-  const double largest_radius = *std::max_element(model.sphere_radius.begin(), model.sphere_radius.end());
+  const double largest_radius = *std::max_element(data.sphere_radius.begin(), data.sphere_radius.end());
   const CellGrid grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
 
   std::vector<ContactSlot> pairs;
@@ -100,7 +100,7 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
             const std::int32_t b = grid.sorted_spheres[static_cast<std::size_t>(k)];
             if (static_cast<std::size_t>(b) <= a || model.sphere_body[a] == model.sphere_body[static_cast<std::size_t>(b)])
               continue;
-            const double reach = model.sphere_radius[a] + model.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
+            const double reach = data.sphere_radius[a] + data.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
             if ((data.sphere_position[static_cast<std::size_t>(b)] - xa).squaredNorm() < reach * reach) row.push_back(b);
           }
         }
@@ -135,7 +135,7 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
     for (std::size_t s = 0; s < sphere_count; ++s) {
       for (std::size_t w = 0; w < static_cast<std::size_t>(model.wall_count()); ++w) {
         if (wall_candidate(model.wall_geometry[w], data.sphere_position[s] - data.wall_point[w],
-                           model.sphere_radius[s] + model.skin))
+                           data.sphere_radius[s] + model.skin))
           wall_contacts.push_back(new_slot(static_cast<std::int32_t>(w), static_cast<std::int32_t>(s)));
       }
       data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());
@@ -159,7 +159,7 @@ bool neighbour_lists_expired(const DemModel& model, const DemData& data, double 
     wall_move = std::max(wall_move, (data.wall_point[w] - data.wall_point_at_build[w]).norm());
   // Sizes scale uniformly, so no radius grew by more than the largest one did.
   const double growth = std::max(
-      0.0, *std::max_element(model.sphere_radius.begin(), model.sphere_radius.end()) - data.largest_radius_at_build);
+      0.0, *std::max_element(data.sphere_radius.begin(), data.sphere_radius.end()) - data.largest_radius_at_build);
   // A pair left out at the build was at least r_a + r_b + skin apart: it can touch only once
   // move_a + move_b plus both growths reach the skin, and move_a + move_b is at most the two
   // largest moves. A sphere left out for a wall: its move, its growth and the wall's.
@@ -172,8 +172,8 @@ std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const 
   for (int a = 0; a < static_cast<int>(model.sphere_count()); ++a)
     for (int b = a + 1; b < static_cast<int>(model.sphere_count()); ++b) {
       if (model.sphere_body[static_cast<std::size_t>(a)] == model.sphere_body[static_cast<std::size_t>(b)]) continue;
-      const double reach = model.sphere_radius[static_cast<std::size_t>(a)] +
-                           model.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
+      const double reach = data.sphere_radius[static_cast<std::size_t>(a)] +
+                           data.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
       if ((data.sphere_position[static_cast<std::size_t>(a)] - data.sphere_position[static_cast<std::size_t>(b)])
               .squaredNorm() < reach * reach)
         pairs.emplace_back(a, b);

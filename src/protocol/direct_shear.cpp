@@ -107,19 +107,12 @@ class DirectShearRun final : private StepHook {
   }
 
  private:
-  // The walls' points and the particles' size first (the engine's exact state holds neither;
-  // setting the size recomputes the forces, which the exact state then replaces), then the
-  // engine's exact state, then the wall velocities the stage gives.
+  // The engine restores itself whole (walls and sizes included); the protocol then sets the
+  // wall velocities the stage gives (an engine that floats the plate takes it up again).
   void restore(const DirectShearCheckpoint& checkpoint) {
     p_ = checkpoint.progress;
     p_.result.interrupted = false;
-    if (checkpoint.wall_points.size() != built_.world.walls.size())
-      throw std::invalid_argument("checkpoint: it has " + std::to_string(checkpoint.wall_points.size()) +
-                                  " walls, this run " + std::to_string(built_.world.walls.size()));
-    for (std::size_t w = 0; w < checkpoint.wall_points.size(); ++w)
-      engine_.move_wall(static_cast<int>(w), checkpoint.wall_points[w]);
-    engine_.set_size_scale(p_.size_scale);
-    engine_.restore_exact_state(checkpoint.engine);
+    engine_.restore_state(checkpoint.engine);
     plate_.set_velocity(engine_, p_.plate_velocity);
     if (p_.stage == ShearStage::shear) set_lower_box_velocity(scene_.protocol.shear_velocity);
     stage_start_ = std::chrono::steady_clock::now();
@@ -129,9 +122,7 @@ class DirectShearRun final : private StepHook {
     DirectShearCheckpoint c;
     c.progress = p_;
     c.progress.stage_wall_time_s = stage_wall_time();
-    c.engine = engine_.exact_state();
-    for (std::size_t w = 0; w < built_.world.walls.size(); ++w)
-      c.wall_points.push_back(engine_.wall_point(static_cast<int>(w)));
+    c.engine = engine_.save_state();
     return c;
   }
 
@@ -331,11 +322,6 @@ class DirectShearRun final : private StepHook {
 
   std::int64_t steps_for(double duration) const { return std::llround(duration / engine_.time_step()); }
 
-  void set_size_scale(double factor) {
-    p_.size_scale = factor;
-    engine_.set_size_scale(factor);
-  }
-
   void set_lower_box_velocity(double velocity) {
     for (const int wall : walls_.lower_box()) engine_.set_wall_velocity(wall, Eigen::Vector3d(velocity, 0.0, 0.0));
   }
@@ -360,9 +346,9 @@ class DirectShearRun final : private StepHook {
         return n >= fill_steps ? 1.0
                                : initial + (1.0 - initial) * static_cast<double>(n) / static_cast<double>(fill_steps);
       };
-      if (enter) set_size_scale(size_at(1));
+      if (enter) engine_.set_size_scale(size_at(1));
       next_step_ = [&, size_at, fill_steps](std::int64_t n) {
-        if (n <= fill_steps) set_size_scale(size_at(n));
+        if (n <= fill_steps) engine_.set_size_scale(size_at(n));
       };
     }
     run_steps(fill_steps + steps_for(protocol.growth.settle_time));

@@ -21,10 +21,10 @@
 // the plate is held and F_N is measured: F_N = F_z(particles on plate) + W_M.
 //
 // Checkpoints: the run's mutable state between two steps is one struct, DirectShearProgress;
-// with the engine's exact state and the wall points it is a DirectShearCheckpoint, from which a
-// run continues (DirectShearOptions::resume) as if it had never stopped: bit for bit on the DEM
-// engine, whose exact state is complete; on Bullet only approximately (its warm-start impulses
-// are not part of its exact state).
+// with the engine's state blob (Engine::save_state: bodies, walls, size scale, contacts) it is a
+// DirectShearCheckpoint, from which a run continues (DirectShearOptions::resume) as if it had
+// never stopped: bit for bit on the DEM engine, whose state is complete; on Bullet only
+// approximately (its warm-start impulses are not part of its state).
 #pragma once
 
 #include <array>
@@ -101,7 +101,7 @@ struct ForceSums {
 
 // Everything of a run that changes from step to step besides the engine's own state, as it
 // stands between two steps. The stages read and write only this (and the engine), so a copy of
-// it with the engine's exact state is a complete checkpoint.
+// it with the engine's state blob is a complete checkpoint.
 struct DirectShearProgress {
   ShearStage stage = ShearStage::growth;
   std::int64_t stage_step = 0;         // steps taken in the current stage
@@ -110,7 +110,6 @@ struct DirectShearProgress {
   double stage_max_overlap = 0.0;      // largest overlap ratio of the stage so far
   OverlapStatistics overlaps;          // of the stage's records
   ForceSums sums;                      // the record interval under way
-  double size_scale = 1.0;             // of the particles, for the next step (growth)
   double load = 0.0;                   // N, P applied now
   double plate_velocity = 0.0;         // m/s
   bool plate_free = false;             // the plate follows its law (loading, shear) or is held
@@ -131,8 +130,7 @@ struct DirectShearProgress {
 // A run stopped between two steps: enough to continue it.
 struct DirectShearCheckpoint {
   DirectShearProgress progress;
-  scene::ExactEngineState engine;
-  std::vector<Eigen::Vector3d> wall_points;  // m, every wall of the world, in order
+  scene::EngineState engine;  // Engine::save_state
 };
 
 struct DirectShearOptions {

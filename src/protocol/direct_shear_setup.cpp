@@ -64,13 +64,14 @@ DirectShearOptions prepare_engine(Engine& engine, const DirectShearWorld& world,
     engine.set_size_scale(insertion_size_factor(scene.protocol));
     return options;
   }
-  engine.move_wall(world.walls.plate, Eigen::Vector3d(0.0, 0.0, world.state->plate_z));
-  // The same engine continues exactly; another one starts from the bodies alone and first
-  // settles them under the load.
-  if (world.state->engine && world.state->engine->backend == engine.backend_name())
-    engine.restore_exact_state(*world.state->engine);
-  else
+  // The same engine continues from its own state (plate and walls included); another one starts
+  // from the bodies and the plate's height alone, and first settles them under the load.
+  if (world.state->engine && world.state->engine->engine == engine.backend_name()) {
+    engine.restore_state(*world.state->engine);
+  } else {
+    engine.move_wall(world.walls.plate, Eigen::Vector3d(0.0, 0.0, world.state->plate_z));
     options.reequilibrate = true;
+  }
   options.from_state = true;
   options.plate_velocity = world.state->plate_velocity;
   return options;
@@ -84,7 +85,7 @@ scene::PackingState packing_state(const Engine& engine, const DirectShearWorld& 
   state.bodies = scene_bodies(engine, world.built);
   state.plate_z = engine.wall_point(world.walls.plate).z();
   state.plate_velocity = plate_velocity;
-  state.engine = engine.exact_state();
+  state.engine = engine.save_state();
   return state;
 }
 

@@ -24,9 +24,9 @@ struct DirectShearWorld {
 // the plate reach (shear_box.h).
 DirectShearWorld build_direct_shear_world(const scene::SceneSpec& scene, const scene::PackingState* state);
 
-// Readies an engine made from world.built.world: the particles' size at insertion, or the state's
-// plate height and, when the state was written by the same backend, its exact state. Returns the
-// options for run_direct_shear.
+// Readies an engine made from world.built.world: the particles' size at insertion; or, from a
+// state file, the engine's own state when the same engine wrote it, else the state's plate
+// height. Returns the options for run_direct_shear.
 DirectShearOptions prepare_engine(Engine& engine, const DirectShearWorld& world, const scene::SceneSpec& scene);
 
 // The packing as a state file holds it, after loading (for --save-state).

@@ -9,7 +9,7 @@
 #include <type_traits>
 
 #include "scene/content_hash.h"
-#include "scene/exact_state_json.h"
+#include "scene/engine_state_json.h"
 #include "scene/json_reader.h"
 
 namespace shearbox::report {
@@ -21,8 +21,10 @@ using scene::quote_value;
 using scene::ValueReader;
 
 constexpr const char* kFormat = "shearbox-checkpoint";
-// 2: "checksum", and each output file's "hash" beside its "bytes".
-constexpr std::int64_t kVersion = 2;
+// 2: "checksum", and each output file's "hash" beside its "bytes". 3: the engine's state is its
+// own versioned blob (scene/engine_state.h) with the walls and the size scale in it, so
+// "wall_points" and the progress's "size_scale" are gone; version 2 files are refused.
+constexpr std::int64_t kVersion = 3;
 
 // Every scalar field of the progress once, named as in the file: printing and reading both go
 // through this list, so the two cannot drift apart. `Progress` is const for printing.
@@ -32,7 +34,6 @@ void visit_progress(Progress& p, Visit&& visit) {
   visit("stage_start_steps", p.stage_start_steps);
   visit("stage_wall_time_s", p.stage_wall_time_s);
   visit("stage_max_overlap", p.stage_max_overlap);
-  visit("size_scale", p.size_scale);
   visit("load", p.load);
   visit("plate_velocity", p.plate_velocity);
   visit("plate_free", p.plate_free);
@@ -144,8 +145,6 @@ struct Reader {
   }
 };
 
-Json vector_json(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
-
 Json progress_json(const protocol::DirectShearProgress& p) {
   Json json;
   json["stage"] = protocol::stage_name(p.stage);
@@ -237,8 +236,6 @@ std::string print_run_checkpoint(const RunCheckpoint& c) {
   Json files = Json::object();
   for (const auto& file : c.outputs.files)
     files[file.name] = Json{{"bytes", file.bytes}, {"hash", fmt::format("{:016x}", file.hash)}};
-  Json walls = Json::array();
-  for (const auto& point : c.shear.wall_points) walls.push_back(vector_json(point));
   Json json{{"format", kFormat},
             {"version", kVersion},
             {"scene_hash", c.scene_hash},
@@ -246,8 +243,7 @@ std::string print_run_checkpoint(const RunCheckpoint& c) {
             {"from_state", c.from_state},
             {"outputs", Json{{"records", c.outputs.records}, {"file_bytes", files}}},
             {"progress", progress_json(c.shear.progress)},
-            {"wall_points", walls},
-            {"engine", scene::exact_state_json(c.shear.engine)}};
+            {"engine", scene::engine_state_json(c.shear.engine)}};
   json["checksum"] = checksum_of(json);
   return json.dump() + "\n";  // compact: 1e5 bodies take about 25 MB
 }
@@ -274,14 +270,7 @@ RunCheckpoint parse_run_checkpoint(const std::string& json_text) {
       }
     }
     read_progress(root.required("progress"), c.shear.progress);
-    for (const ValueReader& element : root.required("wall_points").elements())
-      if (auto point = element.vec3()) c.shear.wall_points.emplace_back((*point)[0], (*point)[1], (*point)[2]);
-    const ValueReader engine = root.required("engine");
-    const Json* positions = engine.present() && engine.json()->is_object() && engine.json()->contains("position")
-                                ? &(*engine.json())["position"]
-                                : nullptr;
-    const std::size_t bodies = positions && positions->is_array() ? positions->size() : 0;
-    c.shear.engine = scene::read_exact_state(engine, bodies);
+    c.shear.engine = scene::read_engine_state(root.required("engine"));
     // Last: a file whose fields all read may still have a changed digit.
     const ValueReader checksum = root.required("checksum");
     if (auto stored = checksum.string(); stored && issues.empty() && *stored != checksum_of(document))

@@ -1,8 +1,8 @@
 // DIR/checkpoint.json: a direct-shear run stopped between two steps, to be continued with
 // `shearbox run --resume` (README "Exit codes and outputs"). It holds the protocol's progress
 // (stage, step, the record interval and averaging-window sums, the figures of the stages done,
-// the overlap histogram), the engine's exact state (bodies, last forces, contact springs), every
-// wall's point, and how far each output file had got. The particles are placed at random only
+// the overlap histogram), the engine's state blob (bodies, last forces, contact springs, walls,
+// the size scale: Engine::save_state), and how far each output file had got. The particles are placed at random only
 // before the first step, from the scene's seed, so there is no random state to keep.
 #pragma once
 

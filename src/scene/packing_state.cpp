@@ -1,7 +1,7 @@
 #include "scene/packing_state.h"
 
 #include "scene/content_hash.h"
-#include "scene/exact_state_json.h"
+#include "scene/engine_state_json.h"
 #include "scene/json_reader.h"
 #include "scene/scene_reader.h"
 #include "scene/scene_parser.h"
@@ -11,7 +11,9 @@ namespace shearbox::scene {
 namespace {
 
 constexpr const char* kFormat = "shearbox-state";
-constexpr std::int64_t kVersion = 1;
+// 2: the engine's state is its own versioned blob (engine_state.h) with the walls and the size
+// scale in it; version 1 files are refused (their engine state was the DEM's fixed layout).
+constexpr std::int64_t kVersion = 2;
 
 }  // namespace
 
@@ -42,7 +44,7 @@ std::string print_packing_state(const PackingState& state) {
             {"packing_identity", state.packing_identity},
             {"plate", Json{{"z", state.plate_z}, {"velocity", state.plate_velocity}}},
             {"bodies", bodies}};
-  if (state.engine) json["engine"] = exact_state_json(*state.engine);
+  if (state.engine) json["engine"] = engine_state_json(*state.engine);
   return json.dump(1) + "\n";
 }
 
@@ -62,7 +64,7 @@ PackingState parse_packing_state(const std::string& json_text) {
     }
     for (const ValueReader& element : root.required("bodies").elements()) state.bodies.push_back(read_body(element));
     const ValueReader engine = root.optional("engine");
-    if (engine.present()) state.engine = read_exact_state(engine, state.bodies.size());
+    if (engine.present()) state.engine = read_engine_state(engine);
   }
   if (!issues.empty()) throw SceneError(issues.issues());
   return state;

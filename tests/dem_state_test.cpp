@@ -1,0 +1,179 @@
+// The DEM engine's state blob (src/dem/dem_state.cpp, core/state_fields.h): a restored engine
+// continues bit for bit, mid-growth included; the size scale is data, not a rewrite of the
+// model; a blob of another engine, another version or another world is refused naming what
+// differs; the blob's JSON form reads back bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "dem_test_worlds.h"
+#include "scene/engine_state_json.h"
+#include "scene/packing_state.h"
+#include "scene/scene_error.h"
+
+namespace shearbox::dem {
+namespace {
+
+// 4 x 4 x 3 flat square clumps whose spheres form a simple cubic lattice of touching spheres
+// (as dem_determinism_test.cpp's box, smaller), moving and spinning, in a box under gravity with
+// friction: contacts, springs and wall contacts all hold history.
+protocol::WorldDefinition clump_box() {
+  const double size = 0.01;
+  protocol::WorldDefinition world;
+  world.materials = {testing::elastic_material(1.0e7), testing::rigid_material()};
+  world.interactions = {testing::interaction(0, 0, 0.5, 0.5), testing::interaction(0, 1, 0.5, 0.5)};
+  const std::vector<protocol::BodyDefinition> kinds = {
+      testing::clump(testing::flat_square_template(), size, 2500.0, 0, Eigen::Vector3d::Zero())};
+  testing::LatticeOptions lattice;
+  lattice.nx = lattice.ny = 4;
+  lattice.nz = 3;
+  lattice.spacing = 0.999 * size;
+  lattice.stretch = {1.0, 1.0, 0.5};
+  lattice.low = Eigen::Vector3d::Constant(0.5 * size);
+  lattice.low.z() = 0.25 * size;
+  lattice.random_turns = false;
+  lattice.speed = 0.1;
+  lattice.spin = 10.0;
+  lattice.seed = 3;
+  testing::add_lattice(world.bodies, kinds, lattice);
+  testing::add_box(world.walls, Eigen::Vector3d::Zero(), {4.5 * size, 4.5 * size, 4.0 * size}, 1);
+  return world;
+}
+
+// Grows the spheres by `rate` of their size per step, from the step hook (as the growth stage).
+class Grow final : public protocol::StepHook {
+ public:
+  explicit Grow(double rate) : rate_(rate) {}
+  bool after_step(protocol::Engine& engine) override {
+    scale_ = std::min(1.0, scale_ + rate_);
+    engine.set_size_scale(scale_);
+    return true;
+  }
+  double scale_ = 0.98;
+
+ private:
+  double rate_;
+};
+
+scene::DemNumerics numerics() {
+  scene::DemNumerics n = testing::numerics();
+  n.time_step_fraction = 0.2;
+  return n;
+}
+
+// Saved mid-growth (sizes changing inside the step, springs stretched, walls moving) and
+// restored into an engine built from the world alone, the run goes on bit for bit: the same
+// hash and the same blob after 300 more steps as the engine never stopped.
+TEST(DemState, ARestoredEngineContinuesBitForBitMidGrowth) {
+  const protocol::WorldDefinition world = clump_box();
+  DemEngine first(world, numerics());
+  first.set_size_scale(0.98);  // the spheres touch from the start and press harder as they grow
+  first.set_wall_velocity(0, Eigen::Vector3d(0.01, 0.0, 0.0));
+  Grow grow(1e-5);
+  first.step(1000, &grow);
+  std::printf("[dem state] %lld contacts at the save, size scale %.3f\n",
+              static_cast<long long>(first.contact_statistics().contact_count), first.data().size_scale);
+  ASSERT_GT(first.contact_statistics().contact_count, 10) << "no contacts: the test would test nothing";
+  const scene::EngineState saved = first.save_state();
+
+  DemEngine second(world, numerics());
+  second.restore_state(saved);
+  EXPECT_EQ(second.save_state(), saved) << "save after restore must give the blob restored";
+  Grow grow_second = grow;
+  first.step(300, &grow);
+  second.step(300, &grow_second);
+  EXPECT_EQ(testing::state_hash(second), testing::state_hash(first));
+  EXPECT_EQ(second.save_state(), first.save_state());
+  EXPECT_EQ(second.data().neighbour_builds, first.data().neighbour_builds);
+}
+
+// The growth scale is data: the model keeps the defined sizes, the data holds the scaled ones.
+TEST(DemState, TheSizeScaleIsDataAndLeavesTheModelAlone) {
+  const protocol::WorldDefinition world = clump_box();
+  DemEngine engine(world, numerics());
+  const std::vector<double> defined = engine.model().sphere_radius;
+  engine.set_size_scale(0.5);
+  engine.step(10);
+  EXPECT_EQ(engine.model().sphere_radius, defined);
+  EXPECT_EQ(engine.data().size_scale, 0.5);
+  for (std::size_t s = 0; s < defined.size(); ++s) EXPECT_EQ(engine.data().sphere_radius[s], 0.5 * defined[s]);
+}
+
+void expect_refused(DemEngine& engine, const scene::EngineState& state, const std::string& words) {
+  const std::uint64_t before = testing::state_hash(engine);
+  try {
+    engine.restore_state(state);
+    FAIL() << "restored a blob that should be refused (" << words << ")";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(testing::state_hash(engine), before) << "a refused blob must leave the engine as it was";
+}
+
+TEST(DemState, ABlobOfAnotherEngineVersionOrWorldIsRefused) {
+  const protocol::WorldDefinition world = clump_box();
+  DemEngine engine(world, numerics());
+  engine.step(20);
+  const scene::EngineState good = engine.save_state();
+  DemEngine other(world, numerics());
+
+  scene::EngineState bullet = good;
+  bullet.engine = "bullet";
+  expect_refused(other, bullet, "written by the 'bullet' engine");
+
+  scene::EngineState newer = good;
+  newer.version = 2;
+  expect_refused(other, newer, "version 2");
+
+  scene::EngineState missing = good;
+  std::erase_if(missing.reals, [](const auto& field) { return field.name == "position"; });
+  expect_refused(other, missing, "field 'position' is missing");
+
+  scene::EngineState unknown = good;
+  unknown.integers.push_back({"warm_start", {1}});
+  expect_refused(other, unknown, "field 'warm_start' is not one of this engine's");
+
+  protocol::WorldDefinition smaller = world;
+  smaller.bodies.pop_back();
+  DemEngine fewer(smaller, numerics());
+  expect_refused(fewer, good, "another world");
+}
+
+// The JSON form reads back to the same blob, bit for bit; a real in an integer field is refused.
+TEST(DemState, TheBlobsJsonReadsBackBitForBit) {
+  DemEngine engine(clump_box(), numerics());
+  engine.step(50);
+  const scene::EngineState state = engine.save_state();
+  const scene::Json json = scene::engine_state_json(state);
+  scene::IssueList issues;
+  const scene::Json parsed = scene::Json::parse(json.dump());
+  EXPECT_EQ(scene::read_engine_state(scene::ValueReader(&parsed, "/engine", issues)), state);
+  EXPECT_TRUE(issues.empty());
+
+  scene::Json broken = parsed;
+  broken["integers"]["steps"][0] = 50.5;
+  scene::IssueList broken_issues;
+  scene::read_engine_state(scene::ValueReader(&broken, "/engine", broken_issues));
+  ASSERT_FALSE(broken_issues.empty());
+  EXPECT_EQ(broken_issues.issues()[0].pointer, "/engine/integers/steps");
+}
+
+// A state file of the previous format (version 1: the DEM's fixed layout) is refused naming the
+// version, not misread.
+TEST(PackingState, AVersionOneStateFileIsRefusedNamingTheVersion) {
+  const std::string v1 = R"({"format": "shearbox-state", "version": 1, "plate": {"z": 0.0, "velocity": 0.0},
+                             "bodies": []})";
+  try {
+    scene::parse_packing_state(v1);
+    FAIL() << "a version 1 state file was read";
+  } catch (const scene::SceneError& error) {
+    EXPECT_NE(std::string(error.what()).find("/version"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("got 1"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace shearbox::dem
