@@ -180,16 +180,12 @@ double pressed_pair_growth(double factor) {
   engine.set_external_force(1, {-p.press_force, 0.0, 0.0});
   const double initial = 0.05 * p.equilibrium_overlap;
   double late = 0.0;
-  try {
-    for (int i = 0; i < 3000; ++i) {
-      engine.step(1);
-      const double overlap = 2.0 * kPairRadius - (engine.bodies().position[1] - engine.bodies().position[0]).norm();
-      const double deviation = std::abs(overlap - p.equilibrium_overlap) / initial;
-      if (!std::isfinite(deviation)) return std::numeric_limits<double>::infinity();
-      if (i >= 2500) late = std::max(late, deviation);
-    }
-  } catch (const protocol::NumericalFailure&) {
-    return std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3000; ++i) {
+    if (engine.step(1).any()) return std::numeric_limits<double>::infinity();
+    const double overlap = 2.0 * kPairRadius - (engine.bodies().position[1] - engine.bodies().position[0]).norm();
+    const double deviation = std::abs(overlap - p.equilibrium_overlap) / initial;
+    if (!std::isfinite(deviation)) return std::numeric_limits<double>::infinity();
+    if (i >= 2500) late = std::max(late, deviation);
   }
   return late;
 }
@@ -241,15 +237,11 @@ double sliding_sphere_growth(double factor, double restitution) {
   DemEngine engine(world, n);
   engine.set_external_force(0, {0.0, 0.0, -press});
   double late = 0.0;
-  try {
-    for (int i = 0; i < 6000; ++i) {
-      engine.step(1);
-      const double slip = engine.bodies().velocity[0].x() - engine.bodies().angular_velocity[0].y() * (radius - 0.5 * overlap);
-      if (!std::isfinite(slip)) return std::numeric_limits<double>::infinity();
-      if (i >= 5500) late = std::max(late, std::abs(slip) / 1.0e-4);
-    }
-  } catch (const protocol::NumericalFailure&) {
-    return std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 6000; ++i) {
+    if (engine.step(1).any()) return std::numeric_limits<double>::infinity();
+    const double slip = engine.bodies().velocity[0].x() - engine.bodies().angular_velocity[0].y() * (radius - 0.5 * overlap);
+    if (!std::isfinite(slip)) return std::numeric_limits<double>::infinity();
+    if (i >= 5500) late = std::max(late, std::abs(slip) / 1.0e-4);
   }
   return late;
 }

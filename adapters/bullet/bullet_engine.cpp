@@ -317,7 +317,9 @@ struct BulletEngine::Impl {
     }
   }
 
-  std::string fault() const {
+  protocol::StepFaults faults() const {
+    protocol::StepFaults faults;
+    faults.step = steps;
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const double travel = velocity[b].norm() * time_step_si;
       if (travel < smallest_radius[b] * size_scale && std::isfinite(angular_velocity[b].squaredNorm()) &&
@@ -328,15 +330,21 @@ struct BulletEngine::Impl {
            << velocity[b].transpose() << ") m/s, angular velocity (" << angular_velocity[b].transpose()
            << ") rad/s: NaN or runaway (moves more than its smallest radius in one step of " << time_step_si
            << " s)";
-      return what.str();
+      const bool finite = std::isfinite(velocity[b].squaredNorm()) && std::isfinite(angular_velocity[b].squaredNorm()) &&
+                          std::isfinite(position[b].squaredNorm());
+      (finite ? faults.runaway : faults.non_finite) = true;
+      faults.body = static_cast<std::int64_t>(b);
+      faults.message = what.str();
+      return faults;
     }
     if (statistics.max_overlap_ratio >= 1.0) {
       std::ostringstream what;
       what << "numerical failure at step " << steps << ": a contact overlaps by " << statistics.max_overlap_ratio
            << " of the smaller radius (bound 1)";
-      return what.str();
+      faults.overlap_beyond_bound = true;
+      faults.message = what.str();
     }
-    return {};
+    return faults;
   }
 };
 
@@ -662,7 +670,6 @@ BulletEngine::~BulletEngine() {
 }
 
 double BulletEngine::time_step() const { return impl_->time_step_si; }
-double BulletEngine::time() const { return static_cast<double>(impl_->steps) * impl_->time_step_si; }
 std::int64_t BulletEngine::steps_taken() const { return impl_->steps; }
 std::int64_t BulletEngine::sphere_count() const { return impl_->sphere_total; }
 const std::vector<SoftContactCheck>& BulletEngine::soft_contact_checks() const { return impl_->soft_checks; }
@@ -670,7 +677,7 @@ double BulletEngine::length_unit() const { return impl_->units.length; }
 double BulletEngine::time_unit() const { return impl_->units.time; }
 double BulletEngine::mass_unit() const { return impl_->units.mass; }
 
-void BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
+protocol::StepFaults BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
   Impl& m = *impl_;
   for (std::int64_t i = 0; i < count; ++i) {
     // 1. walls: the pose after this step; Bullet takes the kinematic velocity from the two poses.
@@ -695,11 +702,12 @@ void BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
     // 4. read back.
     m.read_state();
     m.read_contacts();
-    const std::string failure = m.fault();
-    if (!failure.empty()) throw protocol::NumericalFailure(failure);
+    protocol::StepFaults faults = m.faults();
+    if (faults.any()) return faults;
     // 5. the protocol's hook: what it sets acts from the next step.
     if (hook && !hook->after_step(*this)) break;
   }
+  return {};
 }
 
 protocol::BodyStateView BulletEngine::bodies() const {
@@ -709,13 +717,15 @@ protocol::BodyStateView BulletEngine::bodies() const {
 Eigen::Vector3d BulletEngine::wall_force(int wall) const { return impl_->wall_force[static_cast<std::size_t>(wall)]; }
 Eigen::Vector3d BulletEngine::wall_point(int wall) const { return impl_->wall_point[static_cast<std::size_t>(wall)]; }
 
-bool BulletEngine::float_wall(int wall, double mass, double downward_force) {
+protocol::EngineCapabilities BulletEngine::capabilities() const {
+  return {.exact_resume = false, .elastic_energy = false, .floating_walls = !impl_->soft};
+}
+
+void BulletEngine::float_wall(int wall, double mass, double downward_force) {
   Impl& m = *impl_;
-  if (m.soft) return false;
   const auto w = static_cast<std::size_t>(wall);
   if (!m.wall_floating[w]) m.make_floating(w, mass / m.units.mass);
   m.wall_load[w] = downward_force;
-  return true;
 }
 
 double BulletEngine::wall_velocity_z(int wall) const { return impl_->wall_velocity[static_cast<std::size_t>(wall)].z(); }

@@ -57,12 +57,11 @@ class BulletEngine final : public protocol::Engine {
 
   std::string backend_name() const override { return "bullet"; }
   double time_step() const override;
-  double time() const override;
   std::int64_t steps_taken() const override;
   // One thread (Debian's Bullet is not multithreaded); rigid contacts have no stability limit.
   protocol::EngineInfo info() const override { return {1, 0.0, 0.0, 0, static_cast<int>(bullet_scalar_size())}; }
 
-  void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
+  protocol::StepFaults step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
 
   protocol::BodyStateView bodies() const override;
   std::int64_t sphere_count() const override;
@@ -76,7 +75,7 @@ class BulletEngine final : public protocol::Engine {
   // Rigid contacts: the wall becomes a dynamic Bullet body (vertical translation only, the force
   // applied each step), so that the plate's law is solved with the contacts. Soft contacts
   // return false: the protocol's explicit law on the implicit spring is stable (docs/bullet.md).
-  bool float_wall(int wall, double mass, double downward_force) override;
+  void float_wall(int wall, double mass, double downward_force) override;
   double wall_velocity_z(int wall) const override;
 
   // The "bullet" state: the step count, the size scale, the bodies and the walls (no contact
@@ -88,8 +87,8 @@ class BulletEngine final : public protocol::Engine {
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
   // Rigid (or Bullet-internal soft) contacts: no elastic energy is known, nor an exact resume
   // (the contact cache and warm-start impulses are not part of the state).
-  protocol::EngineCapabilities capabilities() const override { return {.exact_resume = false, .elastic_energy = false}; }
-  double elastic_energy() const override { return 0.0; }
+  // Rigid contacts float the plate in Bullet's solve (float_wall); soft ones leave it to the protocol.
+  protocol::EngineCapabilities capabilities() const override;
   void collect_spheres(std::vector<protocol::SphereView>& spheres) const override;
   // The touching manifold points of the last step, with their normal impulse / dt.
   void collect_contacts(std::vector<protocol::ContactView>& contacts) const override;

@@ -42,6 +42,8 @@ struct ContactParameters {
   double tangential_ratio = 0;    // k_t / k_n = 4 G* / E* (Mindlin)
   double sqrt_tangential_ratio = 0;
 };
+// Hot: read for every contact in force each step. 1 (+ 7 padding) + 6 x 8 bytes.
+static_assert(sizeof(ContactParameters) == 56, "ContactParameters is hot: keep it at 56 bytes or restate its size");
 
 // Square table over materials, row-major: parameters(a, b) == parameters(b, a). A rigid side
 // adds nothing to 1/E* and 1/G* (it does not deform).

@@ -100,7 +100,8 @@ struct ContactView {
 };
 inline constexpr int kWallBody = -1;
 
-// What an engine can do beyond the minimum, declared rather than signalled by zeros.
+// What an engine can do beyond the minimum, declared rather than signalled by zeros: the
+// methods these guard throw std::logic_error on an engine that cannot.
 struct EngineCapabilities {
   // restore_state() continues bit for bit, as if never stopped (else a restored run is
   // another realisation of the same scene: Bullet's contact cache is not part of its state).
@@ -108,6 +109,9 @@ struct EngineCapabilities {
   // elastic_energy() is the energy stored in the contacts (else it is not known: rigid or
   // solver-internal contacts).
   bool elastic_energy = false;
+  // float_wall / wall_velocity_z: the engine integrates a wall as a body itself (else the
+  // protocol's law moves it by its velocity).
+  bool floating_walls = false;
 };
 
 // Figures an engine reports about itself (0 where they do not apply).
@@ -119,11 +123,29 @@ struct EngineInfo {
   int scalar_bytes = 8;  // sizeof the engine's floating-point type (4: shearbox-float32's Bullet)
 };
 
+// A step's faults, returned as data (MuJoCo's warnings, Jolt's EPhysicsUpdateError): the engine
+// stops after the step that found one and returns them, and never throws from its step loop;
+// the protocol turns them into an error (throw_if_faulted).
+struct StepFaults {
+  bool non_finite = false;            // NaN or infinity in a body's velocity or spin
+  bool runaway = false;               // a body moved more than its smallest radius in one step
+  bool overlap_beyond_bound = false;  // a contact overlaps by its smaller radius or more
+  std::int64_t step = 0;              // the step that found them (0-based)
+  std::int64_t body = -1;             // the first body at fault (-1: none)
+  std::string message;                // names the step and the body or the contact
+  bool any() const { return non_finite || runaway || overlap_beyond_bound; }
+};
+
 // NaN, runaway velocity or overlap beyond a bound. The message names the step and the body.
 class NumericalFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Throws NumericalFailure with the faults' message when there are any (exit 3 in the command).
+inline void throw_if_faulted(const StepFaults& faults) {
+  if (faults.any()) throw NumericalFailure(faults.message);
+}
 
 class Engine;
 
@@ -143,13 +165,14 @@ class Engine {
 
   virtual std::string backend_name() const = 0;
   virtual double time_step() const = 0;  // s
-  virtual double time() const = 0;       // s, simulated
   virtual std::int64_t steps_taken() const = 0;
+  double time() const { return static_cast<double>(steps_taken()) * time_step(); }  // s, simulated
   virtual EngineInfo info() const = 0;
   virtual EngineCapabilities capabilities() const = 0;
 
-  // Advances `count` steps (fewer if the hook says stop). Throws NumericalFailure.
-  virtual void step(std::int64_t count, StepHook* hook = nullptr) = 0;
+  // Advances `count` steps, fewer if the hook says stop or a step faults: then the faults of that
+  // step are returned (none otherwise). What the hook throws comes out unchanged.
+  [[nodiscard]] virtual StepFaults step(std::int64_t count, StepHook* hook = nullptr) = 0;
 
   virtual BodyStateView bodies() const = 0;
   virtual std::int64_t sphere_count() const = 0;
@@ -176,23 +199,29 @@ class Engine {
   virtual scene::EngineState save_state() const = 0;
   virtual void restore_state(const scene::EngineState& state) = 0;
 
-  // Capability (default: none): the engine integrates a wall itself as a body free to translate
-  // along z only, of `mass` (kg), under gravity, its contacts and `downward_force` (N) -- the
-  // plate's law of top_plate.h solved inside the engine's contact solve, which rigid contacts
-  // need. Called after every step while the wall is free, with the force for the next step; the
-  // wall's velocity then evolves in the engine (wall_velocity_z), and set_wall_velocity returns it
-  // to prescribed motion. Returns false when the engine leaves the wall to the protocol's law.
-  virtual bool float_wall(int /*wall*/, double /*mass*/, double /*downward_force*/) { return false; }
-  virtual double wall_velocity_z(int /*wall*/) const { return 0.0; }  // m/s, of a floating wall
+  // Only where capabilities().floating_walls: the engine integrates a wall itself as a body free
+  // to translate along z only, of `mass` (kg), under gravity, its contacts and `downward_force`
+  // (N) -- the plate's law of top_plate.h solved inside the engine's contact solve, which rigid
+  // contacts need. Called after every step while the wall is free, with the force for the next
+  // step; the wall's velocity then evolves in the engine (wall_velocity_z), and
+  // set_wall_velocity returns it to prescribed motion.
+  virtual void float_wall(int /*wall*/, double /*mass*/, double /*downward_force*/) { cannot("float a wall"); }
+  virtual double wall_velocity_z(int /*wall*/) const { cannot("float a wall"); }  // m/s, of a floating wall
 
   virtual ContactStatistics contact_statistics() const = 0;
   // Overlap / smaller radius of every contact in force now (for percentiles), appended.
   virtual void collect_overlap_ratios(std::vector<double>& ratios) const = 0;
   // Elastic energy stored in the contacts now, J; only where capabilities().elastic_energy.
-  virtual double elastic_energy() const = 0;
+  virtual double elastic_energy() const { cannot("tell the contacts' elastic energy"); }
   // Every sphere, and every contact in force, now; appended.
   virtual void collect_spheres(std::vector<SphereView>& spheres) const = 0;
   virtual void collect_contacts(std::vector<ContactView>& contacts) const = 0;
+
+ private:
+  // A capability asked of an engine that declares it does not have it: a bug in the caller.
+  [[noreturn]] void cannot(const char* what) const {
+    throw std::logic_error("the " + backend_name() + " engine cannot " + what + " (EngineCapabilities)");
+  }
 };
 
 }  // namespace shearbox::protocol

@@ -442,17 +442,24 @@ void DemEngine::kick() {
   partials_of_this_thread(data_).failed_body = failed_body;
 }
 
-// After a step: the message of the first fault (a runaway body, an overlap beyond the bound), or "".
-std::string DemEngine::fault() const {
+// After a step: its first fault (a non-finite or runaway body, an overlap beyond the bound), if any.
+protocol::StepFaults DemEngine::faults() const {
   const double dt = model_.time_step;
+  protocol::StepFaults faults;
+  faults.step = data_.steps;
   std::int64_t failed_body = model_.body_count();
   for (const ThreadPartials& partials : data_.thread_partials) failed_body = std::min(failed_body, partials.failed_body);
   if (failed_body < model_.body_count()) {
+    const bool finite = std::isfinite(data_.velocity[failed_body].squaredNorm()) &&
+                        std::isfinite(data_.angular_velocity[failed_body].squaredNorm());
+    (finite ? faults.runaway : faults.non_finite) = true;
+    faults.body = failed_body;
     std::ostringstream what;
     what << "body " << failed_body << " has velocity (" << data_.velocity[failed_body].transpose()
          << ") m/s, angular velocity (" << data_.angular_velocity[failed_body].transpose()
          << ") rad/s: NaN or runaway (moves more than its radius in one step of " << dt << " s)";
-    return failure_message(data_.steps, what.str());
+    faults.message = failure_message(data_.steps, what.str());
+    return faults;
   }
   if (data_.max_overlap_ratio >= 1.0) {
     for (const auto& slot : data_.pairs)
@@ -461,27 +468,33 @@ std::string DemEngine::fault() const {
         what << "contact of sphere " << slot.a << " (body " << model_.sphere_body[slot.a] << ") and sphere "
              << slot.b << " (body " << model_.sphere_body[slot.b] << ") overlaps by " << slot.overlap_ratio
              << " of the smaller radius (bound 1)";
-        return failure_message(data_.steps, what.str());
+        faults.overlap_beyond_bound = true;
+        faults.body = model_.sphere_body[slot.a];
+        faults.message = failure_message(data_.steps, what.str());
+        return faults;
       }
     for (const auto& slot : data_.wall_contacts)
       if (slot.touching && slot.overlap_ratio >= 1.0) {
         std::ostringstream what;
         what << "contact of sphere " << slot.b << " (body " << model_.sphere_body[slot.b] << ") with wall "
              << slot.a << " overlaps by " << slot.overlap_ratio << " of the radius (bound 1)";
-        return failure_message(data_.steps, what.str());
+        faults.overlap_beyond_bound = true;
+        faults.body = model_.sphere_body[slot.b];
+        faults.message = failure_message(data_.steps, what.str());
+        return faults;
       }
   }
-  return {};
+  return faults;
 }
 
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
 // parts (neighbour rebuilds; the wall sums, statistics and checks) run in two `omp single`
 // blocks. Barriers per step: drift, sphere placement, the rebuild's single, the wall loop (or
 // an explicit one), the gather, the kick, the closing single.
-void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
+protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
-  std::string failure;
+  protocol::StepFaults step_faults;
   std::exception_ptr hook_error;  // what the hook threw, carried out of the parallel region
   bool stop = false;
   in_step_ = true;
@@ -514,10 +527,10 @@ void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
       {
         combine_statistics(data_);
         if (model_.features.walls) sum_wall_forces(data_);
-        failure = fault();
+        step_faults = faults();
         ++data_.steps;
         data_.time = static_cast<double>(data_.steps) * model_.time_step;
-        stop = !failure.empty();
+        stop = step_faults.any();
         // An exception must not leave an OpenMP region (std::terminate): the hook's is kept and
         // rethrown once the team has stopped.
         if (!stop && hook) {
@@ -533,8 +546,8 @@ void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
     }
   }
   in_step_ = false;
-  if (!failure.empty()) throw protocol::NumericalFailure(failure);
   if (hook_error) std::rethrow_exception(hook_error);
+  return step_faults;
 }
 
 protocol::BodyStateView DemEngine::bodies() const {

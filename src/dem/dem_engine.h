@@ -28,9 +28,8 @@ class DemEngine final : public protocol::Engine {
 
   std::string backend_name() const override { return "dem"; }
   double time_step() const override { return model_.time_step; }
-  double time() const override { return data_.time; }
   std::int64_t steps_taken() const override { return data_.steps; }
-  void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
+  protocol::StepFaults step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
   protocol::EngineCapabilities capabilities() const override { return {.exact_resume = true, .elastic_energy = true}; }
   protocol::EngineInfo info() const override {
     // The team that ran (1 for a scene too small to share out), not the count asked for.
@@ -73,7 +72,7 @@ class DemEngine final : public protocol::Engine {
   void compute_forces();
   void kick_drift();
   void kick();
-  std::string fault() const;
+  protocol::StepFaults faults() const;  // of the step just taken
   void update_sphere_positions();
   template <bool kClumps>
   void place_spheres_and_track_moves();  // in a step: also the threads' largest moves since the build

@@ -80,6 +80,8 @@ struct alignas(64) ThreadPartials {
   double largest_move_squared[2] = {0.0, 0.0};  // m^2, the two largest sphere moves since the build
   std::int64_t failed_body = INT64_MAX;  // first runaway body (none: above any body)
 };
+// Hot: every thread writes its own each step. 8 + 8 + 8 + 16 + 8 bytes, padded to its cache line.
+static_assert(sizeof(ThreadPartials) == 64, "ThreadPartials must fill one cache line exactly");
 
 struct DemData {
   double time = 0.0;        // s

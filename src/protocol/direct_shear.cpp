@@ -292,7 +292,7 @@ class DirectShearRun final : private StepHook {
     while (p_.stage_step < count) {
       const std::int64_t to_record = record_every_ - p_.stage_step % record_every_;
       const std::int64_t to_check = kCheckEvery - p_.stage_step % kCheckEvery;
-      engine_.step(std::min({to_record, to_check, count - p_.stage_step}), this);
+      throw_if_faulted(engine_.step(std::min({to_record, to_check, count - p_.stage_step}), this));
       const bool at_record = p_.stage_step % record_every_ == 0;
       if (at_record) {
         record_series();

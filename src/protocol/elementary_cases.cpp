@@ -230,9 +230,9 @@ InclineMotion incline_motion(const EngineFactory& make_engine, const ElementaryP
   const std::unique_ptr<Engine> engine = make_engine(world);
   CaseHook hook;
   const double dt = engine->time_step();
-  engine->step(std::llround(settle / dt), &hook);
+  throw_if_faulted(engine->step(std::llround(settle / dt), &hook));
   const double x1 = engine->bodies().position[0].x(), v1 = engine->bodies().velocity[0].x(), t1 = engine->time();
-  engine->step(std::llround(window / dt), &hook);
+  throw_if_faulted(engine->step(std::llround(window / dt), &hook));
   finish(result, *engine, hook);
   return {engine->bodies().position[0].x() - x1, (engine->bodies().velocity[0].x() - v1) / (engine->time() - t1)};
 }
@@ -321,7 +321,7 @@ ElementaryResult column_case(const EngineFactory& make_engine, const ElementaryP
     const auto chunk = std::max<std::int64_t>(1, std::llround(1e-3 * std::sqrt(p.alpha) / engine->time_step()));
     double energy = kinetic_energy();
     while (engine->time() < time_limit) {
-      engine->step(chunk, &hook);
+      throw_if_faulted(engine->step(chunk, &hook));
       energy = kinetic_energy();
       if (energy < quiet) break;
     }

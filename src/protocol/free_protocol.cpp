@@ -43,7 +43,7 @@ FreeRunResult run_free(Engine& engine, const WorldDefinition& world, const scene
   LargestOverlap largest(observer);
   for (std::int64_t n = 0; n < total_steps && !largest.interrupted;) {
     const std::int64_t before = engine.steps_taken();
-    engine.step(std::min(record_every, total_steps - n), &largest);
+    throw_if_faulted(engine.step(std::min(record_every, total_steps - n), &largest));
     n += engine.steps_taken() - before;
     overlaps.sample(engine);
     observer.record(engine);

@@ -8,7 +8,8 @@
 // taken at the end of the step, z' = z + dt v', so any k is stable:
 //   v' = [v + dt/m_p (F_z + m_p g_z - P - k (z - z0))] / (1 + k dt^2 / m_p)
 // With k = 0 this is the constant-load law, bit for bit. Constant volume holds the plate (hold).
-// An engine that can (Engine::float_wall: Bullet's rigid contacts) solves the law in its own solver.
+// An engine that can (EngineCapabilities::floating_walls: Bullet's rigid contacts) solves the law
+// in its own solver.
 #pragma once
 
 #include "core/engine.h"
@@ -23,7 +24,8 @@ class TopPlate {
   // An engine that floats the plate itself (Engine::float_wall) is handed the downward force
   // instead, P + k (z - z0) at the height now (the spring explicit there).
   void advance(Engine& engine, double load, double time_step) {
-    if (engine.float_wall(wall_, mass_, applied_load(engine, load))) {
+    if (engine.capabilities().floating_walls) {
+      engine.float_wall(wall_, mass_, applied_load(engine, load));
       velocity_ = engine.wall_velocity_z(wall_);
       return;
     }
