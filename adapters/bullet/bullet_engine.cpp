@@ -17,6 +17,7 @@
 #include "bullet/sphere_set_algorithm.h"
 #include "core/contact_parameters.h"
 #include "core/restitution_damping.h"
+#include "core/state_fields.h"
 
 namespace shearbox::bullet {
 namespace {
@@ -319,7 +320,9 @@ struct BulletEngine::Impl {
     }
   }
 
-  std::string fault() const {
+  protocol::StepFaults faults() const {
+    protocol::StepFaults faults;
+    faults.step = steps;
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const double travel = velocity[b].norm() * time_step_si;
       if (travel < smallest_radius[b] * size_scale && std::isfinite(angular_velocity[b].squaredNorm()) &&
@@ -330,15 +333,21 @@ struct BulletEngine::Impl {
            << velocity[b].transpose() << ") m/s, angular velocity (" << angular_velocity[b].transpose()
            << ") rad/s: NaN or runaway (moves more than its smallest radius in one step of " << time_step_si
            << " s)";
-      return what.str();
+      const bool finite = std::isfinite(velocity[b].squaredNorm()) && std::isfinite(angular_velocity[b].squaredNorm()) &&
+                          std::isfinite(position[b].squaredNorm());
+      (finite ? faults.runaway : faults.non_finite) = true;
+      faults.body = static_cast<std::int64_t>(b);
+      faults.message = what.str();
+      return faults;
     }
     if (statistics.max_overlap_ratio >= 1.0) {
       std::ostringstream what;
       what << "numerical failure at step " << steps << ": a contact overlaps by " << statistics.max_overlap_ratio
            << " of the smaller radius (bound 1)";
-      return what.str();
+      faults.overlap_beyond_bound = true;
+      faults.message = what.str();
     }
-    return {};
+    return faults;
   }
 };
 
@@ -668,7 +677,6 @@ BulletEngine::~BulletEngine() {
 }
 
 double BulletEngine::time_step() const { return impl_->time_step_si; }
-double BulletEngine::time() const { return static_cast<double>(impl_->steps) * impl_->time_step_si; }
 std::int64_t BulletEngine::steps_taken() const { return impl_->steps; }
 std::int64_t BulletEngine::sphere_count() const { return impl_->sphere_total; }
 const std::vector<SoftContactCheck>& BulletEngine::soft_contact_checks() const { return impl_->soft_checks; }
@@ -676,7 +684,7 @@ double BulletEngine::length_unit() const { return impl_->units.length; }
 double BulletEngine::time_unit() const { return impl_->units.time; }
 double BulletEngine::mass_unit() const { return impl_->units.mass; }
 
-void BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
+protocol::StepFaults BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
   Impl& m = *impl_;
   for (std::int64_t i = 0; i < count; ++i) {
     // 1. walls: the pose after this step; Bullet takes the kinematic velocity from the two poses.
@@ -701,11 +709,12 @@ void BulletEngine::step(std::int64_t count, protocol::StepHook* hook) {
     // 4. read back.
     m.read_state();
     m.read_contacts();
-    const std::string failure = m.fault();
-    if (!failure.empty()) throw protocol::NumericalFailure(failure);
+    protocol::StepFaults faults = m.faults();
+    if (faults.any()) return faults;
     // 5. the protocol's hook: what it sets acts from the next step.
     if (hook && !hook->after_step(*this)) break;
   }
+  return {};
 }
 
 protocol::BodyStateView BulletEngine::bodies() const {
@@ -715,13 +724,15 @@ protocol::BodyStateView BulletEngine::bodies() const {
 Eigen::Vector3d BulletEngine::wall_force(int wall) const { return impl_->wall_force[static_cast<std::size_t>(wall)]; }
 Eigen::Vector3d BulletEngine::wall_point(int wall) const { return impl_->wall_point[static_cast<std::size_t>(wall)]; }
 
-bool BulletEngine::float_wall(int wall, double mass, double downward_force) {
+protocol::EngineCapabilities BulletEngine::capabilities() const {
+  return {.exact_resume = false, .elastic_energy = false, .floating_walls = !impl_->soft};
+}
+
+void BulletEngine::float_wall(int wall, double mass, double downward_force) {
   Impl& m = *impl_;
-  if (m.soft) return false;
   const auto w = static_cast<std::size_t>(wall);
   if (!m.wall_floating[w]) m.make_floating(w, mass / m.units.mass);
   m.wall_load[w] = downward_force;
-  return true;
 }
 
 double BulletEngine::wall_velocity_z(int wall) const { return impl_->wall_velocity[static_cast<std::size_t>(wall)].z(); }
@@ -766,49 +777,58 @@ void BulletEngine::set_external_force(int body, const Eigen::Vector3d& force) {
   impl_->external_force[static_cast<std::size_t>(body)] = force;
 }
 
-scene::ExactEngineState BulletEngine::exact_state() const {
-  const Impl& m = *impl_;
-  scene::ExactEngineState state;
-  state.backend = backend_name();
-  state.time = time();
-  state.steps = m.steps;
-  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
-    const Eigen::Vector3d& x = m.position[b];
-    const Eigen::Quaterniond& q = m.orientation[b];
-    const Eigen::Vector3d& v = m.velocity[b];
-    const Eigen::Vector3d& w = m.angular_velocity[b];  // space frame
-    state.position.push_back({x.x(), x.y(), x.z()});
-    state.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
-    state.velocity.push_back({v.x(), v.y(), v.z()});
-    state.angular_velocity.push_back({w.x(), w.y(), w.z()});
-    state.force.push_back({0.0, 0.0, 0.0});  // Bullet keeps no force between steps
-    state.torque.push_back({0.0, 0.0, 0.0});
-  }
-  return state;  // no springs: rigid contacts keep none (the warm-start impulses are not saved)
+namespace {
+
+constexpr std::int64_t kStateVersion = 1;  // of the "bullet" state
+
+// The state's fields once, for saving and restoring (core/state_fields.h).
+template <class Step, class Real, class Vectors, class Quaternions, class Visit>
+void visit_state(Step& steps, Real& size_scale, Vectors& position, Quaternions& orientation, Vectors& velocity,
+                 Vectors& angular_velocity, Vectors& wall_point, Vectors& wall_velocity, Visit&& visit) {
+  visit("steps", steps);
+  visit("size_scale", size_scale);
+  visit("position", position);
+  visit("orientation", orientation);
+  visit("velocity", velocity);
+  visit("angular_velocity", angular_velocity);  // rad/s, space frame
+  visit("wall_point", wall_point);
+  visit("wall_velocity", wall_velocity);
 }
 
-void BulletEngine::restore_exact_state(const scene::ExactEngineState& state) {
+}  // namespace
+
+scene::EngineState BulletEngine::save_state() const {
+  const Impl& m = *impl_;
+  scene::EngineState state;
+  visit_state(m.steps, m.size_scale, m.position, m.orientation, m.velocity, m.angular_velocity, m.wall_point,
+              m.wall_velocity, core::StateWriter(state, backend_name(), kStateVersion));
+  return state;
+}
+
+void BulletEngine::restore_state(const scene::EngineState& state) {
   Impl& m = *impl_;
-  if (state.backend != backend_name() || state.position.size() != m.bodies.size() ||
-      state.orientation.size() != m.bodies.size() || state.velocity.size() != m.bodies.size() ||
-      state.angular_velocity.size() != m.bodies.size())
-    throw std::invalid_argument("state file: the exact state is of backend '" + state.backend + "' with " +
-                                std::to_string(state.position.size()) + " bodies, not of this engine ('" +
-                                backend_name() + "', " + std::to_string(m.bodies.size()) + " bodies)");
-  if (!state.springs.empty()) throw std::invalid_argument("state file: the Bullet backend keeps no contact springs");
-  m.steps = state.steps;
+  std::int64_t steps = 0;
+  double size_scale = 1.0;
+  std::vector<Eigen::Vector3d> position = m.position, velocity = m.velocity, angular_velocity = m.angular_velocity;
+  std::vector<Eigen::Quaterniond> orientation = m.orientation;
+  std::vector<Eigen::Vector3d> wall_point = m.wall_point, wall_velocity = m.wall_velocity;
+  core::StateReader reader(state, backend_name(), kStateVersion);
+  visit_state(steps, size_scale, position, orientation, velocity, angular_velocity, wall_point, wall_velocity, reader);
+  reader.finish();
+  m.steps = steps;
+  set_size_scale(size_scale);
+  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+    move_wall(static_cast<int>(w), wall_point[w]);
+    set_wall_velocity(static_cast<int>(w), wall_velocity[w]);
+  }
   for (std::size_t b = 0; b < m.bodies.size(); ++b) {
-    const auto& x = state.position[b];
-    const auto& q = state.orientation[b];
-    const btTransform t(btQuaternion(bt(q[1]), bt(q[2]), bt(q[3]), bt(q[0])),
-                        to_bt(Eigen::Vector3d(x[0], x[1], x[2]), m.units.length));
+    const Eigen::Quaterniond& q = orientation[b];
+    const btTransform t(btQuaternion(bt(q.x()), bt(q.y()), bt(q.z()), bt(q.w())), to_bt(position[b], m.units.length));
     btRigidBody& body = *m.bodies[b];
     body.setCenterOfMassTransform(t);
     body.setInterpolationWorldTransform(t);
-    const auto& v = state.velocity[b];
-    const auto& w = state.angular_velocity[b];
-    body.setLinearVelocity(to_bt(Eigen::Vector3d(v[0], v[1], v[2]), m.units.velocity()));
-    body.setAngularVelocity(to_bt(Eigen::Vector3d(w[0], w[1], w[2]), m.units.angular_velocity()));
+    body.setLinearVelocity(to_bt(velocity[b], m.units.velocity()));
+    body.setAngularVelocity(to_bt(angular_velocity[b], m.units.angular_velocity()));
     body.setInterpolationLinearVelocity(body.getLinearVelocity());
     body.setInterpolationAngularVelocity(body.getAngularVelocity());
     m.world->updateSingleAabb(&body);

@@ -28,9 +28,8 @@ class DemEngine final : public protocol::Engine {
 
   std::string backend_name() const override { return "dem"; }
   double time_step() const override { return model_.time_step; }
-  double time() const override { return data_.time; }
   std::int64_t steps_taken() const override { return data_.steps; }
-  void step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
+  protocol::StepFaults step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
   protocol::EngineCapabilities capabilities() const override { return {.exact_resume = true, .elastic_energy = true}; }
   protocol::EngineInfo info() const override {
     // The team that ran (1 for a scene too small to share out), not the count asked for.
@@ -48,8 +47,9 @@ class DemEngine final : public protocol::Engine {
   void set_external_force(int body, const Eigen::Vector3d& force) { data_.external_force[body] = force; }
   void set_size_scale(double factor) override;
 
-  scene::ExactEngineState exact_state() const override;
-  void restore_exact_state(const scene::ExactEngineState& state) override;
+  // dem_state.cpp: the blob's fields (kStateVersion of the "dem" format) and their list.
+  scene::EngineState save_state() const override;
+  void restore_state(const scene::EngineState& state) override;
 
   protocol::ContactStatistics contact_statistics() const override;
   void collect_overlap_ratios(std::vector<double>& ratios) const override;
@@ -72,19 +72,16 @@ class DemEngine final : public protocol::Engine {
   void compute_forces();
   void kick_drift();
   void kick();
-  std::string fault() const;
+  protocol::StepFaults faults() const;  // of the step just taken
   void update_sphere_positions();
   template <bool kClumps>
   void place_spheres_and_track_moves();  // in a step: also the threads' largest moves since the build
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
   void rebuild_neighbour_lists();  // and notes the size scale they were built at
 
-  DemModel model_;
-  // The sizes as defined; model_.sphere_radius and sphere_offset are these times the size scale.
-  std::vector<double> defined_radius_;
-  std::vector<Eigen::Vector3d> defined_offset_;
-  double size_scale_ = 1.0;             // of the sizes now
-  double size_scale_at_build_ = 1.0;    // at the last neighbour-list build (exact state)
+  void scale_spheres(double factor);  // data_'s sizes: the model's x factor
+
+  DemModel model_;  // immutable after construction
   DemData data_;
   CriticalTimeStep critical_step_;
   ForceStage force_stage_ = nullptr;  // chosen once from the features

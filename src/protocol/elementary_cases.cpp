@@ -270,7 +270,7 @@ ElementaryObservation observe(Engine& engine, const ElementaryCase& c, CaseHook&
         touched = touched || in_contact;
         return touched && !in_contact && e.bodies().velocity[0].z() > 0.0;
       };
-      engine.step(std::max<std::int64_t>(1, std::llround(c.duration / dt)), &hook);
+      throw_if_faulted(engine.step(std::max<std::int64_t>(1, std::llround(c.duration / dt)), &hook));
       seen.velocity = engine.bodies().velocity[0];
       seen.angular_velocity = engine.bodies().angular_velocity[0];
       seen.completed = hook.finished_early;
@@ -278,9 +278,9 @@ ElementaryObservation observe(Engine& engine, const ElementaryCase& c, CaseHook&
     }
     case ElementaryKind::incline_stick:
     case ElementaryKind::incline_slide: {
-      engine.step(std::llround(c.settle / dt), &hook);
+      throw_if_faulted(engine.step(std::llround(c.settle / dt), &hook));
       const double x1 = engine.bodies().position[0].x(), v1 = engine.bodies().velocity[0].x(), t1 = engine.time();
-      engine.step(std::llround(c.duration / dt), &hook);
+      throw_if_faulted(engine.step(std::llround(c.duration / dt), &hook));
       seen.drift = engine.bodies().position[0].x() - x1;
       seen.acceleration = (engine.bodies().velocity[0].x() - v1) / (engine.time() - t1);
       break;
@@ -289,7 +289,7 @@ ElementaryObservation observe(Engine& engine, const ElementaryCase& c, CaseHook&
       const auto chunk = std::max<std::int64_t>(1, std::llround(c.chunk / dt));
       seen.kinetic_energy = kinetic_energy(engine, c.world);
       while (engine.time() < c.duration) {
-        engine.step(chunk, &hook);
+        throw_if_faulted(engine.step(chunk, &hook));
         seen.kinetic_energy = kinetic_energy(engine, c.world);
         if (seen.kinetic_energy < c.quiet_energy) break;
       }
