@@ -20,28 +20,7 @@ namespace {
 // touches: ~7000 contacts, so every loop of the step, pairs included, is longer than the engine's
 // parallel minimum of 512), with random velocities and spins, in a box, under gravity, mu = 0.5,
 // e = 0.5.
-protocol::WorldDefinition large_clump_box() {
-  const double size = 0.01;
-  protocol::WorldDefinition world;
-  world.materials = {testing::elastic_material(1.0e7), testing::rigid_material()};
-  world.interactions = {testing::interaction(0, 0, 0.5, 0.5), testing::interaction(0, 1, 0.5, 0.5)};
-  const std::vector<protocol::BodyDefinition> kinds = {
-      testing::clump(testing::flat_square_template(), size, 2500.0, 0, Eigen::Vector3d::Zero())};
-  testing::LatticeOptions lattice;
-  lattice.nx = lattice.ny = 10;
-  lattice.nz = 6;
-  lattice.spacing = 0.999 * size;
-  lattice.stretch = {1.0, 1.0, 0.5};
-  lattice.low = Eigen::Vector3d::Constant(0.5 * size);
-  lattice.low.z() = 0.25 * size;
-  lattice.random_turns = false;
-  lattice.speed = 0.1;
-  lattice.spin = 10.0;
-  lattice.seed = 3;
-  testing::add_lattice(world.bodies, kinds, lattice);
-  testing::add_box(world.walls, Eigen::Vector3d::Zero(), {10.5 * size, 10.5 * size, 4.0 * size}, 1);
-  return world;
-}
+protocol::WorldDefinition large_clump_box() { return testing::clump_lattice_box(10, 6); }
 
 struct RunResult {
   std::uint64_t hash = 0;

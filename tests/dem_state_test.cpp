@@ -20,28 +20,7 @@ namespace {
 // 4 x 4 x 3 flat square clumps whose spheres form a simple cubic lattice of touching spheres
 // (as dem_determinism_test.cpp's box, smaller), moving and spinning, in a box under gravity with
 // friction: contacts, springs and wall contacts all hold history.
-protocol::WorldDefinition clump_box() {
-  const double size = 0.01;
-  protocol::WorldDefinition world;
-  world.materials = {testing::elastic_material(1.0e7), testing::rigid_material()};
-  world.interactions = {testing::interaction(0, 0, 0.5, 0.5), testing::interaction(0, 1, 0.5, 0.5)};
-  const std::vector<protocol::BodyDefinition> kinds = {
-      testing::clump(testing::flat_square_template(), size, 2500.0, 0, Eigen::Vector3d::Zero())};
-  testing::LatticeOptions lattice;
-  lattice.nx = lattice.ny = 4;
-  lattice.nz = 3;
-  lattice.spacing = 0.999 * size;
-  lattice.stretch = {1.0, 1.0, 0.5};
-  lattice.low = Eigen::Vector3d::Constant(0.5 * size);
-  lattice.low.z() = 0.25 * size;
-  lattice.random_turns = false;
-  lattice.speed = 0.1;
-  lattice.spin = 10.0;
-  lattice.seed = 3;
-  testing::add_lattice(world.bodies, kinds, lattice);
-  testing::add_box(world.walls, Eigen::Vector3d::Zero(), {4.5 * size, 4.5 * size, 4.0 * size}, 1);
-  return world;
-}
+protocol::WorldDefinition clump_box() { return testing::clump_lattice_box(4, 3); }
 
 // Grows the spheres by `rate` of their size per step, from the step hook (as the growth stage).
 class Grow final : public protocol::StepHook {

@@ -278,4 +278,32 @@ inline HertzImpact hertz_impact(double effective_modulus, double effective_radiu
 
 inline double relative_error(double measured, double expected) { return std::abs(measured - expected) / std::abs(expected); }
 
+// columns x columns x layers flat square clumps of D = 1 cm, stacked so that their spheres form a
+// simple cubic lattice compressed by 0.1 % of D (every neighbour touches), with random velocities
+// and spins (seed 3), in a box, under gravity, mu = 0.5, e = 0.5: contacts, springs and wall
+// contacts all hold history.
+inline protocol::WorldDefinition clump_lattice_box(int columns, int layers) {
+  const double size = 0.01;
+  protocol::WorldDefinition world;
+  world.materials = {elastic_material(1.0e7), rigid_material()};
+  world.interactions = {interaction(0, 0, 0.5, 0.5), interaction(0, 1, 0.5, 0.5)};
+  const std::vector<protocol::BodyDefinition> kinds = {
+      clump(flat_square_template(), size, 2500.0, 0, Eigen::Vector3d::Zero())};
+  LatticeOptions lattice;
+  lattice.nx = lattice.ny = columns;
+  lattice.nz = layers;
+  lattice.spacing = 0.999 * size;
+  lattice.stretch = {1.0, 1.0, 0.5};
+  lattice.low = Eigen::Vector3d::Constant(0.5 * size);
+  lattice.low.z() = 0.25 * size;
+  lattice.random_turns = false;
+  lattice.speed = 0.1;
+  lattice.spin = 10.0;
+  lattice.seed = 3;
+  add_lattice(world.bodies, kinds, lattice);
+  const double width = (columns + 0.5) * size;
+  add_box(world.walls, Eigen::Vector3d::Zero(), {width, width, 4.0 * size}, 1);
+  return world;
+}
+
 }  // namespace shearbox::dem::testing

@@ -45,9 +45,7 @@ std::string command_line(const CompareRequest& options) {
 }  // namespace
 
 int run_compare(const CompareRequest& options) {
-  const scene::SceneSpec scene = scene::load_scene(options.scene_path, scene_overrides(options.overrides));
-  if (scene.protocol.type != scene::ProtocolType::direct_shear)
-    throw std::invalid_argument("compare: " + options.scene_path + ": /protocol/type must be \"direct_shear\"");
+  const scene::SceneSpec scene = load_direct_shear_scene("compare", options.scene_path, options.overrides);
   const std::vector<std::string>& backends = options.backends;
   const bool with_liggghts = std::find(backends.begin(), backends.end(), kLiggghtsBackend) != backends.end();
   if (with_liggghts && options.seeds < 3)

@@ -113,9 +113,7 @@ std::string command_line(const StressRequest& options) {
 }  // namespace
 
 int run_stress(const StressRequest& options) {
-  const scene::SceneSpec scene = scene::load_scene(options.scene_path, scene_overrides(options.overrides));
-  if (scene.protocol.type != scene::ProtocolType::direct_shear)
-    throw std::invalid_argument("stress: " + options.scene_path + ": /protocol/type must be \"direct_shear\"");
+  const scene::SceneSpec scene = load_direct_shear_scene("stress", options.scene_path, options.overrides);
   const std::vector<std::string>& backends = options.backends;
   const double limit = dem_time_step_limit(scene);
   const std::vector<StressCase> cases = stress_cases(scene, limit);

@@ -66,9 +66,7 @@ std::string command_line(const TradeoffRequest& options) {
 }  // namespace
 
 int run_tradeoff(const TradeoffRequest& options) {
-  const scene::SceneSpec scene = scene::load_scene(options.scene_path, scene_overrides(options.overrides));
-  if (scene.protocol.type != scene::ProtocolType::direct_shear)
-    throw std::invalid_argument("tradeoff: " + options.scene_path + ": /protocol/type must be \"direct_shear\"");
+  const scene::SceneSpec scene = load_direct_shear_scene("tradeoff", options.scene_path, options.overrides);
   if (scene.numerics.dem.time_step)
     throw std::invalid_argument("tradeoff: " + options.scene_path +
                                 ": /numerics/dem/time_step is set; the sweep sets time_step_fraction instead");
