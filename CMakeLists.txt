@@ -159,6 +159,7 @@ endif()
 add_executable(shearbox_speed bench/speed/speed_bench.cpp)
 target_link_libraries(shearbox_speed PRIVATE shearbox_protocol shearbox_dem)
 target_compile_definitions(shearbox_speed PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(shearbox_speed PRIVATE bench)  # pour_world.h, shared with shearbox_bench
 
 # ---- MPI for `shearbox sweep` under mpirun (issue 7): optional; without it a sweep runs on one machine. ----
 find_package(MPI COMPONENTS CXX QUIET)

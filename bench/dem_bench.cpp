@@ -15,27 +15,17 @@
 #include <memory>
 
 #include "bullet/bullet_engine.h"
+#include "pour_world.h"
 #include "dem/dem_engine.h"
 #include "protocol/world_builder.h"
 #include "scene/scene_parser.h"
 
 namespace {
 
+using shearbox::bench::pour_world;
 using shearbox::dem::DemEngine;
 
 constexpr std::int64_t kMeasuredSteps = 10'000;
-
-std::array<Eigen::Vector3d, 2> region_of(const shearbox::scene::ParticlePopulation& population) {
-  const auto& r = *population.insertion_region;
-  return {Eigen::Vector3d(r[0][0], r[0][1], r[0][2]), Eigen::Vector3d(r[1][0], r[1][1], r[1][2])};
-}
-
-shearbox::protocol::BuiltWorld pour_world(const shearbox::scene::SceneSpec& scene) {
-  shearbox::protocol::BuiltWorld built = shearbox::protocol::build_world(scene);
-  shearbox::clump::Random random(scene.seed);
-  shearbox::protocol::insert_population(scene, 0, region_of(scene.particles[0]), 1.0, random, built);
-  return built;
-}
 
 // The settled pour, made once, and the world it came from.
 const shearbox::protocol::BuiltWorld& pour_built() {

@@ -67,7 +67,8 @@ std::vector<std::pair<int, int>> touching_pairs(const DemEngine& engine) {
 constexpr int kCollapseSteps = 1500;
 
 // Every step of 600, after the collapse: the touching pairs are a subset of data().pairs; whenever the lists were
-// rebuilt in the step, data().pairs is exactly brute_force_pairs (same pairs, same (a, b) order);
+// rebuilt in the step, data().pairs is exactly brute_force_pairs (same pairs of slots, same order by
+// (min, max) slot; a slot's side a is the sphere of the smaller input index);
 // every sphere touching a wall has a wall slot. No tolerance: these are set relations.
 TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) {
   DemEngine engine(moving_packing(), packing_numerics(0.5));
@@ -81,7 +82,7 @@ TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) 
   for (int step = 0; step < 600; ++step) {
     engine.step(1);
     std::set<std::pair<int, int>> listed;
-    for (const auto& slot : data.pairs) listed.emplace(slot.a, slot.b);
+    for (const auto& slot : data.pairs) listed.emplace(std::min(slot.a, slot.b), std::max(slot.a, slot.b));
     const auto touching = touching_pairs(engine);
     most_touching = std::max(most_touching, touching.size());
     for (const auto& pair : touching)
@@ -92,8 +93,12 @@ TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) 
       ++rebuild_checks;
       const auto brute = brute_force_pairs(model, data);
       ASSERT_EQ(brute.size(), data.pairs.size()) << "step " << step;
-      for (std::size_t p = 0; p < brute.size(); ++p)
-        ASSERT_EQ(brute[p], std::make_pair(data.pairs[p].a, data.pairs[p].b)) << "step " << step << ", slot " << p;
+      for (std::size_t p = 0; p < brute.size(); ++p) {
+        const ContactSlot& slot = data.pairs[p];
+        ASSERT_EQ(brute[p], std::make_pair(std::min(slot.a, slot.b), std::max(slot.a, slot.b)))
+            << "step " << step << ", slot " << p;
+        ASSERT_LT(data.sphere_id[slot.a], data.sphere_id[slot.b]) << "step " << step << ", slot " << p;
+      }
     }
     std::set<std::pair<int, int>> wall_listed;
     for (const auto& slot : data.wall_contacts) wall_listed.emplace(slot.a, slot.b);
@@ -132,10 +137,13 @@ TEST(DemNeighbourList, ForcesDoNotDependOnTheSkin) {
   for (int step = 0; step < kCollapseSteps + 500; ++step) {
     normal.step(1);
     wide.step(1);
+    // Body by body in input order: the two lay their bodies out at different rebuilds.
     for (std::size_t b = 0; b < normal.data().force.size(); ++b) {
-      largest = std::max(largest, normal.data().force[b].norm());
-      worst = std::max(worst, (normal.data().force[b] - wide.data().force[b]).norm());
-      worst = std::max(worst, (normal.data().torque[b] - wide.data().torque[b]).norm() / kSize);
+      const auto n = static_cast<std::size_t>(normal.data().body_slot[b]);
+      const auto w = static_cast<std::size_t>(wide.data().body_slot[b]);
+      largest = std::max(largest, normal.data().force[n].norm());
+      worst = std::max(worst, (normal.data().force[n] - wide.data().force[w]).norm());
+      worst = std::max(worst, (normal.data().torque[n] - wide.data().torque[w]).norm() / kSize);
     }
   }
   std::printf("[neighbours] skin 0.5 vs 4.0: %lld vs %lld rebuilds, largest force %.3e N, worst difference %.3e "

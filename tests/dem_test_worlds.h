@@ -250,9 +250,11 @@ inline double kinetic_energy(const DemEngine& engine) {
   const DemModel& model = engine.model();
   const protocol::BodyStateView s = engine.bodies();
   double energy = 0.0;
-  for (std::size_t b = 0; b < s.position.size(); ++b) {
+  for (std::size_t b = 0; b < s.position.size(); ++b) {  // the view is in input order, the model in slots
+    const auto slot = static_cast<std::size_t>(engine.data().body_slot[b]);
     const Eigen::Vector3d body_w = s.orientation[b].conjugate() * s.angular_velocity[b];
-    energy += 0.5 * model.body_mass[b] * s.velocity[b].squaredNorm() + rotational_energy(body_w, model.body_inertia[b]);
+    energy += 0.5 * model.body_mass[slot] * s.velocity[b].squaredNorm() +
+              rotational_energy(body_w, model.body_inertia[slot]);
   }
   return energy;
 }

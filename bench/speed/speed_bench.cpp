@@ -1,14 +1,15 @@
 // shearbox_speed: the DEM engine's speed figures of issue 17, printed (never a timed test).
 //
-//   shearbox_speed [--liggghts PATH|none] [--runs 3] [--sizes 2000,20000,200000] [--large 20000]
-//                  [--threads 2] [--parts 123]
+//   shearbox_speed [--liggghts PATH|none] [--runs 3] [--sizes 2000,20000,200000] [--million]
+//                  [--large 20000] [--threads 2] [--parts 123]
 //
 // 1. Settled pour, one core: scenes/pour.json (993 pair clumps, Hertz-Mindlin with history,
 //    dt = 1e-5 s) poured and settled for 0.5 s, then `runs` timed runs of 10,000 steps; Debian's
 //    LIGGGHTS runs the equivalent deck bench/liggghts/settled_pour.in (same pour, settled, three
 //    timed runs of 10,000 steps) as a subprocess in the same sitting; the medians and their ratio.
-// 2. Cost per sphere-step at each size, dense and dilute, one thread, and the bytes per sphere
-//    (peak resident set of a process that builds and runs only that scene / spheres).
+// 2. Cost per sphere-step at each size (`--million` adds 1e6), dense and dilute, one thread, its
+//    spread over the sizes, and the bytes per sphere (peak resident set of a process that builds
+//    and runs only that scene / spheres).
 // 3. The speed-up on `threads` threads against one on the dense scene of `large` spheres, with
 //    the team size the engine actually used.
 // Every measurement runs in its own child process (this program with --case), so that peak
@@ -41,11 +42,13 @@
 #include <vector>
 
 #include "dem/dem_engine.h"
+#include "pour_world.h"
 #include "protocol/world_builder.h"
 #include "scene/scene_parser.h"
 
 namespace {
 
+using shearbox::bench::pour_world;
 using shearbox::dem::DemEngine;
 
 constexpr std::int64_t kPourSteps = 10'000;
@@ -59,19 +62,6 @@ double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-std::array<Eigen::Vector3d, 2> region_of(const shearbox::scene::ParticlePopulation& population) {
-  const auto& r = *population.insertion_region;
-  return {Eigen::Vector3d(r[0][0], r[0][1], r[0][2]), Eigen::Vector3d(r[1][0], r[1][1], r[1][2])};
-}
-
-// The pour scene's world with its particles inserted, as the `free` protocol would start it.
-shearbox::protocol::BuiltWorld pour_world(const shearbox::scene::SceneSpec& scene) {
-  shearbox::protocol::BuiltWorld built = shearbox::protocol::build_world(scene);
-  shearbox::clump::Random random(scene.seed);
-  shearbox::protocol::insert_population(scene, 0, region_of(scene.particles[0]), 1.0, random, built);
-  return built;
 }
 
 // N/2 pair clumps on a lattice of pitch `spacing` x extent, in a box of the pour's walls moved to
@@ -110,6 +100,16 @@ shearbox::protocol::BuiltWorld lattice_world(const shearbox::scene::SceneSpec& s
     if (wall.name == "y_plus") wall.point = {0.0, length_y, 0.0};
   }
   return built;
+}
+
+// The load average of the last minute (others' work on the machine skews wall-clock figures).
+double load_average() {
+  double load = -1.0;
+  if (FILE* file = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(file, "%lf", &load) != 1) load = -1.0;
+    std::fclose(file);
+  }
+  return load;
 }
 
 long peak_resident_bytes() {
@@ -268,8 +268,8 @@ std::vector<double> rates_of(const CaseResult& result) {
 }
 
 int run_all(const Options& options) {
-  std::printf("# shearbox_speed: %d runs each, medians; %d hardware threads\n", options.runs,
-              omp_get_num_procs());
+  std::printf("# shearbox_speed: %d runs each, medians; %d hardware threads; load average %.2f at the start\n",
+              options.runs, omp_get_num_procs(), load_average());
   if (options.parts.find('1') != std::string::npos) {
     std::printf("\n## 1. Settled pour (993 pairs), one core\n");
     const CaseResult pour = child_case(options, "pour", 0, 1);
@@ -287,29 +287,41 @@ int run_all(const Options& options) {
     std::printf("\n## 2. Cost per sphere-step, one thread (ns), and memory\n");
     std::printf("%-7s %10s %8s %10s %14s %12s %14s\n", "case", "spheres", "steps", "contacts", "sphere-steps/s",
                 "ns/sph-step", "bytes/sphere");
+    std::vector<std::string> spreads;
     for (const char* scene_case : {"dense", "dilute"}) {
       double smallest_cost = 0.0;
+      double lowest = 0.0, highest = 0.0;
       for (const std::int64_t size : options.sizes) {
         const CaseResult r = child_case(options, scene_case, size, 1);
         const double cost = 1e9 / r.median_rate();
-        if (smallest_cost == 0.0) smallest_cost = cost;
+        if (smallest_cost == 0.0) smallest_cost = lowest = highest = cost;
+        lowest = std::min(lowest, cost);
+        highest = std::max(highest, cost);
         std::printf("%-7s %10lld %8lld %10lld %14.3e %12.1f %14.0f   (x%.2f of the smallest)\n", scene_case,
                     static_cast<long long>(r.spheres), static_cast<long long>(r.steps),
                     static_cast<long long>(r.contacts), r.median_rate(), cost,
                     static_cast<double>(r.peak_rss) / static_cast<double>(r.spheres), cost / smallest_cost);
       }
+      char line[160];
+      std::snprintf(line, sizeof line, "%s: the dearest size costs %.2f times the cheapest", scene_case,
+                    highest / lowest);
+      spreads.push_back(line);
     }
+    for (const std::string& line : spreads) std::printf("spread   : %s (target <= 1.20)\n", line.c_str());
+    std::printf("memory   : bytes/sphere is the peak resident set of the case's process / spheres (target <= 400 at 2e5)\n");
   }
-  if (options.parts.find('3') == std::string::npos) return 0;
-  std::printf("\n## 3. Speed-up on the dense scene of %lld spheres\n", static_cast<long long>(options.large));
-  const CaseResult one = child_case(options, "dense", options.large, 1);
-  const CaseResult many = child_case(options, "dense", options.large, options.threads);
-  std::printf("1 thread : team %d, sphere-steps/s %s; median %.3e\n", one.team, join(rates_of(one), "%.3e").c_str(),
-              one.median_rate());
-  std::printf("%d threads: team %d, sphere-steps/s %s; median %.3e\n", options.threads, many.team,
-              join(rates_of(many), "%.3e").c_str(), many.median_rate());
-  std::printf("speed-up : %.2f on a team of %d (target >= 1.8 on 2)\n", many.median_rate() / one.median_rate(),
-              many.team);
+  if (options.parts.find('3') != std::string::npos) {
+    std::printf("\n## 3. Speed-up on the dense scene of %lld spheres\n", static_cast<long long>(options.large));
+    const CaseResult one = child_case(options, "dense", options.large, 1);
+    const CaseResult many = child_case(options, "dense", options.large, options.threads);
+    std::printf("1 thread : team %d, sphere-steps/s %s; median %.3e\n", one.team, join(rates_of(one), "%.3e").c_str(),
+                one.median_rate());
+    std::printf("%d threads: team %d, sphere-steps/s %s; median %.3e\n", options.threads, many.team,
+                join(rates_of(many), "%.3e").c_str(), many.median_rate());
+    std::printf("speed-up : %.2f on a team of %d (target >= 1.8 on 2)\n", many.median_rate() / one.median_rate(),
+                many.team);
+  }
+  std::printf("\n# load average %.2f at the end\n", load_average());
   return 0;
 }
 
@@ -335,6 +347,7 @@ int main(int argc, char** argv) {
       if (arg == "--liggghts") options.liggghts = value();
       else if (arg == "--runs") options.runs = std::stoi(value());
       else if (arg == "--sizes") options.sizes = parse_sizes(value());
+      else if (arg == "--million") options.sizes.push_back(1'000'000);
       else if (arg == "--large") options.large = std::stoll(value());
       else if (arg == "--threads") options.threads = std::stoi(value());
       else if (arg == "--parts") options.parts = value();

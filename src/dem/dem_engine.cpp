@@ -11,6 +11,7 @@
 #include "dem/contact_law.h"
 #include "dem/neighbour_list.h"
 #include "dem/rigid_body_integrator.h"
+#include "dem/spatial_order.h"
 
 namespace shearbox::dem {
 namespace {
@@ -51,10 +52,11 @@ void combine_statistics(DemData& data) {
   }
 }
 
-// The force on each wall: serial, in slot order, the same sum for any team.
+// The force on each wall: serial, in input order of the spheres, the same sum for any team and
+// any layout.
 void sum_wall_forces(DemData& data) {
   for (auto& f : data.wall_force) f.setZero();
-  for (std::size_t c = 0; c < data.wall_contacts.size(); ++c)
+  for (const std::int32_t c : data.wall_sum_order)
     data.wall_force[data.wall_contacts[c].a] -= data.wall_contact_force[c];
 }
 
@@ -162,47 +164,44 @@ void wall_forces(const DemModel& model, DemData& data) {
   add_statistics(data, contacts, 0, max_ratio);
 }
 
-// Every body sums the slots of its spheres in CSR order (fixed whatever the threads).
-void gather_body_forces(const DemModel& model, DemData& data) {
-  const std::int64_t body_count = model.body_count();
-#pragma omp for schedule(static)
-  for (std::int64_t b = 0; b < body_count; ++b) {
-    Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
-    // A slot out of contact holds zeros: it adds exact zeros, with no branch.
-    Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-    const std::int32_t first = model.body_first_sphere[b];
-    for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
-      for (std::int32_t e = data.sphere_pair_start[s]; e < data.sphere_pair_start[s + 1]; ++e) {
-        const std::int32_t entry = data.sphere_pair_entries[e];
-        if (entry >= 0) {
-          force += data.pair_force[entry];
-          torque += data.pair_torque_b[entry];
-        } else {
-          force -= data.pair_force[~entry];
-          torque += data.pair_torque_a[~entry];
-        }
-      }
-      for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
-        force += data.wall_contact_force[c];
-        torque += data.wall_contact_torque[c];
+// Body b's force and torque: gravity, its external force and the slots of its spheres in CSR
+// order (fixed whatever the threads and the layout).
+inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t b) {
+  Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
+  // A slot out of contact holds zeros: it adds exact zeros, with no branch.
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  const std::int32_t first = model.body_first_sphere[b];
+  for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
+    for (std::int32_t e = data.sphere_pair_start[s]; e < data.sphere_pair_start[s + 1]; ++e) {
+      const std::int32_t entry = data.sphere_pair_entries[e];
+      if (entry >= 0) {
+        force += data.pair_force[entry];
+        torque += data.pair_torque_b[entry];
+      } else {
+        force -= data.pair_force[~entry];
+        torque += data.pair_torque_a[~entry];
       }
     }
-    data.force[b] = force;
-    data.torque[b] = torque;
+    for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
+      force += data.wall_contact_force[c];
+      torque += data.wall_contact_torque[c];
+    }
   }
+  data.force[b] = force;
+  data.torque[b] = torque;
 }
 
 template <scene::ContactLaw kLaw, bool kFriction>
 void all_forces(const DemModel& model, DemData& data) {
   // The pair loop has no barrier of its own: the wall loop's (or this one, without walls) makes
-  // every slot visible to the gather. The statistics and the wall sums are combined after the
-  // kick's barrier (DemEngine::step), or by compute_forces outside a step.
+  // every slot visible to the gather that follows (DemEngine::gather_and_kick in a step,
+  // compute_forces outside). The statistics and the wall sums are combined after the kick's
+  // barrier (DemEngine::step), or by compute_forces.
   pair_forces<kLaw, kFriction>(model, data);
   if (model.features.walls) wall_forces<kLaw, kFriction>(model, data);
   else {
 #pragma omp barrier
   }
-  gather_body_forces(model, data);
 }
 
 // Without friction no tangential spring is kept; clumps differ from spheres only in stages 1 and 4.
@@ -211,6 +210,19 @@ DemEngine::ForceStage force_stage(const DemModel& model) {
   if (model.contact_law == scene::ContactLaw::hertz_mindlin)
     return friction ? all_forces<scene::ContactLaw::hertz_mindlin, true> : all_forces<scene::ContactLaw::hertz_mindlin, false>;
   return friction ? all_forces<scene::ContactLaw::linear, true> : all_forces<scene::ContactLaw::linear, false>;
+}
+
+// The touching pair slots in input order of their spheres (a, then b): the order of the input
+// layout's slots, for what the engine shows and sums outside the step.
+std::vector<std::int32_t> touching_pairs_in_input_order(const DemData& data) {
+  std::vector<std::int32_t> touching;
+  for (std::size_t p = 0; p < data.pairs.size(); ++p)
+    if (data.pairs[p].touching) touching.push_back(static_cast<std::int32_t>(p));
+  auto key = [&](std::int32_t p) {
+    return std::pair{data.sphere_id[data.pairs[p].a], data.sphere_id[data.pairs[p].b]};
+  };
+  std::sort(touching.begin(), touching.end(), [&](std::int32_t l, std::int32_t r) { return key(l) < key(r); });
+  return touching;
 }
 
 std::string failure_message(std::int64_t step, const std::string& what) {
@@ -252,6 +264,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
     data_.velocity.push_back(body.velocity);
     data_.angular_velocity.push_back(body.angular_velocity);
   }
+  set_input_order(model_, data_);
   for (const auto& wall : world.walls) {
     const Eigen::Vector3d normal = wall.normal.normalized();
     model_.wall_geometry.push_back({wall.shape, normal, wall.axis_u, normal.cross(wall.axis_u), wall.half_length_u,
@@ -297,6 +310,12 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 }
 
 void DemEngine::rebuild_neighbour_lists() {
+  const std::vector<std::int32_t> body_order = spatial_body_order(model_, data_);
+  if (!body_order.empty()) {
+    const std::vector<std::int32_t> sphere_order = apply_body_order(body_order, model_, data_);
+    permute(defined_radius_, sphere_order);
+    permute(defined_offset_, sphere_order);
+  }
   build_neighbour_lists(model_, data_);
   size_scale_at_build_ = size_scale_;
 }
@@ -328,6 +347,7 @@ void DemEngine::set_size_scale(double factor) {
 void DemEngine::compute_forces() {
   data_.thread_partials.assign(1, ThreadPartials{});
   force_stage_(model_, data_);
+  for (std::int64_t b = 0; b < model_.body_count(); ++b) gather_body_force(model_, data_, b);
   combine_statistics(data_);
   sum_wall_forces(data_);
 }
@@ -346,43 +366,24 @@ void DemEngine::update_sphere_positions() {
   }
 }
 
-// Inside a step: the sphere positions as update_sphere_positions, and, in the same pass, each
-// thread's two largest moves since the last neighbour build (for neighbour_lists_expired).
+// Stage 1: the first half kick and the drift of each body and, in the same pass, its spheres'
+// positions (as update_sphere_positions) and each thread's two largest sphere moves since the last
+// neighbour build (for neighbour_lists_expired).
 template <bool kClumps>
-void DemEngine::place_spheres_and_track_moves() {
-  const std::int64_t sphere_count = model_.sphere_count();
-  double largest[2] = {0.0, 0.0};
-#pragma omp for schedule(static)
-  for (std::int64_t s = 0; s < sphere_count; ++s) {
-    const std::int32_t b = model_.sphere_body[s];
-    if constexpr (kClumps)
-      data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * model_.sphere_offset[s];
-    else
-      data_.sphere_position[s] = data_.position[b];
-    const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
-    if (move_squared > largest[1]) {
-      largest[1] = std::min(move_squared, largest[0]);
-      largest[0] = std::max(move_squared, largest[0]);
-    }
-  }
-  ThreadPartials& partials = partials_of_this_thread(data_);
-  partials.largest_move_squared[0] = largest[0];
-  partials.largest_move_squared[1] = largest[1];
-}
-
-// Stage 1: the first half kick and the drift.
 void DemEngine::kick_drift() {
   const double dt = model_.time_step;
   const std::int64_t body_count = model_.body_count();
-  const bool clumps = model_.features.clumps;
   const bool splitting = model_.rotation_scheme == scene::RotationScheme::splitting;
-#pragma omp for schedule(static)
+#pragma omp single nowait
+  for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
+  double largest[2] = {0.0, 0.0};
+#pragma omp for schedule(static) nowait
   for (std::int64_t b = 0; b < body_count; ++b) {
     data_.velocity[b] += 0.5 * dt * model_.body_inverse_mass[b] * data_.force[b];
     data_.position[b] += dt * data_.velocity[b];
     Eigen::Quaterniond& q = data_.orientation[b];
     const Eigen::Vector3d& inertia = model_.body_inertia[b];
-    if (!clumps) {
+    if constexpr (!kClumps) {
       // A sphere: isotropic, no gyroscopic term; the orientation is only reported.
       data_.angular_velocity[b] += 0.5 * dt * model_.body_inverse_inertia[b].x() * data_.torque[b];
       const double angle = data_.angular_velocity[b].norm() * dt;
@@ -401,17 +402,29 @@ void DemEngine::kick_drift() {
       data_.rotation[b] = q.toRotationMatrix();
       data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;  // Eq. 12
     }
+    const std::int32_t first = model_.body_first_sphere[b];
+    for (std::int32_t s = first; s < first + model_.body_sphere_count[b]; ++s) {
+      if constexpr (kClumps)
+        data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * model_.sphere_offset[s];
+      else
+        data_.sphere_position[s] = data_.position[b];
+      const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
+      if (move_squared > largest[1]) {
+        largest[1] = std::min(move_squared, largest[0]);
+        largest[0] = std::max(move_squared, largest[0]);
+      }
+    }
   }
-#pragma omp single nowait
-  for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
-  if (clumps)
-    place_spheres_and_track_moves<true>();
-  else
-    place_spheres_and_track_moves<false>();
+  ThreadPartials& partials = partials_of_this_thread(data_);
+  partials.largest_move_squared[0] = largest[0];
+  partials.largest_move_squared[1] = largest[1];
+  // Every thread's spheres and moves (and the walls) before the neighbour check reads them.
+#pragma omp barrier
 }
 
-// Stage 4: the second half kick; finds the first body that ran away.
-void DemEngine::kick() {
+// Stages 3 (the gather) and 4 in one pass: each body sums its slots, then takes the second half
+// kick; finds the first body that ran away.
+void DemEngine::gather_and_kick() {
   const double dt = model_.time_step;
   const std::int64_t body_count = model_.body_count();
   const bool clumps = model_.features.clumps;
@@ -419,6 +432,7 @@ void DemEngine::kick() {
   std::int64_t failed_body = body_count;
 #pragma omp for schedule(static) nowait
   for (std::int64_t b = 0; b < body_count; ++b) {
+    gather_body_force(model_, data_, b);
     data_.velocity[b] += 0.5 * dt * model_.body_inverse_mass[b] * data_.force[b];
     if (!clumps) {
       data_.angular_velocity[b] += 0.5 * dt * model_.body_inverse_inertia[b].x() * data_.torque[b];
@@ -433,7 +447,7 @@ void DemEngine::kick() {
     const double travel = data_.velocity[b].norm() * dt;
     if (!(travel < model_.sphere_radius[model_.body_smallest_sphere[b]]) ||
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
-      failed_body = std::min(failed_body, b);
+      failed_body = std::min<std::int64_t>(failed_body, data_.body_id[b]);  // the first in input order
   }
   partials_of_this_thread(data_).failed_body = failed_body;
 }
@@ -444,36 +458,41 @@ std::string DemEngine::fault() const {
   std::int64_t failed_body = model_.body_count();
   for (const ThreadPartials& partials : data_.thread_partials) failed_body = std::min(failed_body, partials.failed_body);
   if (failed_body < model_.body_count()) {
+    const std::int32_t slot = data_.body_slot[failed_body];
     std::ostringstream what;
-    what << "body " << failed_body << " has velocity (" << data_.velocity[failed_body].transpose()
-         << ") m/s, angular velocity (" << data_.angular_velocity[failed_body].transpose()
+    what << "body " << failed_body << " has velocity (" << data_.velocity[slot].transpose()
+         << ") m/s, angular velocity (" << data_.angular_velocity[slot].transpose()
          << ") rad/s: NaN or runaway (moves more than its radius in one step of " << dt << " s)";
     return failure_message(data_.steps, what.str());
   }
   if (data_.max_overlap_ratio >= 1.0) {
-    for (const auto& slot : data_.pairs)
-      if (slot.touching && slot.overlap_ratio >= 1.0) {
-        std::ostringstream what;
-        what << "contact of sphere " << slot.a << " (body " << model_.sphere_body[slot.a] << ") and sphere "
-             << slot.b << " (body " << model_.sphere_body[slot.b] << ") overlaps by " << slot.overlap_ratio
-             << " of the smaller radius (bound 1)";
-        return failure_message(data_.steps, what.str());
-      }
-    for (const auto& slot : data_.wall_contacts)
-      if (slot.touching && slot.overlap_ratio >= 1.0) {
-        std::ostringstream what;
-        what << "contact of sphere " << slot.b << " (body " << model_.sphere_body[slot.b] << ") with wall "
-             << slot.a << " overlaps by " << slot.overlap_ratio << " of the radius (bound 1)";
-        return failure_message(data_.steps, what.str());
-      }
+    // Spheres and bodies by their input index.
+    auto sphere = [&](std::int32_t s) { return data_.sphere_id[s]; };
+    auto body = [&](std::int32_t s) { return data_.body_id[model_.sphere_body[s]]; };
+    for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
+      const ContactSlot& slot = data_.pairs[p];
+      if (slot.overlap_ratio < 1.0) continue;
+      std::ostringstream what;
+      what << "contact of sphere " << sphere(slot.a) << " (body " << body(slot.a) << ") and sphere " << sphere(slot.b)
+           << " (body " << body(slot.b) << ") overlaps by " << slot.overlap_ratio << " of the smaller radius (bound 1)";
+      return failure_message(data_.steps, what.str());
+    }
+    for (const std::int32_t c : data_.wall_sum_order) {
+      const ContactSlot& slot = data_.wall_contacts[c];
+      if (!slot.touching || slot.overlap_ratio < 1.0) continue;
+      std::ostringstream what;
+      what << "contact of sphere " << sphere(slot.b) << " (body " << body(slot.b) << ") with wall " << slot.a
+           << " overlaps by " << slot.overlap_ratio << " of the radius (bound 1)";
+      return failure_message(data_.steps, what.str());
+    }
   }
   return {};
 }
 
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
 // parts (neighbour rebuilds; the wall sums, statistics and checks) run in two `omp single`
-// blocks. Barriers per step: drift, sphere placement, the rebuild's single, the wall loop (or
-// an explicit one), the gather, the kick, the closing single.
+// blocks. Barriers per step (5): the drift with the sphere placement, the rebuild's single, the
+// wall loop (or an explicit one), the gather with the kick, the closing single.
 void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
@@ -490,7 +509,10 @@ void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
       data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
     }
     for (std::int64_t i = 0; i < count; ++i) {
-      kick_drift();
+      if (model_.features.clumps)
+        kick_drift<true>();
+      else
+        kick_drift<false>();
 #pragma omp single
       {
         double largest[2] = {0.0, 0.0};  // the two largest moves over all threads' two largest
@@ -504,7 +526,7 @@ void DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
           rebuild_neighbour_lists();
       }
       force_stage_(model_, data_);
-      kick();
+      gather_and_kick();
 #pragma omp barrier
 #pragma omp single
       {
@@ -543,7 +565,8 @@ scene::ExactEngineState DemEngine::exact_state() const {
   state.backend = backend_name();
   state.time = data_.time;
   state.steps = data_.steps;
-  for (std::int64_t b = 0; b < model_.body_count(); ++b) {
+  // Everything in input order, whatever the layout.
+  for (const std::int32_t b : data_.body_slot) {
     state.position.push_back(to_array(data_.position[b]));
     const Eigen::Quaterniond& q = data_.orientation[b];
     state.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
@@ -554,13 +577,17 @@ scene::ExactEngineState DemEngine::exact_state() const {
     state.force.push_back(to_array(data_.force[b]));
     state.torque.push_back(to_array(data_.torque[b]));
   }
-  for (const auto& slot : data_.pairs)
-    if (slot.touching) state.springs.push_back({slot.a, slot.b, false, to_array(slot.tangential_spring)});
-  for (const auto& slot : data_.wall_contacts)
-    if (slot.touching) state.springs.push_back({slot.b, slot.a, true, to_array(slot.tangential_spring)});
+  for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
+    const ContactSlot& slot = data_.pairs[p];
+    state.springs.push_back({data_.sphere_id[slot.a], data_.sphere_id[slot.b], false, to_array(slot.tangential_spring)});
+  }
+  for (const std::int32_t c : data_.wall_sum_order) {
+    const ContactSlot& slot = data_.wall_contacts[c];
+    if (slot.touching) state.springs.push_back({data_.sphere_id[slot.b], slot.a, true, to_array(slot.tangential_spring)});
+  }
   scene::ExactEngineState::NeighbourBuild build;
   build.size_scale = size_scale_at_build_;
-  for (const auto& x : data_.sphere_position_at_build) build.sphere_position.push_back(to_array(x));
+  for (const std::int32_t s : data_.sphere_slot) build.sphere_position.push_back(to_array(data_.sphere_position_at_build[s]));
   for (const auto& x : data_.wall_point_at_build) build.wall_point.push_back(to_array(x));
   build.builds = data_.neighbour_builds;
   state.neighbour_build = build;
@@ -575,35 +602,37 @@ void DemEngine::restore_exact_state(const scene::ExactEngineState& state) {
                                 backend_name() + "', " + std::to_string(body_count) + " bodies)");
   data_.time = state.time;
   data_.steps = state.steps;
-  for (std::size_t b = 0; b < body_count; ++b) {
-    data_.position[b] = to_vector(state.position[b]);
-    const auto& q = state.orientation[b];
+  for (std::size_t input = 0; input < body_count; ++input) {  // the state is in input order
+    const auto b = static_cast<std::size_t>(data_.body_slot[input]);
+    data_.position[b] = to_vector(state.position[input]);
+    const auto& q = state.orientation[input];
     data_.orientation[b] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    data_.velocity[b] = to_vector(state.velocity[b]);
-    data_.angular_velocity[b] = to_vector(state.angular_velocity[b]);
+    data_.velocity[b] = to_vector(state.velocity[input]);
+    data_.angular_velocity[b] = to_vector(state.angular_velocity[input]);
     if (model_.features.clumps) {
       data_.body_angular_velocity[b] = data_.angular_velocity[b];
       data_.rotation[b] = data_.orientation[b].toRotationMatrix();
       data_.angular_velocity[b] = data_.rotation[b] * data_.body_angular_velocity[b];
     }
-    data_.force[b] = to_vector(state.force[b]);
-    data_.torque[b] = to_vector(state.torque[b]);
+    data_.force[b] = to_vector(state.force[input]);
+    data_.torque[b] = to_vector(state.torque[input]);
   }
   update_sphere_positions();
   const auto& build = state.neighbour_build;
   if (build && build->sphere_position.size() == data_.sphere_position.size() &&
       build->wall_point.size() == data_.wall_point.size()) {
     // The lists of the last build: built again from its positions, sizes and walls, so that the
-    // same contacts are candidates and the lists expire at the same step as in the run saved.
-    const std::vector<Eigen::Vector3d> sphere_position = data_.sphere_position;
+    // same contacts are candidates, the layout is the same (a function of those positions) and
+    // the lists expire at the same step as in the run saved.
     const std::vector<Eigen::Vector3d> wall_point = data_.wall_point;
     const double size_scale = size_scale_;
-    for (std::size_t s = 0; s < sphere_position.size(); ++s) data_.sphere_position[s] = to_vector(build->sphere_position[s]);
+    for (std::size_t s = 0; s < build->sphere_position.size(); ++s)
+      data_.sphere_position[data_.sphere_slot[s]] = to_vector(build->sphere_position[s]);
     for (std::size_t w = 0; w < wall_point.size(); ++w) data_.wall_point[w] = to_vector(build->wall_point[w]);
     for (std::size_t s = 0; s < defined_radius_.size(); ++s) model_.sphere_radius[s] = defined_radius_[s] * build->size_scale;
-    build_neighbour_lists(model_, data_);
+    rebuild_neighbour_lists();
     for (std::size_t s = 0; s < defined_radius_.size(); ++s) model_.sphere_radius[s] = defined_radius_[s] * size_scale;
-    data_.sphere_position = sphere_position;
+    update_sphere_positions();  // of the bodies now, in the layout of the build
     data_.wall_point = wall_point;
     size_scale_at_build_ = build->size_scale;
     data_.neighbour_builds = build->builds;
@@ -612,26 +641,57 @@ void DemEngine::restore_exact_state(const scene::ExactEngineState& state) {
   }
   for (auto& slot : data_.pairs) slot.tangential_spring.setZero();
   for (auto& slot : data_.wall_contacts) slot.tangential_spring.setZero();
-  // Both lists are sorted: pairs by (a, b), wall contacts by (sphere, wall).
-  auto find = [](std::vector<ContactSlot>& slots, std::int32_t first, std::int32_t second, bool wall) -> ContactSlot* {
-    const auto key = [wall](const ContactSlot& s) { return wall ? std::pair{s.b, s.a} : std::pair{s.a, s.b}; };
-    const auto it = std::lower_bound(slots.begin(), slots.end(), std::pair{first, second},
+  // Both lists are sorted by slots: pairs by (min(a, b), max(a, b)), wall contacts by (sphere, wall).
+  auto find = [](std::vector<ContactSlot>& slots, std::pair<std::int32_t, std::int32_t> wanted, bool wall) -> ContactSlot* {
+    const auto key = [wall](const ContactSlot& s) {
+      return wall ? std::pair{s.b, s.a} : std::pair{std::min(s.a, s.b), std::max(s.a, s.b)};
+    };
+    const auto it = std::lower_bound(slots.begin(), slots.end(), wanted,
                                      [&](const ContactSlot& s, const std::pair<std::int32_t, std::int32_t>& k) {
                                        return key(s) < k;
                                      });
-    return it != slots.end() && key(*it) == std::pair{first, second} ? &*it : nullptr;
+    return it != slots.end() && key(*it) == wanted ? &*it : nullptr;
   };
+  const auto sphere_count = static_cast<std::int64_t>(data_.sphere_slot.size());
   for (const auto& spring : state.springs) {
-    ContactSlot* slot = find(spring.with_wall ? data_.wall_contacts : data_.pairs, static_cast<std::int32_t>(spring.sphere),
-                             static_cast<std::int32_t>(spring.other), spring.with_wall);
+    const bool known = spring.sphere >= 0 && spring.sphere < sphere_count &&
+                       (spring.with_wall ? spring.other >= 0 && spring.other < model_.wall_count()
+                                         : spring.other >= 0 && spring.other < sphere_count);
+    ContactSlot* slot = nullptr;
+    std::int32_t sphere = 0;
+    if (known) {
+      sphere = data_.sphere_slot[spring.sphere];
+      const auto other = spring.with_wall ? static_cast<std::int32_t>(spring.other) : data_.sphere_slot[spring.other];
+      slot = spring.with_wall ? find(data_.wall_contacts, {sphere, other}, true)
+                              : find(data_.pairs, {std::min(sphere, other), std::max(sphere, other)}, false);
+    }
     if (!slot) throw std::invalid_argument("state file: a contact spring names a contact that is not in reach");
-    slot->tangential_spring = to_vector(spring.spring);
+    // xi is b's displacement relative to a: named the other way round, it is the opposite.
+    const bool reversed = !spring.with_wall && slot->a != sphere;
+    slot->tangential_spring = reversed ? Eigen::Vector3d(-to_vector(spring.spring)) : to_vector(spring.spring);
     slot->touching = true;
   }
+  shown_step_ = -1;
 }
 
 protocol::BodyStateView DemEngine::bodies() const {
-  return {data_.position, data_.orientation, data_.velocity, data_.angular_velocity};
+  // Gathered into input order once per step, when asked.
+  if (shown_step_ != data_.steps) {
+    const auto body_count = data_.body_slot.size();
+    shown_position_.resize(body_count);
+    shown_orientation_.resize(body_count);
+    shown_velocity_.resize(body_count);
+    shown_angular_velocity_.resize(body_count);
+    for (std::size_t input = 0; input < body_count; ++input) {
+      const auto b = static_cast<std::size_t>(data_.body_slot[input]);
+      shown_position_[input] = data_.position[b];
+      shown_orientation_[input] = data_.orientation[b];
+      shown_velocity_[input] = data_.velocity[b];
+      shown_angular_velocity_[input] = data_.angular_velocity[b];
+    }
+    shown_step_ = data_.steps;
+  }
+  return {shown_position_, shown_orientation_, shown_velocity_, shown_angular_velocity_};
 }
 
 protocol::ContactStatistics DemEngine::contact_statistics() const {
@@ -646,19 +706,19 @@ void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
 }
 
 void DemEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
-  for (std::int64_t s = 0; s < model_.sphere_count(); ++s)
-    spheres.push_back({data_.sphere_position[s], model_.sphere_radius[s], model_.sphere_body[s]});
+  for (const std::int32_t s : data_.sphere_slot)
+    spheres.push_back({data_.sphere_position[s], model_.sphere_radius[s], data_.body_id[model_.sphere_body[s]]});
 }
 
 void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) const {
-  for (std::size_t p = 0; p < data_.pairs.size(); ++p) {
+  auto body = [&](std::int32_t s) { return data_.body_id[model_.sphere_body[s]]; };  // input index
+  for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
     const ContactSlot& slot = data_.pairs[p];
-    if (!slot.touching) continue;
     const Eigen::Vector3d normal = (data_.sphere_position[slot.b] - data_.sphere_position[slot.a]).normalized();
     contacts.push_back({data_.sphere_position[slot.a], data_.sphere_position[slot.b], data_.pair_force[p].dot(normal),
-                        model_.sphere_body[slot.a], model_.sphere_body[slot.b]});
+                        body(slot.a), body(slot.b)});
   }
-  for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c) {
+  for (const std::int32_t c : data_.wall_sum_order) {
     const ContactSlot& slot = data_.wall_contacts[c];
     if (!slot.touching) continue;
     const Eigen::Vector3d& force = data_.wall_contact_force[c];
@@ -668,7 +728,7 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
     WallProximity proximity;
     wall_proximity(model_.wall_geometry[slot.a], centre - data_.wall_point[slot.a], 2.0 * radius, proximity);
     contacts.push_back({centre, centre - proximity.distance * proximity.normal, force.dot(proximity.normal),
-                        model_.sphere_body[slot.b], protocol::kWallBody});
+                        body(slot.b), protocol::kWallBody});
   }
 }
 
@@ -684,12 +744,14 @@ double DemEngine::elastic_energy() const {
                   ? normal_elastic_energy<scene::ContactLaw::hertz_mindlin>(parameters, k, model_.reference_overlap)
                   : normal_elastic_energy<scene::ContactLaw::linear>(parameters, k, model_.reference_overlap);
   };
-  for (const auto& slot : data_.pairs)
-    if (slot.touching)
-      add(model_.contacts(model_.sphere_material[slot.a], model_.sphere_material[slot.b]),
-          model_.sphere_radius[slot.a], model_.sphere_radius[slot.b], slot.overlap_ratio, false);
-  for (const auto& slot : data_.wall_contacts)
-    if (slot.touching)
+  // Summed in input order, as the input layout's slots were.
+  for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
+    const ContactSlot& slot = data_.pairs[p];
+    add(model_.contacts(model_.sphere_material[slot.a], model_.sphere_material[slot.b]), model_.sphere_radius[slot.a],
+        model_.sphere_radius[slot.b], slot.overlap_ratio, false);
+  }
+  for (const std::int32_t c : data_.wall_sum_order)
+    if (const ContactSlot& slot = data_.wall_contacts[c]; slot.touching)
       add(model_.contacts(model_.wall_material[slot.a], model_.sphere_material[slot.b]), 0.0,
           model_.sphere_radius[slot.b], slot.overlap_ratio, true);
   return energy;

@@ -2,12 +2,15 @@
 //
 // One step, in order (each a named stage of dem_engine.cpp):
 //   1. kick_drift     v += dt/2 F/m, x += dt v; rotation (splitting: L += dt/2 T, free rotor;
-//                     paper_euler: Eqs. 8-13); sphere positions from the body poses; walls move
-//   2. neighbours     rebuild the Verlet lists if some sphere or wall moved too far
+//                     paper_euler: Eqs. 8-13); in the same pass over the bodies, their sphere
+//                     positions; walls move
+//   2. neighbours     rebuild the Verlet lists if some sphere or wall moved too far, laying the
+//                     bodies out afresh along a space-filling curve (spatial_order.h)
 //   3. forces         every contact slot computes its force (in parallel, own slot only), then
 //                     every body gathers its slots in a fixed order: bit-identical for any
-//                     thread count
-//   4. kick           v += dt/2 F/m (and L += dt/2 T); checks for NaN and runaway
+//                     thread count and any layout
+//   4. kick           in the gather's pass: v += dt/2 F/m (and L += dt/2 T); checks for NaN and
+//                     runaway
 #pragma once
 
 #include <memory>
@@ -45,7 +48,7 @@ class DemEngine final : public protocol::Engine {
   void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) override { data_.wall_velocity[wall] = velocity; }
   void move_wall(int wall, const Eigen::Vector3d& point) override { data_.wall_point[wall] = point; }
   // A force added to a body every step until changed (besides gravity and contacts), N (tests).
-  void set_external_force(int body, const Eigen::Vector3d& force) { data_.external_force[body] = force; }
+  void set_external_force(int body, const Eigen::Vector3d& force) { data_.external_force[data_.body_slot[body]] = force; }
   void set_size_scale(double factor) override;
 
   scene::ExactEngineState exact_state() const override;
@@ -70,12 +73,11 @@ class DemEngine final : public protocol::Engine {
 
  private:
   void compute_forces();
-  void kick_drift();
-  void kick();
+  template <bool kClumps>
+  void kick_drift();  // and places the spheres, tracking the threads' largest moves since the build
+  void gather_and_kick();
   std::string fault() const;
   void update_sphere_positions();
-  template <bool kClumps>
-  void place_spheres_and_track_moves();  // in a step: also the threads' largest moves since the build
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
   void rebuild_neighbour_lists();  // and notes the size scale they were built at
 
@@ -91,6 +93,12 @@ class DemEngine final : public protocol::Engine {
   int threads_ = 1;
   int team_size_ = 1;
   bool in_step_ = false;  // inside step(): size changes wait for the next drift
+  // bodies() in input order, gathered from the layout at most once a step (at step shown_step_).
+  mutable std::vector<Eigen::Vector3d> shown_position_;
+  mutable std::vector<Eigen::Quaterniond> shown_orientation_;
+  mutable std::vector<Eigen::Vector3d> shown_velocity_;
+  mutable std::vector<Eigen::Vector3d> shown_angular_velocity_;
+  mutable std::int64_t shown_step_ = -1;
 };
 
 }  // namespace shearbox::dem

@@ -58,9 +58,10 @@ struct DemModel {
   std::int64_t wall_count() const { return static_cast<std::int64_t>(wall_geometry.size()); }
 };
 
-// One candidate contact of the Verlet list: two spheres of different bodies, or a sphere (b)
-// and a wall (a). Each contact writes only its own slot (and its entries of the force arrays
-// of DemData); bodies gather in a fixed order.
+// One candidate contact of the Verlet list: two spheres of different bodies (a the one of the
+// smaller input index, so that the arithmetic does not depend on the layout), or a sphere (b) and
+// a wall (a). Each contact writes only its own slot (and its entries of the force arrays of
+// DemData); bodies gather in a fixed order.
 struct ContactSlot {
   std::int32_t a;  // sphere index (pairs) or wall index (wall contacts)
   std::int32_t b;  // sphere index, b > a for pairs
@@ -84,6 +85,15 @@ struct alignas(64) ThreadPartials {
 struct DemData {
   double time = 0.0;        // s
   std::int64_t steps = 0;
+
+  // The layout (spatial_order.h): bodies and spheres are stored in an order along a space-filling
+  // curve, laid out afresh at every neighbour rebuild; everything the engine shows names them by
+  // their input index. Every per-body and per-sphere array of the model and the data is in slot
+  // order. [body_count], [sphere_count]:
+  std::vector<std::int32_t> body_id;      // input index of the body in each slot
+  std::vector<std::int32_t> body_slot;    // slot of each input body
+  std::vector<std::int32_t> sphere_id;    // input index of the sphere in each slot
+  std::vector<std::int32_t> sphere_slot;  // slot of each input sphere
 
   // bodies [body_count]
   std::vector<Eigen::Vector3d> position;          // m, centre of mass
@@ -109,8 +119,11 @@ struct DemData {
   double largest_radius_at_build = 0.0;  // m, radii grow during the growth stage
 
   // contacts
-  std::vector<ContactSlot> pairs;          // sorted by (a, b)
+  std::vector<ContactSlot> pairs;          // sorted by (min(a, b), max(a, b)), slots
   std::vector<ContactSlot> wall_contacts;  // sorted by (b, a)
+  // [wall_contacts]: the wall slots in input order of their spheres (then wall), the order of the
+  // walls' force sums whatever the layout.
+  std::vector<std::int32_t> wall_sum_order;
   // What each slot contributes, zero when not touching; apart from the slots so that the gather
   // reads only these compact arrays. [pairs]:
   std::vector<Eigen::Vector3d> pair_force;     // N, on sphere b (sphere a gets minus this)
@@ -119,8 +132,9 @@ struct DemData {
   // [wall_contacts]:
   std::vector<Eigen::Vector3d> wall_contact_force;   // N, on the sphere (the wall gets minus this)
   std::vector<Eigen::Vector3d> wall_contact_torque;  // N m, on the sphere's body
-  // Per sphere, the slots that act on it, CSR [sphere_count + 1] -> entries. An entry p >= 0 is
-  // pairs[p] with the sphere as b; ~p is pairs[p] with the sphere as a.
+  // Per sphere, the slots that act on it, CSR [sphere_count + 1] -> entries, in input order of the
+  // other sphere (the order of the sums whatever the layout). An entry p >= 0 is pairs[p] with the
+  // sphere as b; ~p is pairs[p] with the sphere as a.
   std::vector<std::int32_t> sphere_pair_start;
   std::vector<std::int32_t> sphere_pair_entries;
   std::vector<std::int32_t> sphere_wall_start;  // CSR into wall_contacts (contiguous per sphere)

@@ -65,15 +65,20 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_si
 
 ContactSlot new_slot(std::int32_t a, std::int32_t b) { return {a, b, false, 0.0, Eigen::Vector3d::Zero()}; }
 
-// Carries the springs of `previous` into `current`; both sorted by `key`.
+// Carries the springs of the touching slots of `previous` (their spheres already renumbered to
+// the current layout) into `current`, which is sorted by `key`.
 template <class Key>
 void carry_springs(const std::vector<ContactSlot>& previous, std::vector<ContactSlot>& current, Key key) {
+  std::vector<ContactSlot> touching;
+  for (const auto& slot : previous)
+    if (slot.touching) touching.push_back(slot);
+  std::sort(touching.begin(), touching.end(), [&](const ContactSlot& l, const ContactSlot& r) { return key(l) < key(r); });
   std::size_t p = 0;
   for (auto& slot : current) {
-    while (p < previous.size() && key(previous[p]) < key(slot)) ++p;
-    if (p < previous.size() && key(previous[p]) == key(slot)) {
-      slot.tangential_spring = previous[p].tangential_spring;
-      slot.touching = previous[p].touching;
+    while (p < touching.size() && key(touching[p]) < key(slot)) ++p;
+    if (p < touching.size() && key(touching[p]) == key(slot)) {
+      slot.tangential_spring = touching[p].tangential_spring;
+      slot.touching = true;
     }
   }
 }
@@ -105,16 +110,20 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
           }
         }
     std::sort(row.begin(), row.end());
-    for (const std::int32_t b : row) pairs.push_back(new_slot(static_cast<std::int32_t>(a), b));
+    const auto sphere = static_cast<std::int32_t>(a);
+    for (const std::int32_t b : row)
+      pairs.push_back(data.sphere_id[a] < data.sphere_id[static_cast<std::size_t>(b)] ? new_slot(sphere, b)
+                                                                                      : new_slot(b, sphere));
   }
-  auto pair_key = [](const ContactSlot& s) { return std::pair{s.a, s.b}; };
+  auto pair_key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
   carry_springs(data.pairs, pairs, pair_key);
   data.pairs = std::move(pairs);
   data.pair_force.assign(data.pairs.size(), Eigen::Vector3d::Zero());
   data.pair_torque_a.assign(data.pairs.size(), Eigen::Vector3d::Zero());
   data.pair_torque_b.assign(data.pairs.size(), Eigen::Vector3d::Zero());
 
-  // Per-sphere CSR of the pair slots acting on it, in slot order.
+  // Per-sphere CSR of the pair slots acting on it, in input order of the other sphere: the order
+  // the input layout's slot order gave, so the sums are those of the input order.
   data.sphere_pair_start.assign(sphere_count + 1, 0);
   for (const auto& slot : data.pairs) {
     ++data.sphere_pair_start[static_cast<std::size_t>(slot.a) + 1];
@@ -128,6 +137,14 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
     data.sphere_pair_entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(data.pairs[p].a)]++)] = ~index;
     data.sphere_pair_entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(data.pairs[p].b)]++)] = index;
   }
+  auto other_id = [&](std::int32_t entry) {
+    const ContactSlot& slot = data.pairs[static_cast<std::size_t>(entry >= 0 ? entry : ~entry)];
+    return data.sphere_id[static_cast<std::size_t>(entry >= 0 ? slot.a : slot.b)];
+  };
+  for (std::size_t s = 0; s < sphere_count; ++s)
+    std::sort(data.sphere_pair_entries.begin() + data.sphere_pair_start[s],
+              data.sphere_pair_entries.begin() + data.sphere_pair_start[s + 1],
+              [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
 
   std::vector<ContactSlot> wall_contacts;
   data.sphere_wall_start.assign(sphere_count + 1, 0);
@@ -144,6 +161,11 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
     carry_springs(data.wall_contacts, wall_contacts, wall_key);
   }
   data.wall_contacts = std::move(wall_contacts);
+  data.wall_sum_order.clear();
+  for (const std::int32_t s : data.sphere_slot)
+    for (std::int32_t c = data.sphere_wall_start[static_cast<std::size_t>(s)];
+         c < data.sphere_wall_start[static_cast<std::size_t>(s) + 1]; ++c)
+      data.wall_sum_order.push_back(c);
   data.wall_contact_force.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
   data.wall_contact_torque.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
   data.sphere_position_at_build = data.sphere_position;

@@ -1,0 +1,114 @@
+// The DEM engine's memory layout (src/dem/spatial_order.h): bodies are stored along a Morton curve
+// of the neighbour cells, laid out afresh at every rebuild, while everything the engine shows is
+// in input order, and a restored state lays out the same order. (That the layout leaves the
+// trajectory bit for bit that of the input order is DemDeterminism's pinned hash, which predates
+// the layout, and DemNeighbourList.ForcesDoNotDependOnTheSkin, whose two engines lay out apart.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <random>
+
+#include "dem_test_worlds.h"
+
+namespace shearbox::dem {
+namespace {
+
+constexpr double kSize = 0.01;  // m: the clumps' D, the spheres' mean diameter
+
+// 10 x 10 x 4 bodies, spheres and pair clumps in turn, on a lattice of 1.7 D in a box under
+// gravity, mu = 0.5 (springs to carry), with random velocities, numbered in a shuffled order (a
+// pour's insertion order says nothing of where a body ends up).
+protocol::WorldDefinition shuffled_lattice() {
+  protocol::WorldDefinition world;
+  world.gravity = {0.0, 0.0, -9.81};
+  world.materials = {testing::elastic_material(1.0e7), testing::rigid_material()};
+  world.interactions = {testing::interaction(0, 0, 0.5, 0.5), testing::interaction(0, 1, 0.5, 0.5)};
+  const std::vector<protocol::BodyDefinition> kinds = {
+      testing::sphere(0.5 * kSize, 2500.0, 0, Eigen::Vector3d::Zero()),
+      testing::clump(clump::pair_template(0.4), kSize, 2500.0, 0, Eigen::Vector3d::Zero(),
+                     Eigen::Quaterniond::Identity(), scene::MassPropertiesMethod::exact)};
+  testing::LatticeOptions lattice;
+  lattice.nx = lattice.ny = 10;
+  lattice.nz = 4;
+  lattice.spacing = 1.7 * kSize;
+  lattice.low = Eigen::Vector3d::Constant(kSize);
+  lattice.speed = 0.2;
+  lattice.spin = 10.0;
+  lattice.seed = 7;
+  testing::add_lattice(world.bodies, kinds, lattice);
+  std::mt19937_64 random(11);
+  std::shuffle(world.bodies.begin(), world.bodies.end(), random);
+  testing::add_box(world.walls, Eigen::Vector3d::Zero(), {18.0 * kSize, 18.0 * kSize, 10.0 * kSize}, 1);
+  return world;
+}
+
+// Sum of the distances between bodies adjacent in `order` (body positions in input order).
+double path_length(const protocol::WorldDefinition& world, const std::vector<std::int32_t>& order) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < order.size(); ++i)
+    length += (world.bodies[static_cast<std::size_t>(order[i])].position -
+               world.bodies[static_cast<std::size_t>(order[i - 1])].position)
+                  .norm();
+  return length;
+}
+
+// At construction: the slots follow the curve (adjacent slots are near in space: the path through
+// the slots is under a third of the path through the shuffled input order; on the curve it is
+// about one lattice pitch a step), while bodies(), the spheres and the exact state are in input
+// order, exactly the positions given.
+TEST(DemLayout, StoresBodiesAlongTheCurveAndShowsThemInInputOrder) {
+  const protocol::WorldDefinition world = shuffled_lattice();
+  const DemEngine engine(world, testing::numerics());
+  const DemData& data = engine.data();
+  std::vector<std::int32_t> input_order(world.bodies.size());
+  std::iota(input_order.begin(), input_order.end(), 0);
+  const double along_slots = path_length(world, data.body_id);
+  const double along_input = path_length(world, input_order);
+  std::printf("[layout] %zu bodies: path through the slots %.3f m, through the input order %.3f m\n",
+              world.bodies.size(), along_slots, along_input);
+  EXPECT_LT(along_slots, along_input / 3.0);
+
+  const protocol::BodyStateView view = engine.bodies();
+  const scene::ExactEngineState state = engine.exact_state();
+  ASSERT_EQ(view.position.size(), world.bodies.size());
+  for (std::size_t b = 0; b < world.bodies.size(); ++b) {
+    ASSERT_EQ(view.position[b], world.bodies[b].position) << "body " << b;
+    ASSERT_EQ(view.velocity[b], world.bodies[b].velocity) << "body " << b;
+    ASSERT_EQ(state.position[b][2], world.bodies[b].position.z()) << "body " << b;
+    ASSERT_EQ(data.body_id[static_cast<std::size_t>(data.body_slot[b])], static_cast<std::int32_t>(b));
+  }
+  std::vector<protocol::SphereView> spheres;
+  engine.collect_spheres(spheres);
+  std::size_t s = 0;
+  for (std::size_t b = 0; b < world.bodies.size(); ++b)
+    for (std::size_t k = 0; k < world.bodies[b].sphere_radii.size(); ++k, ++s) {
+      ASSERT_EQ(spheres[s].body, static_cast<std::int32_t>(b)) << "sphere " << s;
+      ASSERT_EQ(spheres[s].radius, world.bodies[b].sphere_radii[k]) << "sphere " << s;
+    }
+  EXPECT_EQ(s, spheres.size());
+}
+
+// A run saved mid-fall (after rebuilds that moved bodies between slots) and restored into a fresh
+// engine: the same layout and, 300 steps on, the same state bit for bit.
+TEST(DemLayout, ARestoredStateLaysOutTheSameOrderAndContinuesBitForBit) {
+  const protocol::WorldDefinition world = shuffled_lattice();
+  DemEngine run(world, testing::numerics());
+  const std::vector<std::int32_t> first_layout = run.data().body_id;
+  run.step(4000);
+  ASSERT_GT(run.data().neighbour_builds, 3) << "the bodies must move enough to rebuild";
+  ASSERT_NE(run.data().body_id, first_layout) << "the rebuilds must have moved bodies between slots";
+  ASSERT_GT(run.contact_statistics().contact_count, 100) << "springs must be in the state";
+  DemEngine restored(world, testing::numerics());
+  restored.restore_exact_state(run.exact_state());
+  EXPECT_EQ(restored.data().body_id, run.data().body_id);
+  EXPECT_EQ(testing::state_hash(restored), testing::state_hash(run));
+  run.step(300);
+  restored.step(300);
+  EXPECT_EQ(testing::state_hash(restored), testing::state_hash(run));
+  EXPECT_EQ(restored.data().neighbour_builds, run.data().neighbour_builds);
+}
+
+}  // namespace
+}  // namespace shearbox::dem
