@@ -11,6 +11,7 @@
 #include "dem/contact_law.h"
 #include "dem/neighbour_list.h"
 #include "dem/rigid_body_integrator.h"
+#include "dem/spatial_order.h"
 
 namespace shearbox::dem {
 namespace {
@@ -51,10 +52,11 @@ void combine_statistics(DemData& data) {
   }
 }
 
-// The force on each wall: serial, in slot order, the same sum for any team.
+// The force on each wall: serial, in input order of the spheres, the same sum for any team and
+// any layout.
 void sum_wall_forces(DemData& data) {
   for (auto& f : data.wall_force) f.setZero();
-  for (std::size_t c = 0; c < data.wall_contacts.size(); ++c)
+  for (const std::int32_t c : data.wall_sum_order)
     data.wall_force[data.wall_contacts[c].a] -= data.wall_contact_force[c];
 }
 
@@ -162,47 +164,44 @@ void wall_forces(const DemModel& model, DemData& data) {
   add_statistics(data, contacts, 0, max_ratio);
 }
 
-// Every body sums the slots of its spheres in CSR order (fixed whatever the threads).
-void gather_body_forces(const DemModel& model, DemData& data) {
-  const std::int64_t body_count = model.body_count();
-#pragma omp for schedule(static)
-  for (std::int64_t b = 0; b < body_count; ++b) {
-    Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
-    // A slot out of contact holds zeros: it adds exact zeros, with no branch.
-    Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-    const std::int32_t first = model.body_first_sphere[b];
-    for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
-      for (std::int32_t e = data.sphere_pair_start[s]; e < data.sphere_pair_start[s + 1]; ++e) {
-        const std::int32_t entry = data.sphere_pair_entries[e];
-        if (entry >= 0) {
-          force += data.pair_force[entry];
-          torque += data.pair_torque_b[entry];
-        } else {
-          force -= data.pair_force[~entry];
-          torque += data.pair_torque_a[~entry];
-        }
-      }
-      for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
-        force += data.wall_contact_force[c];
-        torque += data.wall_contact_torque[c];
+// Body b's force and torque: gravity, its external force and the slots of its spheres in CSR
+// order (fixed whatever the threads and the layout).
+inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t b) {
+  Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
+  // A slot out of contact holds zeros: it adds exact zeros, with no branch.
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  const std::int32_t first = model.body_first_sphere[b];
+  for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
+    for (std::int32_t e = data.sphere_pair_start[s]; e < data.sphere_pair_start[s + 1]; ++e) {
+      const std::int32_t entry = data.sphere_pair_entries[e];
+      if (entry >= 0) {
+        force += data.pair_force[entry];
+        torque += data.pair_torque_b[entry];
+      } else {
+        force -= data.pair_force[~entry];
+        torque += data.pair_torque_a[~entry];
       }
     }
-    data.force[b] = force;
-    data.torque[b] = torque;
+    for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
+      force += data.wall_contact_force[c];
+      torque += data.wall_contact_torque[c];
+    }
   }
+  data.force[b] = force;
+  data.torque[b] = torque;
 }
 
 template <scene::ContactLaw kLaw, bool kFriction>
 void all_forces(const DemModel& model, DemData& data) {
   // The pair loop has no barrier of its own: the wall loop's (or this one, without walls) makes
-  // every slot visible to the gather. The statistics and the wall sums are combined after the
-  // kick's barrier (DemEngine::step), or by compute_forces outside a step.
+  // every slot visible to the gather that follows (DemEngine::gather_and_kick in a step,
+  // compute_forces outside). The statistics and the wall sums are combined after the kick's
+  // barrier (DemEngine::step), or by compute_forces.
   pair_forces<kLaw, kFriction>(model, data);
   if (model.features.walls) wall_forces<kLaw, kFriction>(model, data);
   else {
 #pragma omp barrier
   }
-  gather_body_forces(model, data);
 }
 
 // Without friction no tangential spring is kept; clumps differ from spheres only in stages 1 and 4.
@@ -252,6 +251,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
     data_.velocity.push_back(body.velocity);
     data_.angular_velocity.push_back(body.angular_velocity);
   }
+  set_input_order(model_, data_);
   for (const auto& wall : world.walls) {
     const Eigen::Vector3d normal = wall.normal.normalized();
     model_.wall_geometry.push_back({wall.shape, normal, wall.axis_u, normal.cross(wall.axis_u), wall.half_length_u,
@@ -270,6 +270,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   data_.sphere_offset = model_.sphere_offset;
   critical_step_ = core::critical_time_step(world, model_.contacts, model_.reference_overlap);
   model_.time_step = core::chosen_time_step(numerics, critical_step_.limit);
+  laid_out_ = model_;  // the identity layout until the first neighbour build
   threads_ = numerics.threads > 0 ? numerics.threads : omp_get_max_threads();
 
   const auto body_count = world.bodies.size();
@@ -285,7 +286,11 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 }
 
 void DemEngine::rebuild_neighbour_lists() {
-  build_neighbour_lists(model_, data_);
+  const std::vector<std::int32_t> body_order = spatial_body_order(laid_out_, data_);
+  if (!body_order.empty()) {
+    apply_body_order(body_order, laid_out_, data_);
+  }
+  build_neighbour_lists(laid_out_, data_);
   data_.size_scale_at_build = data_.size_scale;
 }
 
@@ -301,8 +306,8 @@ void DemEngine::set_body_frames() {
 void DemEngine::scale_spheres(double factor) {
   data_.size_scale = factor;
   for (std::int64_t s = 0; s < model_.sphere_count(); ++s) {
-    data_.sphere_radius[s] = model_.sphere_radius[s] * factor;
-    data_.sphere_offset[s] = model_.sphere_offset[s] * factor;
+    data_.sphere_radius[s] = laid_out_.sphere_radius[s] * factor;
+    data_.sphere_offset[s] = laid_out_.sphere_offset[s] * factor;
   }
 }
 
@@ -319,7 +324,8 @@ void DemEngine::set_size_scale(double factor) {
 // Outside a step (construction, new sizes): one thread computes the forces and their sums.
 void DemEngine::compute_forces() {
   data_.thread_partials.assign(1, ThreadPartials{});
-  force_stage_(model_, data_);
+  force_stage_(laid_out_, data_);
+  for (std::int64_t b = 0; b < model_.body_count(); ++b) gather_body_force(laid_out_, data_, b);
   combine_statistics(data_);
   sum_wall_forces(data_);
 }
@@ -328,55 +334,36 @@ void DemEngine::update_sphere_positions() {
   const std::int64_t sphere_count = model_.sphere_count();
   if (!model_.features.clumps) {
 #pragma omp for schedule(static)
-    for (std::int64_t s = 0; s < sphere_count; ++s) data_.sphere_position[s] = data_.position[model_.sphere_body[s]];
+    for (std::int64_t s = 0; s < sphere_count; ++s) data_.sphere_position[s] = data_.position[laid_out_.sphere_body[s]];
     return;
   }
 #pragma omp for schedule(static)
   for (std::int64_t s = 0; s < sphere_count; ++s) {
-    const std::int32_t b = model_.sphere_body[s];
+    const std::int32_t b = laid_out_.sphere_body[s];
     data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
   }
 }
 
-// Inside a step: the sphere positions as update_sphere_positions, and, in the same pass, each
-// thread's two largest moves since the last neighbour build (for neighbour_lists_expired).
+// Stage 1: the first half kick and the drift of each body and, in the same pass, its spheres'
+// positions (as update_sphere_positions) and each thread's two largest sphere moves since the last
+// neighbour build (for neighbour_lists_expired).
 template <bool kClumps>
-void DemEngine::place_spheres_and_track_moves() {
-  const std::int64_t sphere_count = model_.sphere_count();
-  double largest[2] = {0.0, 0.0};
-#pragma omp for schedule(static)
-  for (std::int64_t s = 0; s < sphere_count; ++s) {
-    const std::int32_t b = model_.sphere_body[s];
-    if constexpr (kClumps)
-      data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
-    else
-      data_.sphere_position[s] = data_.position[b];
-    const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
-    if (move_squared > largest[1]) {
-      largest[1] = std::min(move_squared, largest[0]);
-      largest[0] = std::max(move_squared, largest[0]);
-    }
-  }
-  ThreadPartials& partials = partials_of_this_thread(data_);
-  partials.largest_move_squared[0] = largest[0];
-  partials.largest_move_squared[1] = largest[1];
-}
-
-// Stage 1: the first half kick and the drift.
 void DemEngine::kick_drift() {
   const double dt = model_.time_step;
   const std::int64_t body_count = model_.body_count();
-  const bool clumps = model_.features.clumps;
   const bool splitting = model_.rotation_scheme == scene::RotationScheme::splitting;
-#pragma omp for schedule(static)
+#pragma omp single nowait
+  for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
+  double largest[2] = {0.0, 0.0};
+#pragma omp for schedule(static) nowait
   for (std::int64_t b = 0; b < body_count; ++b) {
-    data_.velocity[b] += 0.5 * dt * model_.body_inverse_mass[b] * data_.force[b];
+    data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
     data_.position[b] += dt * data_.velocity[b];
     Eigen::Quaterniond& q = data_.orientation[b];
-    const Eigen::Vector3d& inertia = model_.body_inertia[b];
-    if (!clumps) {
+    const Eigen::Vector3d& inertia = laid_out_.body_inertia[b];
+    if constexpr (!kClumps) {
       // A sphere: isotropic, no gyroscopic term; the orientation is only reported.
-      data_.angular_velocity[b] += 0.5 * dt * model_.body_inverse_inertia[b].x() * data_.torque[b];
+      data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
       const double angle = data_.angular_velocity[b].norm() * dt;
       if (angle > 0.0)
         q = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, data_.angular_velocity[b].normalized())) * q).normalized();
@@ -386,24 +373,36 @@ void DemEngine::kick_drift() {
         Eigen::Vector3d momentum = inertia.cwiseProduct(body_angular_velocity) +
                                    0.5 * dt * (data_.rotation[b].transpose() * data_.torque[b]);
         rotate_free_body(q, momentum, inertia, dt);
-        body_angular_velocity = model_.body_inverse_inertia[b].cwiseProduct(momentum);
+        body_angular_velocity = laid_out_.body_inverse_inertia[b].cwiseProduct(momentum);
       } else {
         paper_euler_rotation(q, body_angular_velocity, inertia, data_.torque[b], dt);
       }
       data_.rotation[b] = q.toRotationMatrix();
       data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;  // Eq. 12
     }
+    const std::int32_t first = laid_out_.body_first_sphere[b];
+    for (std::int32_t s = first; s < first + laid_out_.body_sphere_count[b]; ++s) {
+      if constexpr (kClumps)
+        data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
+      else
+        data_.sphere_position[s] = data_.position[b];
+      const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
+      if (move_squared > largest[1]) {
+        largest[1] = std::min(move_squared, largest[0]);
+        largest[0] = std::max(move_squared, largest[0]);
+      }
+    }
   }
-#pragma omp single nowait
-  for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
-  if (clumps)
-    place_spheres_and_track_moves<true>();
-  else
-    place_spheres_and_track_moves<false>();
+  ThreadPartials& partials = partials_of_this_thread(data_);
+  partials.largest_move_squared[0] = largest[0];
+  partials.largest_move_squared[1] = largest[1];
+  // Every thread's spheres and moves (and the walls) before the neighbour check reads them.
+#pragma omp barrier
 }
 
-// Stage 4: the second half kick; finds the first body that ran away.
-void DemEngine::kick() {
+// Stages 3 (the gather) and 4 in one pass: each body sums its slots, then takes the second half
+// kick; finds the first body that ran away.
+void DemEngine::gather_and_kick() {
   const double dt = model_.time_step;
   const std::int64_t body_count = model_.body_count();
   const bool clumps = model_.features.clumps;
@@ -411,21 +410,22 @@ void DemEngine::kick() {
   std::int64_t failed_body = body_count;
 #pragma omp for schedule(static) nowait
   for (std::int64_t b = 0; b < body_count; ++b) {
-    data_.velocity[b] += 0.5 * dt * model_.body_inverse_mass[b] * data_.force[b];
+    gather_body_force(laid_out_, data_, b);
+    data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
     if (!clumps) {
-      data_.angular_velocity[b] += 0.5 * dt * model_.body_inverse_inertia[b].x() * data_.torque[b];
+      data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
     } else if (splitting) {
       // L_b += dt/2 R^T T, i.e. w_b += dt/2 I^-1 R^T T.
       Eigen::Vector3d& body_angular_velocity = data_.body_angular_velocity[b];
-      body_angular_velocity += 0.5 * dt * model_.body_inverse_inertia[b].cwiseProduct(
+      body_angular_velocity += 0.5 * dt * laid_out_.body_inverse_inertia[b].cwiseProduct(
                                               data_.rotation[b].transpose() * data_.torque[b]);
       data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;
     }
     // A body that crosses its smallest sphere's radius in one step has run away.
     const double travel = data_.velocity[b].norm() * dt;
-    if (!(travel < data_.sphere_radius[model_.body_smallest_sphere[b]]) ||
+    if (!(travel < data_.sphere_radius[laid_out_.body_smallest_sphere[b]]) ||
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
-      failed_body = std::min(failed_body, b);
+      failed_body = std::min<std::int64_t>(failed_body, data_.body_id[b]);  // the first in input order
   }
   partials_of_this_thread(data_).failed_body = failed_body;
 }
@@ -438,47 +438,52 @@ protocol::StepFaults DemEngine::faults() const {
   std::int64_t failed_body = model_.body_count();
   for (const ThreadPartials& partials : data_.thread_partials) failed_body = std::min(failed_body, partials.failed_body);
   if (failed_body < model_.body_count()) {
-    const bool finite = std::isfinite(data_.velocity[failed_body].squaredNorm()) &&
-                        std::isfinite(data_.angular_velocity[failed_body].squaredNorm());
+    const std::int32_t slot = data_.body_slot[failed_body];
+    const bool finite = std::isfinite(data_.velocity[slot].squaredNorm()) &&
+                        std::isfinite(data_.angular_velocity[slot].squaredNorm());
     (finite ? faults.runaway : faults.non_finite) = true;
     faults.body = failed_body;
     std::ostringstream what;
-    what << "body " << failed_body << " has velocity (" << data_.velocity[failed_body].transpose()
-         << ") m/s, angular velocity (" << data_.angular_velocity[failed_body].transpose()
+    what << "body " << failed_body << " has velocity (" << data_.velocity[slot].transpose()
+         << ") m/s, angular velocity (" << data_.angular_velocity[slot].transpose()
          << ") rad/s: NaN or runaway (moves more than its radius in one step of " << dt << " s)";
     faults.message = failure_message(data_.steps, what.str());
     return faults;
   }
   if (data_.max_overlap_ratio >= 1.0) {
-    for (const auto& slot : data_.pairs)
-      if (slot.touching && slot.overlap_ratio >= 1.0) {
-        std::ostringstream what;
-        what << "contact of sphere " << slot.a << " (body " << model_.sphere_body[slot.a] << ") and sphere "
-             << slot.b << " (body " << model_.sphere_body[slot.b] << ") overlaps by " << slot.overlap_ratio
-             << " of the smaller radius (bound 1)";
-        faults.overlap_beyond_bound = true;
-        faults.body = model_.sphere_body[slot.a];
-        faults.message = failure_message(data_.steps, what.str());
-        return faults;
-      }
-    for (const auto& slot : data_.wall_contacts)
-      if (slot.touching && slot.overlap_ratio >= 1.0) {
-        std::ostringstream what;
-        what << "contact of sphere " << slot.b << " (body " << model_.sphere_body[slot.b] << ") with wall "
-             << slot.a << " overlaps by " << slot.overlap_ratio << " of the radius (bound 1)";
-        faults.overlap_beyond_bound = true;
-        faults.body = model_.sphere_body[slot.b];
-        faults.message = failure_message(data_.steps, what.str());
-        return faults;
-      }
+    // Spheres and bodies by their input index, the first in input order.
+    auto sphere = [&](std::int32_t s) { return data_.sphere_id[s]; };
+    auto body = [&](std::int32_t s) { return data_.body_id[laid_out_.sphere_body[s]]; };
+    for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
+      const ContactSlot& slot = data_.pairs[p];
+      if (slot.overlap_ratio < 1.0) continue;
+      std::ostringstream what;
+      what << "contact of sphere " << sphere(slot.a) << " (body " << body(slot.a) << ") and sphere " << sphere(slot.b)
+           << " (body " << body(slot.b) << ") overlaps by " << slot.overlap_ratio << " of the smaller radius (bound 1)";
+      faults.overlap_beyond_bound = true;
+      faults.body = body(slot.a);
+      faults.message = failure_message(data_.steps, what.str());
+      return faults;
+    }
+    for (const std::int32_t c : data_.wall_sum_order) {
+      const ContactSlot& slot = data_.wall_contacts[c];
+      if (!slot.touching || slot.overlap_ratio < 1.0) continue;
+      std::ostringstream what;
+      what << "contact of sphere " << sphere(slot.b) << " (body " << body(slot.b) << ") with wall " << slot.a
+           << " overlaps by " << slot.overlap_ratio << " of the radius (bound 1)";
+      faults.overlap_beyond_bound = true;
+      faults.body = body(slot.b);
+      faults.message = failure_message(data_.steps, what.str());
+      return faults;
+    }
   }
   return faults;
 }
 
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
 // parts (neighbour rebuilds; the wall sums, statistics and checks) run in two `omp single`
-// blocks. Barriers per step: drift, sphere placement, the rebuild's single, the wall loop (or
-// an explicit one), the gather, the kick, the closing single.
+// blocks. Barriers per step (5): the drift with the sphere placement, the rebuild's single, the
+// wall loop (or an explicit one), the gather with the kick, the closing single.
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
@@ -495,7 +500,10 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
       data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
     }
     for (std::int64_t i = 0; i < count; ++i) {
-      kick_drift();
+      if (model_.features.clumps)
+        kick_drift<true>();
+      else
+        kick_drift<false>();
 #pragma omp single
       {
         double largest[2] = {0.0, 0.0};  // the two largest moves over all threads' two largest
@@ -505,11 +513,11 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
               largest[1] = std::min(move_squared, largest[0]);
               largest[0] = std::max(move_squared, largest[0]);
             }
-        if (neighbour_lists_expired(model_, data_, std::sqrt(largest[0]), std::sqrt(largest[1])))
+        if (neighbour_lists_expired(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1])))
           rebuild_neighbour_lists();
       }
-      force_stage_(model_, data_);
-      kick();
+      force_stage_(laid_out_, data_);
+      gather_and_kick();
 #pragma omp barrier
 #pragma omp single
       {
@@ -539,7 +547,23 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
 }
 
 protocol::BodyStateView DemEngine::bodies() const {
-  return {data_.position, data_.orientation, data_.velocity, data_.angular_velocity};
+  // Gathered into input order once per step, when asked.
+  if (shown_step_ != data_.steps) {
+    const auto body_count = data_.body_slot.size();
+    shown_position_.resize(body_count);
+    shown_orientation_.resize(body_count);
+    shown_velocity_.resize(body_count);
+    shown_angular_velocity_.resize(body_count);
+    for (std::size_t input = 0; input < body_count; ++input) {
+      const auto b = static_cast<std::size_t>(data_.body_slot[input]);
+      shown_position_[input] = data_.position[b];
+      shown_orientation_[input] = data_.orientation[b];
+      shown_velocity_[input] = data_.velocity[b];
+      shown_angular_velocity_[input] = data_.angular_velocity[b];
+    }
+    shown_step_ = data_.steps;
+  }
+  return {shown_position_, shown_orientation_, shown_velocity_, shown_angular_velocity_};
 }
 
 protocol::ContactStatistics DemEngine::contact_statistics() const {
@@ -554,19 +578,19 @@ void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
 }
 
 void DemEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
-  for (std::int64_t s = 0; s < model_.sphere_count(); ++s)
-    spheres.push_back({data_.sphere_position[s], data_.sphere_radius[s], model_.sphere_body[s]});
+  for (const std::int32_t s : data_.sphere_slot)
+    spheres.push_back({data_.sphere_position[s], data_.sphere_radius[s], data_.body_id[laid_out_.sphere_body[s]]});
 }
 
 void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) const {
-  for (std::size_t p = 0; p < data_.pairs.size(); ++p) {
+  auto body = [&](std::int32_t s) { return data_.body_id[laid_out_.sphere_body[s]]; };  // input index
+  for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
     const ContactSlot& slot = data_.pairs[p];
-    if (!slot.touching) continue;
     const Eigen::Vector3d normal = (data_.sphere_position[slot.b] - data_.sphere_position[slot.a]).normalized();
     contacts.push_back({data_.sphere_position[slot.a], data_.sphere_position[slot.b], data_.pair_force[p].dot(normal),
-                        model_.sphere_body[slot.a], model_.sphere_body[slot.b]});
+                        body(slot.a), body(slot.b)});
   }
-  for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c) {
+  for (const std::int32_t c : data_.wall_sum_order) {
     const ContactSlot& slot = data_.wall_contacts[c];
     if (!slot.touching) continue;
     const Eigen::Vector3d& force = data_.wall_contact_force[c];
@@ -576,7 +600,7 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
     WallProximity proximity;
     wall_proximity(model_.wall_geometry[slot.a], centre - data_.wall_point[slot.a], 2.0 * radius, proximity);
     contacts.push_back({centre, centre - proximity.distance * proximity.normal, force.dot(proximity.normal),
-                        model_.sphere_body[slot.b], protocol::kWallBody});
+                        body(slot.b), protocol::kWallBody});
   }
 }
 
@@ -592,13 +616,15 @@ double DemEngine::elastic_energy() const {
                   ? normal_elastic_energy<scene::ContactLaw::hertz_mindlin>(parameters, k, model_.reference_overlap)
                   : normal_elastic_energy<scene::ContactLaw::linear>(parameters, k, model_.reference_overlap);
   };
-  for (const auto& slot : data_.pairs)
-    if (slot.touching)
-      add(model_.contacts(model_.sphere_material[slot.a], model_.sphere_material[slot.b]),
-          data_.sphere_radius[slot.a], data_.sphere_radius[slot.b], slot.overlap_ratio, false);
-  for (const auto& slot : data_.wall_contacts)
-    if (slot.touching)
-      add(model_.contacts(model_.wall_material[slot.a], model_.sphere_material[slot.b]), 0.0,
+  // Summed in input order, as the input layout's slots were.
+  for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
+    const ContactSlot& slot = data_.pairs[p];
+    add(laid_out_.contacts(laid_out_.sphere_material[slot.a], laid_out_.sphere_material[slot.b]),
+        data_.sphere_radius[slot.a], data_.sphere_radius[slot.b], slot.overlap_ratio, false);
+  }
+  for (const std::int32_t c : data_.wall_sum_order)
+    if (const ContactSlot& slot = data_.wall_contacts[c]; slot.touching)
+      add(laid_out_.contacts(laid_out_.wall_material[slot.a], laid_out_.sphere_material[slot.b]), 0.0,
           data_.sphere_radius[slot.b], slot.overlap_ratio, true);
   return energy;
 }

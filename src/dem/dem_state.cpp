@@ -3,6 +3,12 @@
 // is not saved but recomputed alike: the time (steps x dt), R(q) of the clumps, the sphere
 // positions, and the neighbour lists, built again from the positions and sizes of their last
 // build so that the same contacts are candidates and the lists expire at the same step.
+//
+// The blob is in input order whatever the engine's layout (spatial_order.h): bodies and spheres
+// by their input index, the contacts in the order of the input layout's slots. So its content is
+// that of the engine before the layout, and the version stays 1. A restored engine starts from
+// the identity layout and lays itself out again at the rebuild (a function of the positions at
+// the last build, so the same layout as the run that saved it).
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -11,6 +17,7 @@
 #include "core/state_fields.h"
 #include "dem/dem_engine.h"
 #include "dem/neighbour_list.h"
+#include "dem/spatial_order.h"
 
 namespace shearbox::dem {
 namespace {
@@ -75,40 +82,86 @@ void visit_state(Data& d, Contacts& c, Visit&& visit) {
   visit("wall_contact_torque", c.wall_contact_torque, FieldLength::any);
 }
 
+// The fields visit_state reads, gathered from the layout's slots into input order (the rest left
+// empty: this copy is only written out).
+DemData in_input_order(const DemData& data) {
+  DemData input;
+  input.steps = data.steps;
+  input.size_scale = data.size_scale;
+  auto gather = [](const auto& values, const std::vector<std::int32_t>& slot_of_input) {
+    std::remove_cvref_t<decltype(values)> gathered;
+    if (values.empty()) return gathered;  // clump-only state of a sphere scene
+    gathered.reserve(slot_of_input.size());
+    for (const std::int32_t slot : slot_of_input) gathered.push_back(values[static_cast<std::size_t>(slot)]);
+    return gathered;
+  };
+  input.position = gather(data.position, data.body_slot);
+  input.orientation = gather(data.orientation, data.body_slot);
+  input.velocity = gather(data.velocity, data.body_slot);
+  input.angular_velocity = gather(data.angular_velocity, data.body_slot);
+  input.body_angular_velocity = gather(data.body_angular_velocity, data.body_slot);
+  input.force = gather(data.force, data.body_slot);
+  input.torque = gather(data.torque, data.body_slot);
+  input.external_force = gather(data.external_force, data.body_slot);
+  input.wall_point = data.wall_point;
+  input.wall_velocity = data.wall_velocity;
+  input.wall_force = data.wall_force;
+  input.neighbour_builds = data.neighbour_builds;
+  input.size_scale_at_build = data.size_scale_at_build;
+  input.sphere_position_at_build = gather(data.sphere_position_at_build, data.sphere_slot);
+  input.wall_point_at_build = data.wall_point_at_build;
+  input.contact_count = data.contact_count;
+  input.particle_contact_count = data.particle_contact_count;
+  input.max_overlap_ratio = data.max_overlap_ratio;
+  return input;
+}
+
+// The contacts in force in the input layout's slot order (pairs by input (a, b), wall contacts
+// by (input sphere, wall)), spheres by input index; one element per contact.
 ContactHistory gather_contacts(const DemData& data) {
   ContactHistory c;
-  for (std::size_t p = 0; p < data.pairs.size(); ++p) {
-    const ContactSlot& slot = data.pairs[p];
-    if (!slot.touching) continue;
-    c.pair_spheres.insert(c.pair_spheres.end(), {slot.a, slot.b});
+  for (const std::int32_t p : touching_pairs_in_input_order(data)) {
+    const ContactSlot& slot = data.pairs[static_cast<std::size_t>(p)];
+    c.pair_spheres.insert(c.pair_spheres.end(), {data.sphere_id[static_cast<std::size_t>(slot.a)],
+                                                 data.sphere_id[static_cast<std::size_t>(slot.b)]});
     c.pair_spring.push_back(slot.tangential_spring);
     c.pair_overlap_ratio.push_back(slot.overlap_ratio);
-    c.pair_force.push_back(data.pair_force[p]);
-    c.pair_torque_a.push_back(data.pair_torque_a[p]);
-    c.pair_torque_b.push_back(data.pair_torque_b[p]);
+    c.pair_force.push_back(data.pair_force[static_cast<std::size_t>(p)]);
+    c.pair_torque_a.push_back(data.pair_torque_a[static_cast<std::size_t>(p)]);
+    c.pair_torque_b.push_back(data.pair_torque_b[static_cast<std::size_t>(p)]);
   }
-  for (std::size_t w = 0; w < data.wall_contacts.size(); ++w) {
-    const ContactSlot& slot = data.wall_contacts[w];
+  for (const std::int32_t w : data.wall_sum_order) {
+    const ContactSlot& slot = data.wall_contacts[static_cast<std::size_t>(w)];
     if (!slot.touching) continue;
-    c.wall_contact_ends.insert(c.wall_contact_ends.end(), {slot.b, slot.a});
+    c.wall_contact_ends.insert(c.wall_contact_ends.end(), {data.sphere_id[static_cast<std::size_t>(slot.b)], slot.a});
     c.wall_contact_spring.push_back(slot.tangential_spring);
     c.wall_contact_overlap_ratio.push_back(slot.overlap_ratio);
-    c.wall_contact_force.push_back(data.wall_contact_force[w]);
-    c.wall_contact_torque.push_back(data.wall_contact_torque[w]);
+    c.wall_contact_force.push_back(data.wall_contact_force[static_cast<std::size_t>(w)]);
+    c.wall_contact_torque.push_back(data.wall_contact_torque[static_cast<std::size_t>(w)]);
   }
   return c;
 }
 
-// The index of the slot keyed (first, second) in `slots`, sorted by `key`; throws if none.
+// The index of the slot keyed `wanted` (in slots) in `slots`, sorted by `key`; throws, naming the
+// contact by its input indices `named`, if none.
 template <class Key>
-std::size_t slot_index(const std::vector<ContactSlot>& slots, std::pair<std::int32_t, std::int32_t> wanted, Key key) {
+std::size_t slot_index(const std::vector<ContactSlot>& slots, std::pair<std::int32_t, std::int32_t> wanted, Key key,
+                       std::pair<std::int32_t, std::int32_t> named) {
   const auto it = std::lower_bound(slots.begin(), slots.end(), wanted,
                                    [&](const ContactSlot& s, const auto& k) { return key(s) < k; });
   if (it == slots.end() || key(*it) != wanted)
-    throw std::invalid_argument("engine state ('dem'): a contact in force (" + std::to_string(wanted.first) + ", " +
-                                std::to_string(wanted.second) +
+    throw std::invalid_argument("engine state ('dem'): a contact in force (" + std::to_string(named.first) + ", " +
+                                std::to_string(named.second) +
                                 ") is not among the candidates of the lists' last build: the state is of another world");
   return static_cast<std::size_t>(it - slots.begin());
+}
+
+// The slot of input sphere `id`; throws for an index outside this world.
+std::int32_t sphere_slot_of(const DemData& data, std::int32_t id) {
+  if (id < 0 || static_cast<std::size_t>(id) >= data.sphere_slot.size())
+    throw std::invalid_argument("engine state ('dem'): a contact in force names sphere " + std::to_string(id) +
+                                ", not among this world's " + std::to_string(data.sphere_slot.size()));
+  return data.sphere_slot[static_cast<std::size_t>(id)];
 }
 
 // Refuses contact fields of unequal lengths (before anything is restored).
@@ -137,8 +190,16 @@ void scatter_contacts(const ContactHistory& c, DemData& data) {
                         &data.wall_contact_torque})
     for (Eigen::Vector3d& v : *outputs) v.setZero();
   for (std::size_t i = 0; i < c.pair_spring.size(); ++i) {
-    const std::size_t p = slot_index(data.pairs, {c.pair_spheres[2 * i], c.pair_spheres[2 * i + 1]},
-                                     [](const ContactSlot& s) { return std::pair{s.a, s.b}; });
+    // Side a is the sphere of the smaller input index; the list is sorted by (min, max) slot.
+    const std::pair named{c.pair_spheres[2 * i], c.pair_spheres[2 * i + 1]};
+    const std::int32_t slot_a = sphere_slot_of(data, named.first);
+    const std::int32_t slot_b = sphere_slot_of(data, named.second);
+    const std::size_t p =
+        slot_index(data.pairs, {std::min(slot_a, slot_b), std::max(slot_a, slot_b)},
+                   [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; }, named);
+    if (data.pairs[p].a != slot_a)
+      throw std::invalid_argument("engine state ('dem'): the contact in force (" + std::to_string(named.first) + ", " +
+                                  std::to_string(named.second) + ") is not named by the smaller input index first");
     data.pairs[p].touching = true;
     data.pairs[p].tangential_spring = c.pair_spring[i];
     data.pairs[p].overlap_ratio = c.pair_overlap_ratio[i];
@@ -147,8 +208,9 @@ void scatter_contacts(const ContactHistory& c, DemData& data) {
     data.pair_torque_b[p] = c.pair_torque_b[i];
   }
   for (std::size_t i = 0; i < c.wall_contact_spring.size(); ++i) {
-    const std::size_t w = slot_index(data.wall_contacts, {c.wall_contact_ends[2 * i], c.wall_contact_ends[2 * i + 1]},
-                                     [](const ContactSlot& s) { return std::pair{s.b, s.a}; });
+    const std::pair named{c.wall_contact_ends[2 * i], c.wall_contact_ends[2 * i + 1]};
+    const std::size_t w = slot_index(data.wall_contacts, {sphere_slot_of(data, named.first), named.second},
+                                     [](const ContactSlot& s) { return std::pair{s.b, s.a}; }, named);
     data.wall_contacts[w].touching = true;
     data.wall_contacts[w].tangential_spring = c.wall_contact_spring[i];
     data.wall_contacts[w].overlap_ratio = c.wall_contact_overlap_ratio[i];
@@ -163,7 +225,8 @@ scene::EngineState DemEngine::save_state() const {
   const ContactHistory contacts = gather_contacts(data_);
   scene::EngineState state;
   core::StateWriter writer(state, backend_name(), kStateVersion);
-  visit_state(data_, contacts, writer);
+  const DemData input = in_input_order(data_);
+  visit_state(input, contacts, writer);
   return state;
 }
 
@@ -176,22 +239,28 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   reader.finish();
   check_contact_lengths(contacts);
   data_ = std::move(restored);
+  // The blob is in input order: the identity layout, until the rebuild below lays it out.
+  laid_out_ = model_;
+  set_input_order(model_, data_);
+  data_.pairs.clear();  // slots of the old layout: no spring to carry (the blob's are scattered below)
+  data_.wall_contacts.clear();
   data_.time = static_cast<double>(data_.steps) * model_.time_step;
   if (model_.features.clumps)
     for (std::size_t b = 0; b < data_.orientation.size(); ++b) data_.rotation[b] = data_.orientation[b].toRotationMatrix();
-  // The lists of the last build, from its positions, walls and sizes.
+  // The lists (and the layout) of the last build, from its positions, walls and sizes.
   const double size_scale = data_.size_scale;
   const std::vector<Eigen::Vector3d> wall_point = data_.wall_point;
   const std::int64_t builds = data_.neighbour_builds;
   scale_spheres(data_.size_scale_at_build);
   data_.sphere_position = data_.sphere_position_at_build;
   data_.wall_point = data_.wall_point_at_build;
-  build_neighbour_lists(model_, data_);
+  rebuild_neighbour_lists();
   data_.neighbour_builds = builds;
   data_.wall_point = wall_point;
   scale_spheres(size_scale);
   update_sphere_positions();
   scatter_contacts(contacts, data_);
+  shown_step_ = -1;
 }
 
 }  // namespace shearbox::dem
