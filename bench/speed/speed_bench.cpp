@@ -14,7 +14,8 @@
 //    the team size the engine actually used.
 // Every measurement runs in its own child process (this program with --case), so that peak
 // memory is per scene. `--case pour|dense|dilute [--spheres N] [--case-threads T] [--steps S]
-// [--runs R]` runs one child alone (for a profiler: callgrind, bench/README.md). Figures are
+// [--runs R] [--memory]` runs one child alone (for a profiler: callgrind, massif, bench/README.md;
+// `--memory` prints what the engine's arrays hold, group by group). Figures are
 // medians of `runs` runs; on a machine others are using they are noisy, ratios taken in one
 // sitting less so (bench/README.md).
 //
@@ -118,6 +119,50 @@ long peak_resident_bytes() {
   return usage.ru_maxrss * 1024L;  // Linux: kilobytes
 }
 
+// The bytes of a DemModel's per-body and per-sphere arrays (capacity x element size).
+template <class T>
+std::size_t held_bytes(const std::vector<T>& values) {
+  return values.capacity() * sizeof(T);
+}
+std::size_t model_bytes(const shearbox::dem::DemModel& m) {
+  return held_bytes(m.sphere_body) + held_bytes(m.sphere_offset) + held_bytes(m.sphere_radius) +
+         held_bytes(m.sphere_material) + held_bytes(m.body_mass) + held_bytes(m.body_inverse_mass) +
+         held_bytes(m.body_inertia) + held_bytes(m.body_inverse_inertia) + held_bytes(m.body_first_sphere) +
+         held_bytes(m.body_sphere_count) + held_bytes(m.body_smallest_sphere);
+}
+
+// `--memory`: what the engine holds after the run, array group by array group, in bytes per
+// sphere (capacities, so a vector's slack counts); the peak resident set adds the rebuild's
+// transients, the world definition and the program.
+void print_memory_breakdown(const DemEngine& engine) {
+  const shearbox::dem::DemData& d = engine.data();
+  const auto per_sphere = [&](std::size_t bytes) {
+    return static_cast<double>(bytes) / static_cast<double>(engine.sphere_count());
+  };
+  const std::vector<std::pair<const char*, std::size_t>> groups = {
+      {"model (input order)", model_bytes(engine.model())},
+      {"model (laid out)", model_bytes(engine.laid_out_model())},
+      {"body state", held_bytes(d.position) + held_bytes(d.orientation) + held_bytes(d.velocity) +
+                         held_bytes(d.angular_velocity) + held_bytes(d.body_angular_velocity) + held_bytes(d.rotation) +
+                         held_bytes(d.force) + held_bytes(d.torque) + held_bytes(d.external_force)},
+      {"sphere state", held_bytes(d.sphere_radius) + held_bytes(d.sphere_offset) + held_bytes(d.sphere_position) +
+                           held_bytes(d.sphere_position_at_build)},
+      {"layout maps", held_bytes(d.body_id) + held_bytes(d.body_slot) + held_bytes(d.sphere_id) + held_bytes(d.sphere_slot)},
+      {"pair slots", held_bytes(d.pairs)},
+      {"pair outputs", held_bytes(d.pair_force) + held_bytes(d.pair_torque_a) + held_bytes(d.pair_torque_b)},
+      {"pair CSR", held_bytes(d.sphere_pair_start) + held_bytes(d.sphere_pair_entries)},
+      {"wall contacts", held_bytes(d.wall_contacts) + held_bytes(d.wall_contact_force) +
+                            held_bytes(d.wall_contact_torque) + held_bytes(d.sphere_wall_start) +
+                            held_bytes(d.wall_sum_order)}};
+  std::size_t total = 0;
+  for (const auto& [name, bytes] : groups) {
+    std::printf("memory %-20s %9.1f bytes/sphere\n", name, per_sphere(bytes));
+    total += bytes;
+  }
+  std::printf("memory %-20s %9.1f bytes/sphere (pairs %zu, capacity %zu; wall contacts %zu)\n", "engine total",
+              per_sphere(total), d.pairs.size(), d.pairs.capacity(), d.wall_contacts.size());
+}
+
 struct Options {
   std::string liggghts = "/usr/bin/liggghts";
   int runs = 3;
@@ -130,6 +175,7 @@ struct Options {
   std::int64_t spheres = 0;
   int case_threads = 1;
   std::int64_t steps = 0;  // of a timed run; 0: the case's own (10,000 for the pour, else a budget)
+  bool memory = false;     // print the engine's arrays by group after the run
 };
 
 // Child: builds one scene, runs it `runs` times and prints one line:
@@ -171,6 +217,7 @@ int run_case(const Options& options) {
               static_cast<long long>(engine->sphere_count()), engine->team_size(), static_cast<long long>(steps),
               seconds.str().c_str(), peak_resident_bytes(),
               static_cast<long long>(engine->contact_statistics().contact_count));
+  if (options.memory) print_memory_breakdown(*engine);
   return 0;
 }
 
@@ -355,6 +402,7 @@ int main(int argc, char** argv) {
       else if (arg == "--spheres") options.spheres = std::stoll(value());
       else if (arg == "--case-threads") options.case_threads = std::stoi(value());
       else if (arg == "--steps") options.steps = std::stoll(value());
+      else if (arg == "--memory") options.memory = true;
       else throw std::invalid_argument(arg + ": unknown option (see the comment atop bench/speed/speed_bench.cpp)");
     }
     if (options.runs < 1) throw std::invalid_argument("--runs: must be at least 1");

@@ -228,6 +228,19 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   model_.gravity = world.gravity;
   model_.contacts = ContactTable(world.materials, world.interactions, numerics.contact_law);
 
+  // Every array at its exact size (no growth slack: memory per sphere is a target, issue 17).
+  std::size_t sphere_total = 0;
+  for (const auto& body : world.bodies) sphere_total += body.sphere_radii.size();
+  for (auto* spheres : {&model_.sphere_body, &model_.sphere_material}) spheres->reserve(sphere_total);
+  model_.sphere_offset.reserve(sphere_total);
+  model_.sphere_radius.reserve(sphere_total);
+  const std::size_t body_total = world.bodies.size();
+  for (auto* bodies : {&model_.body_first_sphere, &model_.body_sphere_count, &model_.body_smallest_sphere})
+    bodies->reserve(body_total);
+  for (auto* bodies : {&model_.body_mass, &model_.body_inverse_mass}) bodies->reserve(body_total);
+  for (auto* bodies : {&model_.body_inertia, &model_.body_inverse_inertia}) bodies->reserve(body_total);
+  for (auto* bodies : {&data_.position, &data_.velocity, &data_.angular_velocity}) bodies->reserve(body_total);
+  data_.orientation.reserve(body_total);
   for (const auto& body : world.bodies) {
     const auto body_index = static_cast<std::int32_t>(model_.body_mass.size());
     model_.body_first_sphere.push_back(static_cast<std::int32_t>(model_.sphere_radius.size()));

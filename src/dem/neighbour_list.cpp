@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 namespace shearbox::dem {
 namespace {
@@ -65,13 +66,24 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_si
 
 ContactSlot new_slot(std::int32_t a, std::int32_t b) { return {a, b, false, 0.0, Eigen::Vector3d::Zero()}; }
 
-// Carries the springs of the touching slots of `previous` (their spheres already renumbered to
-// the current layout) into `current`, which is sorted by `key`.
-template <class Key>
-void carry_springs(const std::vector<ContactSlot>& previous, std::vector<ContactSlot>& current, Key key) {
+// The slots of `slots` in contact: their springs outlive the rebuild.
+std::vector<ContactSlot> touching_slots(const std::vector<ContactSlot>& slots) {
   std::vector<ContactSlot> touching;
-  for (const auto& slot : previous)
+  for (const auto& slot : slots)
     if (slot.touching) touching.push_back(slot);
+  return touching;
+}
+
+// Gives a vector's memory back (clear() keeps the capacity).
+template <class T>
+void release(std::vector<T>& values) {
+  std::vector<T>().swap(values);
+}
+
+// Carries the springs of `touching` (slots of the last build in contact, their spheres already
+// renumbered to the current layout) into `current`, which is sorted by `key`.
+template <class Key>
+void carry_springs(std::vector<ContactSlot> touching, std::vector<ContactSlot>& current, Key key) {
   std::sort(touching.begin(), touching.end(), [&](const ContactSlot& l, const ContactSlot& r) { return key(l) < key(r); });
   std::size_t p = 0;
   for (auto& slot : current) {
@@ -88,15 +100,27 @@ void carry_springs(const std::vector<ContactSlot>& previous, std::vector<Contact
 void build_neighbour_lists(const DemModel& model, DemData& data) {
   const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
   const double largest_radius = *std::max_element(data.sphere_radius.begin(), data.sphere_radius.end());
+  // A rebuild holds one list at a time: the springs in force are kept, then the last build's
+  // slots and what they output are released before the new ones are made (a run's peak memory is
+  // a rebuild's; issue 17's target is bytes per sphere).
+  const std::size_t last_pair_count = data.pairs.size();
+  std::vector<ContactSlot> touching_pairs = touching_slots(data.pairs);
+  release(data.pairs);
+  release(data.pair_force);
+  release(data.pair_torque_a);
+  release(data.pair_torque_b);
+  release(data.sphere_pair_entries);
   const CellGrid grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
 
-  std::vector<ContactSlot> pairs;
-  pairs.reserve(data.pairs.size() + data.pairs.size() / 4 + 16);
-  std::vector<std::int32_t> row;
+  // The candidates of each sphere a (the spheres b > a in reach, ascending) as CSR rows of 4-byte
+  // indices, so that the 48-byte slots are then allocated at their exact count.
+  std::vector<std::int32_t> row_start(sphere_count + 1, 0);
+  std::vector<std::int32_t> others;
+  others.reserve(last_pair_count + last_pair_count / 8 + 64);
   for (std::size_t a = 0; a < sphere_count; ++a) {
     const Eigen::Vector3d& xa = data.sphere_position[a];
     const std::int64_t cx = grid.coordinate(xa, 0), cy = grid.coordinate(xa, 1), cz = grid.coordinate(xa, 2);
-    row.clear();
+    const auto row = static_cast<std::ptrdiff_t>(others.size());
     for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, grid.dims[2] - 1); ++z)
       for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, grid.dims[1] - 1); ++y)
         for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, grid.dims[0] - 1); ++x) {
@@ -106,17 +130,27 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
             if (static_cast<std::size_t>(b) <= a || model.sphere_body[a] == model.sphere_body[static_cast<std::size_t>(b)])
               continue;
             const double reach = data.sphere_radius[a] + data.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
-            if ((data.sphere_position[static_cast<std::size_t>(b)] - xa).squaredNorm() < reach * reach) row.push_back(b);
+            if ((data.sphere_position[static_cast<std::size_t>(b)] - xa).squaredNorm() < reach * reach)
+              others.push_back(b);
           }
         }
-    std::sort(row.begin(), row.end());
+    std::sort(others.begin() + row, others.end());
+    row_start[a + 1] = static_cast<std::int32_t>(others.size());
+  }
+  std::vector<ContactSlot> pairs;
+  pairs.reserve(others.size());
+  for (std::size_t a = 0; a < sphere_count; ++a) {
     const auto sphere = static_cast<std::int32_t>(a);
-    for (const std::int32_t b : row)
+    for (std::int32_t k = row_start[a]; k < row_start[a + 1]; ++k) {
+      const std::int32_t b = others[static_cast<std::size_t>(k)];
       pairs.push_back(data.sphere_id[a] < data.sphere_id[static_cast<std::size_t>(b)] ? new_slot(sphere, b)
                                                                                       : new_slot(b, sphere));
+    }
   }
+  release(others);
+  release(row_start);
   auto pair_key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
-  carry_springs(data.pairs, pairs, pair_key);
+  carry_springs(std::move(touching_pairs), pairs, pair_key);
   data.pairs = std::move(pairs);
   data.pair_force.assign(data.pairs.size(), Eigen::Vector3d::Zero());
   data.pair_torque_a.assign(data.pairs.size(), Eigen::Vector3d::Zero());
@@ -146,7 +180,10 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
               data.sphere_pair_entries.begin() + data.sphere_pair_start[s + 1],
               [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
 
+  std::vector<ContactSlot> touching_walls = touching_slots(data.wall_contacts);
   std::vector<ContactSlot> wall_contacts;
+  wall_contacts.reserve(data.wall_contacts.size() + data.wall_contacts.size() / 8 + 16);
+  release(data.wall_contacts);
   data.sphere_wall_start.assign(sphere_count + 1, 0);
   if (model.features.walls) {
     for (std::size_t s = 0; s < sphere_count; ++s) {
@@ -158,7 +195,7 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
       data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());
     }
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
-    carry_springs(data.wall_contacts, wall_contacts, wall_key);
+    carry_springs(std::move(touching_walls), wall_contacts, wall_key);
   }
   data.wall_contacts = std::move(wall_contacts);
   data.wall_sum_order.clear();
