@@ -116,5 +116,31 @@ TEST(DemLayout, ARestoredStateLaysOutTheSameOrderAndContinuesBitForBit) {
   EXPECT_EQ(restored.data().neighbour_builds, run.data().neighbour_builds);
 }
 
+// A fault names the body by its input index: the body pushed to run away sits in another slot of
+// the layout, and the step's faults name it (and only it: it is not the first body of any order
+// but the input one's).
+TEST(DemLayout, AFaultNamesTheBodyByItsInputIndex) {
+  const protocol::WorldDefinition world = shuffled_lattice();
+  DemEngine engine(world, testing::numerics());
+  const DemData& data = engine.data();
+  // The input body in the last slot, if it is not its own slot; else the first that is not.
+  std::int32_t pushed = data.body_id.back();
+  for (std::size_t slot = data.body_id.size(); slot-- > 0 && data.body_slot[static_cast<std::size_t>(pushed)] ==
+                                                                 static_cast<std::int32_t>(pushed);)
+    pushed = data.body_id[slot];
+  ASSERT_NE(data.body_slot[static_cast<std::size_t>(pushed)], pushed) << "the layout must move the body";
+  ASSERT_GT(pushed, 0) << "a fault of body 0 would also be the first in slot order";
+  // Over a step of dt, F dt^2 / m = 1000 smallest radii: a runaway in the first kick.
+  const auto body = static_cast<std::size_t>(pushed);
+  const double radius = *std::min_element(world.bodies[body].sphere_radii.begin(), world.bodies[body].sphere_radii.end());
+  const double dt = engine.time_step();
+  engine.set_external_force(pushed, Eigen::Vector3d(1000.0 * radius * world.bodies[body].mass / (dt * dt), 0.0, 0.0));
+  const protocol::StepFaults faults = engine.step(3);
+  EXPECT_TRUE(faults.runaway);
+  EXPECT_EQ(faults.step, 0);
+  EXPECT_EQ(faults.body, pushed);
+  EXPECT_NE(faults.message.find("body " + std::to_string(pushed) + " "), std::string::npos) << faults.message;
+}
+
 }  // namespace
 }  // namespace shearbox::dem
