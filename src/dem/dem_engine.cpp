@@ -277,6 +277,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   model_.features.walls = !world.walls.empty();
   model_.skin = numerics.neighbour_skin *
                 *std::min_element(model_.sphere_radius.begin(), model_.sphere_radius.end());
+  model_.largest_sphere_radius = *std::max_element(model_.sphere_radius.begin(), model_.sphere_radius.end());
 
   force_stage_ = force_stage(model_);
   data_.sphere_radius = model_.sphere_radius;  // at size scale 1

@@ -31,6 +31,9 @@ struct DemModel {
   double time_step = 0.0;          // s
   double reference_overlap = 0.1;  // of the smaller radius (linear law's stiffness)
   double skin = 0.0;               // m, Verlet skin = neighbour_skin * smallest radius
+  // m, full size; times DemData::size_scale it is exactly the largest radius now (rounding is
+  // monotonic), found without a scan of the spheres
+  double largest_sphere_radius = 0.0;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // m/s^2
   ContactTable contacts;
 

@@ -99,7 +99,7 @@ void carry_springs(std::vector<ContactSlot> touching, std::vector<ContactSlot>& 
 
 void build_neighbour_lists(const DemModel& model, DemData& data) {
   const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
-  const double largest_radius = *std::max_element(data.sphere_radius.begin(), data.sphere_radius.end());
+  const double largest_radius = model.largest_sphere_radius * data.size_scale;
   // A rebuild holds one list at a time: the springs in force are kept, then the last build's
   // slots and what they output are released before the new ones are made (a run's peak memory is
   // a rebuild's; issue 17's target is bytes per sphere).
@@ -217,8 +217,8 @@ bool neighbour_lists_expired(const DemModel& model, const DemData& data, double 
   for (std::size_t w = 0; w < data.wall_point.size(); ++w)
     wall_move = std::max(wall_move, (data.wall_point[w] - data.wall_point_at_build[w]).norm());
   // Sizes scale uniformly, so no radius grew by more than the largest one did.
-  const double growth = std::max(
-      0.0, *std::max_element(data.sphere_radius.begin(), data.sphere_radius.end()) - data.largest_radius_at_build);
+  const double growth =
+      std::max(0.0, model.largest_sphere_radius * data.size_scale - data.largest_radius_at_build);
   // A pair left out at the build was at least r_a + r_b + skin apart: it can touch only once
   // move_a + move_b plus both growths reach the skin, and move_a + move_b is at most the two
   // largest moves. A sphere left out for a wall: its move, its growth and the wall's.
