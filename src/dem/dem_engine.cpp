@@ -301,9 +301,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 
 void DemEngine::rebuild_neighbour_lists() {
   const std::vector<std::int32_t> body_order = spatial_body_order(laid_out_, data_);
-  if (!body_order.empty()) {
-    apply_body_order(body_order, laid_out_, data_);
-  }
+  if (!body_order.empty()) apply_body_order(body_order, laid_out_, data_);
   build_neighbour_lists(laid_out_, data_);
   data_.size_scale_at_build = data_.size_scale;
 }
