@@ -142,5 +142,35 @@ TEST(DemLayout, AFaultNamesTheBodyByItsInputIndex) {
   EXPECT_NE(faults.message.find("body " + std::to_string(pushed) + " "), std::string::npos) << faults.message;
 }
 
+// What bodies() shows a hook that asks every step (the protocol's does; the kick then copies the
+// bodies into input order in parallel) is the step's state, body by body, through every rebuild
+// of the layout: compared with the engine's slots read through the layout maps.
+TEST(DemLayout, AHookAskingEveryStepSeesTheBodiesOfThatStep) {
+  struct Compare final : protocol::StepHook {
+    std::int64_t mismatches = 0;
+    std::int64_t checks = 0;
+    bool after_step(protocol::Engine& engine) override {
+      const auto& dem = static_cast<const DemEngine&>(engine);
+      const protocol::BodyStateView view = dem.bodies();
+      const DemData& data = dem.data();
+      for (std::size_t b = 0; b < view.position.size(); ++b) {
+        const auto slot = static_cast<std::size_t>(data.body_slot[b]);
+        mismatches += view.position[b] != data.position[slot] || view.velocity[b] != data.velocity[slot] ||
+                      view.angular_velocity[b] != data.angular_velocity[slot] ||
+                      !view.orientation[b].coeffs().cwiseEqual(data.orientation[slot].coeffs()).all();
+        ++checks;
+      }
+      return true;
+    }
+  };
+  DemEngine engine(shuffled_lattice(), testing::numerics());
+  const std::int64_t builds = engine.data().neighbour_builds;
+  Compare compare;
+  engine.step(2000, &compare);
+  EXPECT_GT(engine.data().neighbour_builds, builds + 1) << "the layout must change under the hook";
+  EXPECT_EQ(compare.checks, 2000 * static_cast<std::int64_t>(engine.data().body_id.size()));
+  EXPECT_EQ(compare.mismatches, 0);
+}
+
 }  // namespace
 }  // namespace shearbox::dem

@@ -412,6 +412,14 @@ void DemEngine::kick_drift() {
 #pragma omp barrier
 }
 
+inline void DemEngine::show_body(std::size_t slot) const {
+  const auto input = static_cast<std::size_t>(data_.body_id[slot]);
+  shown_position_[input] = data_.position[slot];
+  shown_orientation_[input] = data_.orientation[slot];
+  shown_velocity_[input] = data_.velocity[slot];
+  shown_angular_velocity_[input] = data_.angular_velocity[slot];
+}
+
 // Stages 3 (the gather) and 4 in one pass: each body sums its slots, then takes the second half
 // kick; finds the first body that ran away.
 void DemEngine::gather_and_kick() {
@@ -438,6 +446,7 @@ void DemEngine::gather_and_kick() {
     if (!(travel < data_.sphere_radius[laid_out_.body_smallest_sphere[b]]) ||
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
       failed_body = std::min<std::int64_t>(failed_body, data_.body_id[b]);  // the first in input order
+    if (show_bodies_) show_body(static_cast<std::size_t>(b));
   }
   partials_of_this_thread(data_).failed_body = failed_body;
 }
@@ -503,6 +512,8 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
   std::exception_ptr hook_error;  // what the hook threw, carried out of the parallel region
   bool stop = false;
   in_step_ = true;
+  show_bodies_ = bodies_asked_;  // asked since the last step: the kick keeps them shown
+  bodies_asked_ = false;
 #pragma omp parallel num_threads(team)
   {
 #pragma omp single
@@ -538,6 +549,7 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
         step_faults = faults();
         ++data_.steps;
         data_.time = static_cast<double>(data_.steps) * model_.time_step;
+        if (show_bodies_) shown_step_ = data_.steps;  // the kick copied every body
         stop = step_faults.any();
         // An exception must not leave an OpenMP region (std::terminate): the hook's is kept and
         // rethrown once the team has stopped.
@@ -549,6 +561,8 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
             stop = true;
           }
         }
+        show_bodies_ = bodies_asked_;
+        bodies_asked_ = false;
       }
       if (stop) break;
     }
@@ -559,20 +573,14 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
 }
 
 protocol::BodyStateView DemEngine::bodies() const {
-  // Gathered into input order once per step, when asked.
+  bodies_asked_ = true;
   if (shown_step_ != data_.steps) {
     const auto body_count = data_.body_slot.size();
     shown_position_.resize(body_count);
     shown_orientation_.resize(body_count);
     shown_velocity_.resize(body_count);
     shown_angular_velocity_.resize(body_count);
-    for (std::size_t input = 0; input < body_count; ++input) {
-      const auto b = static_cast<std::size_t>(data_.body_slot[input]);
-      shown_position_[input] = data_.position[b];
-      shown_orientation_[input] = data_.orientation[b];
-      shown_velocity_[input] = data_.velocity[b];
-      shown_angular_velocity_[input] = data_.angular_velocity[b];
-    }
+    for (std::size_t b = 0; b < body_count; ++b) show_body(b);
     shown_step_ = data_.steps;
   }
   return {shown_position_, shown_orientation_, shown_velocity_, shown_angular_velocity_};

@@ -99,12 +99,17 @@ class DemEngine final : public protocol::Engine {
   int threads_ = 1;
   int team_size_ = 1;
   bool in_step_ = false;  // inside step(): size changes wait for the next drift
-  // bodies() in input order, gathered from the layout at most once a step (at step shown_step_).
+  // bodies() in input order, as of step shown_step_. The first call gathers them from the layout;
+  // while the caller asks every step (the protocol's hook does), each step's kick copies its
+  // bodies there in parallel (show_bodies_), so the serial hook finds them ready.
+  void show_body(std::size_t slot) const;  // copies the body in `slot` to its input index
   mutable std::vector<Eigen::Vector3d> shown_position_;
   mutable std::vector<Eigen::Quaterniond> shown_orientation_;
   mutable std::vector<Eigen::Vector3d> shown_velocity_;
   mutable std::vector<Eigen::Vector3d> shown_angular_velocity_;
   mutable std::int64_t shown_step_ = -1;
+  mutable bool bodies_asked_ = false;  // bodies() was called since the last step began
+  bool show_bodies_ = false;           // this step's kick fills the shown arrays
 };
 
 }  // namespace shearbox::dem
