@@ -364,7 +364,7 @@ constexpr const char* kDirectShearEveryField = R"({
                 "plate_mass": 0.05, "side_wall_material": "steel", "cover_material": "steel"},
   "protocol": {"type": "direct_shear", "normal_load": 100, "shear_velocity": 0.01, "shear_displacement": 0.004,
                "average_window": [0.001, 0.002],
-               "growth": {"initial_size_factor": 0.6, "duration": 0.3, "settle_time": 0.05},
+               "growth": {"initial_size_factor": 0.6, "duration": 0.3, "settle_time": 0.05, "headroom": 0.25},
                "loading": {"kinetic_energy_fraction": 2e-4, "plate_speed_fraction": 3e-3,
                            "ramp_duration": 0.03, "min_duration": 0.07, "max_duration": 0.9}},
   "numerics": {"dem": {"time_step": 1e-6, "reference_overlap": 0.2, "neighbour_skin": 0.4, "voxel_resolution": 10},
@@ -436,6 +436,8 @@ TEST(SceneScale, AlphaFourScalesEveryFieldByItsFactor) {
   EXPECT_EQ(p_b.average_window[0], p_a.average_window[0] * length);
   EXPECT_EQ(p_b.average_window[1], p_a.average_window[1] * length);
   EXPECT_EQ(p_b.growth.initial_size_factor, p_a.growth.initial_size_factor);
+  EXPECT_EQ(p_b.growth.headroom, p_a.growth.headroom);
+  EXPECT_EQ(p_a.growth.headroom, 0.25);
   EXPECT_EQ(p_b.growth.duration, p_a.growth.duration * time);
   EXPECT_EQ(p_b.growth.settle_time, p_a.growth.settle_time * time);
   EXPECT_EQ(p_b.loading.kinetic_energy_fraction, p_a.loading.kinetic_energy_fraction);
@@ -488,6 +490,14 @@ TEST(SceneOverrides, NumberStringAndCreatedMembers) {
   EXPECT_EQ(scene.numerics.dem.contact_law, ContactLaw::linear);  // not JSON: taken as a string
   EXPECT_EQ(scene.numerics.dem.threads, 3);                        // numerics was created
   EXPECT_TRUE(scene.output.bodies);
+}
+
+// The plate is held at most at the side walls' top in growth.
+TEST(SceneGrowth, HeadroomAboveTheSideWallsIsRefused) {
+  expect_issue(kDirectShearEveryField, {{"/protocol/growth/headroom", "0.6"}}, "/protocol/growth/headroom",
+               "must be in [0, 0.5] (got 0.6)");
+  expect_issue(kDirectShearEveryField, {{"/protocol/growth/headroom", "-0.1"}}, "/protocol/growth/headroom",
+               "must be in [0, 0.5] (got -0.1)");
 }
 
 TEST(SceneOverrides, PathThroughANumberIsAnIssue) {

@@ -146,6 +146,12 @@ class DirectShearRun final : private StepHook {
       plate_.advance(engine_, p_.load, engine_.time_step());
       p_.plate_velocity = plate_.velocity();
     }
+    if (p_.stage == ShearStage::loading) {
+      // A packing that stored energy against the held plate throws it once loading frees it.
+      const double plate_z = plate_.height(engine_);
+      p_.loading_lowest_plate_z = std::min(p_.loading_lowest_plate_z, plate_z);
+      p_.result.plate_rise_in_loading = std::max(p_.result.plate_rise_in_loading, plate_z - p_.loading_lowest_plate_z);
+    }
     accumulate();
     if (next_step_) next_step_(p_.stage_step + 1);
     if (observer_.stop_requested()) p_.result.interrupted = true;
@@ -361,6 +367,8 @@ class DirectShearRun final : private StepHook {
     begin_stage(ShearStage::loading, true, enter);
     const BodyStateView view = engine_.bodies();
     if (fresh && enter) {
+      // F_0, from the last step of growth, before the plate moves.
+      p_.result.plate_force_after_growth = std::max(0.0, plate_.particle_force(engine_));
       // Lower the plate onto the highest particle, so the load does not drop it from the box top.
       double top = -std::numeric_limits<double>::infinity();
       for (std::size_t b = 0; b < view.position.size(); ++b)
@@ -369,6 +377,7 @@ class DirectShearRun final : private StepHook {
       plate_.hold(engine_);
       p_.plate_velocity = 0.0;
     }
+    if (enter) p_.loading_lowest_plate_z = plate_.height(engine_);
 
     const auto& loading = scene_.protocol.loading;
     const double load = scene_.protocol.normal_load;
@@ -449,7 +458,7 @@ class DirectShearRun final : private StepHook {
     throw NumericalFailure(fmt::format(
         "numerical failure at t = {:.6g} s ({}): {} particle(s) left the box; the plate is at z = {:.6g} m, the side "
         "walls end at {:.6g} m (a packing pushing harder than the load holds it: too stiff, overfilled or too lightly "
-        "loaded)",
+        "loaded; a grown packing stores less with /protocol/growth/headroom 0.5)",
         engine_.time(), stage_name(p_.stage), escaped, plate_.height(engine_), side_wall_top_));
   }
 

@@ -61,6 +61,8 @@ struct DirectShearResult {
   bool loading_converged = false;
   double mean_diameter = 0.0;           // m, D of x* and z*
   double plate_z_after_loading = 0.0;   // m
+  double plate_force_after_growth = 0.0;  // N, the packing's push on the held plate when growth ends
+  double plate_rise_in_loading = 0.0;     // m, the plate's largest rise above its lowest point so far in loading
   double packing_fraction = 0.0;        // after loading: particle volume / box volume below the plate
   double coordination_number = 0.0;     // after loading: 2 x sphere-sphere contacts / particles
   double mu_b_mean = 0.0;               // over average_window (per-step mu_b)
@@ -114,6 +116,7 @@ struct DirectShearProgress {
   double plate_velocity = 0.0;         // m/s
   bool plate_free = false;             // the plate follows its law (loading, shear) or is held
   double plate_z_before_reequilibration = 0.0;  // m (a packing from another engine)
+  double loading_lowest_plate_z = 0.0;  // m, the plate's lowest point in loading so far
   std::int64_t shear_steps = 0;
   double last_kinetic_energy = 0.0;    // J, at the last record or check (every 100 steps)
   double plate_z_at_shear_start = 0.0;  // m

@@ -28,7 +28,7 @@ ShearBoxLevels shear_box_levels(const scene::ShearBox& box) {
 
 double fill_top(const scene::ShearBox& box, const scene::Protocol& protocol) {
   const ShearBoxLevels levels = shear_box_levels(box);
-  if (protocol.packing == scene::PackingMethod::growth) return levels.top;
+  if (protocol.packing == scene::PackingMethod::growth) return levels.top + protocol.growth.headroom * box.upper_height;
   return levels.bottom + protocol.pour.height_factor * (levels.top - levels.bottom);
 }
 

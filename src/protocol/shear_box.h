@@ -49,8 +49,9 @@ struct ShearBoxLevels {
 };
 ShearBoxLevels shear_box_levels(const scene::ShearBox& box);
 
-// The top of the space the particles are inserted in, where the plate starts, m: the top of the
-// upper box for packing "growth"; for "pour" the column's, bottom + height_factor (top - bottom).
+// The top of the space the particles are inserted in, where the plate starts, m: for packing
+// "growth" the top of the upper box plus growth.headroom upper heights; for "pour" the column's,
+// bottom + height_factor (top - bottom).
 double fill_top(const scene::ShearBox& box, const scene::Protocol& protocol);
 
 // Appends the panels to world.walls and returns their indices. `flange_width` and `plate_start`

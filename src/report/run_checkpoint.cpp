@@ -23,8 +23,10 @@ using scene::ValueReader;
 constexpr const char* kFormat = "shearbox-checkpoint";
 // 2: "checksum", and each output file's "hash" beside its "bytes". 3: the engine's state is its
 // own versioned blob (scene/engine_state.h) with the walls and the size scale in it, so
-// "wall_points" and the progress's "size_scale" are gone; version 2 files are refused.
-constexpr std::int64_t kVersion = 3;
+// "wall_points" and the progress's "size_scale" are gone; version 2 files are refused. 4: the
+// result's "plate_force_after_growth" and "plate_rise_in_loading", the progress's
+// "loading_lowest_plate_z"; version 3 files are refused.
+constexpr std::int64_t kVersion = 4;
 
 // Every scalar field of the progress once, named as in the file: printing and reading both go
 // through this list, so the two cannot drift apart. `Progress` is const for printing.
@@ -38,6 +40,7 @@ void visit_progress(Progress& p, Visit&& visit) {
   visit("plate_velocity", p.plate_velocity);
   visit("plate_free", p.plate_free);
   visit("plate_z_before_reequilibration", p.plate_z_before_reequilibration);
+  visit("loading_lowest_plate_z", p.loading_lowest_plate_z);
   visit("shear_steps", p.shear_steps);
   visit("last_kinetic_energy", p.last_kinetic_energy);
   visit("plate_z_at_shear_start", p.plate_z_at_shear_start);
@@ -76,6 +79,8 @@ template <class Result, class Visit>
 void visit_result(Result& r, Visit&& visit) {
   visit("loading_converged", r.loading_converged);
   visit("plate_z_after_loading", r.plate_z_after_loading);
+  visit("plate_force_after_growth", r.plate_force_after_growth);
+  visit("plate_rise_in_loading", r.plate_rise_in_loading);
   visit("packing_fraction", r.packing_fraction);
   visit("coordination_number", r.coordination_number);
   visit("mu_b_peak", r.mu_b_peak);

@@ -214,6 +214,18 @@ std::string model_range_warning(const RunSummary& summary) {
       std::isnan(range.worst_stage_overlap_ratio_p99) ? 0.0 : range.worst_stage_overlap_ratio_p99, range.worst_stage);
 }
 
+std::string plate_throw_warning(const RunSummary& summary) {
+  const double rise = summary.plate_rise_in_loading;
+  if (!(rise > kPlateThrowDiameters * summary.mean_diameter)) return {};
+  std::string cause;
+  if (!std::isnan(summary.plate_force_after_growth))
+    cause = fmt::format(" (the grown packing pushed the held plate with {:.3g} N)", summary.plate_force_after_growth);
+  return fmt::format(
+      "warning: the packing threw the plate {:.3g} mm ({:.2g} D) up when loading freed it{}: energy stored in growth "
+      "against the plate, released at once; /protocol/growth/headroom 0.5 grows the packing with room above it",
+      rise * 1e3, rise / summary.mean_diameter, cause);
+}
+
 RunSummary free_run_summary(const protocol::FreeRunResult& result, const protocol::Engine& engine,
                             const scene::SceneSpec& scene) {
   RunSummary summary = run_summary("free", result.steps, result.wall_time_s, engine, scene);
@@ -268,6 +280,10 @@ RunSummary direct_shear_summary(const protocol::DirectShearResult& result, const
   summary.mean_diameter = result.mean_diameter;
   summary.plate_z_after_loading = result.plate_z_after_loading;
   summary.reequilibration_plate_change = result.reequilibration_plate_change;
+  if (result.stages[static_cast<std::size_t>(protocol::ShearStage::growth)].steps > 0)
+    summary.plate_force_after_growth = result.plate_force_after_growth;
+  if (result.stages[static_cast<std::size_t>(protocol::ShearStage::loading)].steps > 0)
+    summary.plate_rise_in_loading = result.plate_rise_in_loading;
   summary.max_overlap_ratio = max_overlap;
   summary.max_overlap_ratio_per_stage = overlap_per_stage;
   summary.model_range = model_range(p99_per_stage, max_overlap_after_growth);
@@ -283,8 +299,9 @@ void write_summary(const std::string& directory, const RunSummary& summary) {
 
 void write_summary(const std::string& directory, const nlohmann::json& summary) {
   write_file_atomically(directory + "/summary.json", summary.dump(2) + "\n");
-  if (const std::string warning = model_range_warning(parse_run_summary(summary)); !warning.empty())
-    std::fprintf(stderr, "%s\n", warning.c_str());
+  const RunSummary parsed = parse_run_summary(summary);
+  for (const std::string& warning : {model_range_warning(parsed), plate_throw_warning(parsed)})
+    if (!warning.empty()) std::fprintf(stderr, "%s\n", warning.c_str());
 }
 
 }  // namespace shearbox::report

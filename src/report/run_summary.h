@@ -132,6 +132,8 @@ struct RunSummary {
   bool loading_converged = false;
   double mean_diameter = kNotMeasured, plate_z_after_loading = kNotMeasured;  // m
   double reequilibration_plate_change = kNotMeasured;                         // m
+  double plate_force_after_growth = kNotMeasured;  // N, on the held plate; not measured without growth
+  double plate_rise_in_loading = kNotMeasured;     // m, the largest rise above the lowest point so far
   std::map<std::string, double> max_overlap_ratio_per_stage;
   std::map<std::string, StageSummary> stages;  // growth, loading, shear
   std::optional<ChecksSummary> checks;
@@ -206,6 +208,8 @@ template <class F> void describe(F& f, RunSummary& s) {
     f("loading_converged", s.loading_converged); f("mean_diameter", s.mean_diameter);
     f("plate_z_after_loading", s.plate_z_after_loading);
     f("reequilibration_plate_change", s.reequilibration_plate_change);
+    f("plate_force_after_growth", s.plate_force_after_growth);
+    f("plate_rise_in_loading", s.plate_rise_in_loading);
     f("max_overlap_ratio_per_stage", s.max_overlap_ratio_per_stage); f("stages", s.stages); f("checks", s.checks);
   }
 }
@@ -227,7 +231,13 @@ inline constexpr double kModelRangeOverlapRatio = 0.1;
 // The stderr line for a summary whose model_range flags are set; empty when they are not.
 std::string model_range_warning(const RunSummary& summary);
 
-// summary.json in `directory`, written atomically; prints model_range_warning to stderr. The JSON
+// A plate thrown up in loading by more than this many mean diameters is warned about.
+inline constexpr double kPlateThrowDiameters = 1.0;
+// The stderr line for a run whose plate rose more than kPlateThrowDiameters D in loading (the
+// energy a packing stores against the held plate in growth); empty otherwise.
+std::string plate_throw_warning(const RunSummary& summary);
+
+// summary.json in `directory`, written atomically; prints both warnings to stderr. The JSON
 // form is that of a backend that writes its own summary (adapters/liggghts): it is warned about
 // through the same schema.
 void write_summary(const std::string& directory, const RunSummary& summary);

@@ -241,6 +241,8 @@ GrowthStage read_growth(const ValueReader& value) {
          growth.initial_size_factor);
   set_if(reader.optional("duration").number(at_least(0.0)), growth.duration);
   set_if(reader.optional("settle_time").number(at_least(0.0)), growth.settle_time);
+  set_if(reader.optional("headroom").number(interval(0.0, End::closed, kMaxGrowthHeadroom, End::closed)),
+         growth.headroom);
   return growth;
 }
 

@@ -130,10 +130,19 @@ enum class ProtocolType { free, direct_shear };
 enum class PackingMethod { growth, pour };
 
 // With packing "pour" only settle_time applies (the particles are inserted at full size).
+// The upper side walls rise half an upper height above the upper box's top (shear_box.h): the
+// plate is not held higher than them in growth.
+inline constexpr double kMaxGrowthHeadroom = 0.5;
+
 struct GrowthStage {
   double initial_size_factor = 0.5;  // insertion size / final size, in (0, 1]; default 0.5
   double duration = 0.5;             // s, linear growth from initial to full size; default 0.5
   double settle_time = 0.1;          // s, at full size before loading; default 0.1
+  // Where the plate is held while the particles are inserted and grow: this fraction of
+  // upper_height above the upper box's top, in [0, kMaxGrowthHeadroom]; default 0, the closed box.
+  // A packing that outgrows the closed box is pressed against the plate and stores the energy
+  // that throws the plate when a light load frees it; 0.5 (the side walls' top) leaves it room.
+  double headroom = 0.0;
   bool operator==(const GrowthStage&) const = default;
 };
 

@@ -88,6 +88,9 @@ Json protocol_json(const Protocol& protocol) {
   json["growth"] = Json{{"initial_size_factor", protocol.growth.initial_size_factor},
                         {"duration", protocol.growth.duration},
                         {"settle_time", protocol.growth.settle_time}};
+  // Written only where set, so that the scenes (and their hashes: packing identities, sweeps)
+  // written before the key existed keep theirs.
+  if (protocol.growth.headroom != 0.0) json["growth"]["headroom"] = protocol.growth.headroom;
   if (protocol.packing == PackingMethod::pour)
     json["pour"] = Json{{"height_factor", protocol.pour.height_factor}, {"duration", protocol.pour.duration}};
   json["loading"] = Json{{"kinetic_energy_fraction", protocol.loading.kinetic_energy_fraction},
