@@ -439,7 +439,7 @@ TEST(HostileInput, ParticlesBeyondTheMemoryAreRefusedAtOnceWithTheEstimate) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("/particles: 1e+12 particles (2e+12 spheres) need an estimated "), std::string::npos)
       << result.err;
-  EXPECT_NE(result.err.find("(1024 bytes a sphere"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("(1536 bytes a sphere"), std::string::npos) << result.err;
   EXPECT_LT(seconds, 5.0);
   // The same count in the tiny box is refused by the fill estimate of scene validation.
   const auto unfit = run_shearbox("check " + kTiny + " --set /particles/count=1e12", directory.path());

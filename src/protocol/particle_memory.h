@@ -3,15 +3,16 @@
 // that fit a (huge) box but not the machine: a count of 1e12 in a box of 1e5 m would otherwise
 // fill the memory during insertion before anything fails.
 //
-// 1 KiB a sphere bounds the DEM engine's per-sphere, per-body and per-contact arrays (measured:
-// 2e5 spheres of Table 1 clumps took 133 MB, about 650 bytes a sphere, during growth).
+// 1.5 KiB a sphere bounds the DEM engine's per-sphere, per-body and per-contact arrays with room:
+// the peak resident set of a dense bed of 2e5 spheres is 1216 bytes a sphere, of 1e6 spheres 1189,
+// a dilute one of 2e5 665 (results/bench/memory_2026-12-16.md).
 #pragma once
 
 #include "scene/scene_spec.h"
 
 namespace shearbox::protocol {
 
-inline constexpr double kBytesPerSphere = 1024.0;
+inline constexpr double kBytesPerSphere = 1536.0;
 
 // Bytes of one cell of the grid that insertion buckets the placed spheres on (world_builder.cpp:
 // a std::vector per cell, cells about a particle wide at the insertion size, so a tiny
