@@ -119,6 +119,7 @@ void BulletSettledPour(benchmark::State& state) {
   state.counters["sphere_steps_per_s"] = benchmark::Counter(static_cast<double>(engine.sphere_count() * steps),
                                                             benchmark::Counter::kIsIterationInvariantRate);
   state.counters["contacts"] = static_cast<double>(engine.contact_statistics().contact_count);
+  state.counters["manifolds"] = static_cast<double>(engine.manifold_count());
 }
 BENCHMARK(BulletSettledPour)
     ->Args({0, 20})

@@ -838,6 +838,8 @@ void BulletEngine::restore_state(const scene::EngineState& state) {
 
 protocol::ContactStatistics BulletEngine::contact_statistics() const { return impl_->statistics; }
 
+std::int64_t BulletEngine::manifold_count() const { return impl_->dispatcher->getNumManifolds(); }
+
 void BulletEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
   ratios.insert(ratios.end(), impl_->overlap_ratios.begin(), impl_->overlap_ratios.end());
 }

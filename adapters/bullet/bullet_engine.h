@@ -93,6 +93,9 @@ class BulletEngine final : public protocol::Engine {
   // The touching manifold points of the last step, with their normal impulse / dt.
   void collect_contacts(std::vector<protocol::ContactView>& contacts) const override;
 
+  // Bullet's persistent manifolds now (docs/bullet.md "Cost": one per close sphere pair).
+  std::int64_t manifold_count() const;
+
   // Soft contacts: the interactions whose restitution is off by more than the tolerance at this
   // step (empty for rigid contacts), computed when the engine is built.
   const std::vector<SoftContactCheck>& soft_contact_checks() const;
