@@ -29,12 +29,14 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 
-# Provenance for summary.json.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SHEARBOX_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SHEARBOX_GIT_COMMIT)
-  set(SHEARBOX_GIT_COMMIT "unknown")
-endif()
+# Provenance for summary.json and --version: the commit is taken at every build, not at configure
+# time (a commit made after configuring would otherwise go on naming the old one).
+set(SHEARBOX_GIT_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/build_git_commit.cpp)
+set(SHEARBOX_WRITE_GIT_COMMIT ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${SHEARBOX_GIT_COMMIT_SOURCE}
+    -P ${CMAKE_SOURCE_DIR}/cmake/write_git_commit.cmake)
+execute_process(COMMAND ${SHEARBOX_WRITE_GIT_COMMIT})
+add_custom_target(shearbox_git_commit COMMAND ${SHEARBOX_WRITE_GIT_COMMIT} BYPRODUCTS ${SHEARBOX_GIT_COMMIT_SOURCE}
+                  COMMENT "shearbox: the commit being built")
 
 # ---- The layers (README "Architecture"): one static library per folder, linked only along the
 # allowed arrows. A folder's headers are visible only to the targets that link its library: each
@@ -58,8 +60,9 @@ shearbox_layer(core     src/core     shearbox_scene)
 shearbox_layer(dem      src/dem      shearbox_core shearbox_clump OpenMP::OpenMP_CXX)
 shearbox_layer(protocol src/protocol shearbox_core shearbox_clump)
 shearbox_layer(report   src/report   shearbox_protocol)
-target_compile_definitions(shearbox_report PRIVATE
-  SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
+target_sources(shearbox_report PRIVATE ${SHEARBOX_GIT_COMMIT_SOURCE})
+add_dependencies(shearbox_report shearbox_git_commit)
+target_compile_definitions(shearbox_report PRIVATE SHEARBOX_VERSION="${PROJECT_VERSION}")
 shearbox_layer(study    src/study    shearbox_report shearbox_protocol)
 
 # ---- The Bullet backend (adapters/bullet, docs/bullet.md): the only code that includes Bullet. ----
@@ -78,8 +81,7 @@ target_link_libraries(shearbox_bullet PRIVATE PkgConfig::BULLET)
 # Bullet it is not an in-process engine: the deck runs the whole protocol, so the layer sits beside
 # the protocol and uses the report's writers for the same outputs (README "Architecture"). ----
 shearbox_layer(liggghts adapters/liggghts shearbox_report shearbox_protocol)
-target_compile_definitions(shearbox_liggghts PRIVATE
-  SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
+target_compile_definitions(shearbox_liggghts PRIVATE SHEARBOX_VERSION="${PROJECT_VERSION}")
 
 # The command's sources, compiled once for both executables (they include no Bullet header, only
 # the adapter's): the one layer that sees every other.
@@ -89,8 +91,7 @@ file(MAKE_DIRECTORY ${SHEARBOX_LAYER_ROOT}/cli)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/cli ${SHEARBOX_LAYER_ROOT}/cli/cli SYMBOLIC)
 target_include_directories(shearbox_cli PUBLIC ${SHEARBOX_LAYER_ROOT}/cli ${SHEARBOX_LAYER_ROOT}/bullet)
 target_link_libraries(shearbox_cli PUBLIC shearbox_study shearbox_dem shearbox_liggghts CLI11::CLI11)
-target_compile_definitions(shearbox_cli PRIVATE
-  SHEARBOX_VERSION="${PROJECT_VERSION}" SHEARBOX_GIT_COMMIT="${SHEARBOX_GIT_COMMIT}")
+target_compile_definitions(shearbox_cli PRIVATE SHEARBOX_VERSION="${PROJECT_VERSION}")
 add_executable(shearbox $<TARGET_OBJECTS:shearbox_cli>)
 target_link_libraries(shearbox PRIVATE shearbox_cli shearbox_bullet)
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "liggghts/liggghts_process.h"
+#include "report/build_provenance.h"
 #include "report/csv_writer.h"
 #include "report/output_writer.h"
 #include "scene/scene_parser.h"
@@ -206,7 +207,7 @@ nlohmann::json convert_liggghts_output(const scene::SceneSpec& scene, const prot
   summary["sphere_steps_per_s"] = max_spheres * per_second;
   summary["body_steps_per_s"] = bodies * per_second;
   summary["provenance"] = {{"version", SHEARBOX_VERSION},
-                           {"git_commit", SHEARBOX_GIT_COMMIT},
+                           {"git_commit", report::build_git_commit()},
                            {"scene_hash", scene::scene_hash(scene)},
                            {"liggghts_deck", kDeckFile}};
   summary["interrupted"] = false;

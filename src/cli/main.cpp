@@ -3,15 +3,17 @@
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
+#include <string>
 
 #include "cli/commands.h"
 #include "core/engine.h"
+#include "report/build_provenance.h"
 #include "scene/scene_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"shearbox: DEM simulator of the direct shear test for clumped granular material"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", SHEARBOX_VERSION " (" SHEARBOX_GIT_COMMIT ")");
+  app.set_version_flag("--version", std::string(SHEARBOX_VERSION " (") + shearbox::report::build_git_commit() + ")");
   int exit_code = shearbox::cli::kExitOk;
   shearbox::cli::add_check_command(app, exit_code);
   shearbox::cli::add_clump_command(app, exit_code);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "report/atomic_file.h"
+#include "report/build_provenance.h"
 #include "scene/scene_names.h"
 #include "scene/scene_parser.h"
 
@@ -135,7 +136,7 @@ RunSummary run_summary(const char* protocol, std::int64_t steps_taken, double wa
   summary.sphere_steps_per_s = static_cast<double>(engine.sphere_count()) * steps * per_second;
   summary.body_steps_per_s = bodies * steps * per_second;
   summary.neighbour_rebuilds = info.neighbour_rebuilds;
-  summary.provenance = {SHEARBOX_VERSION, SHEARBOX_GIT_COMMIT, scene::scene_hash(scene)};
+  summary.provenance = {SHEARBOX_VERSION, build_git_commit(), scene::scene_hash(scene)};
   return summary;
 }
 
