@@ -19,45 +19,40 @@ CommandResult run_liggghts(const std::string& options, const TempDirectory& scra
                       scratch.path());
 }
 
-TEST(LiggghtsRefusal, GrowthPackingIsRefusedNamingThePointer) {
-  TempDirectory scratch("liggghts_growth");
-  const CommandResult result = run_liggghts("", scratch);
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err.find("/protocol/packing"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("cannot grow"), std::string::npos) << result.err;
+struct Refusal {
+  const char* name;
+  std::string options;  // after `run tiny.json --backend liggghts --out DIR`; {dir} is the scratch folder
+  const char* reason;   // in the message
+};
+
+class LiggghtsRefusal : public testing::TestWithParam<Refusal> {};
+
+// Each is exit 2 with its reason, and no deck is written.
+TEST_P(LiggghtsRefusal, IsExitTwoWithTheReasonBeforeTheDeck) {
+  TempDirectory scratch(std::string("liggghts_refusal_") + GetParam().name);
+  std::string options = GetParam().options;
+  if (const auto at = options.find("{dir}"); at != std::string::npos) options.replace(at, 5, scratch.path().string());
+  const CommandResult result = run_liggghts(options, scratch);
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find(GetParam().reason), std::string::npos) << result.err;
   EXPECT_FALSE(std::filesystem::exists(scratch.path() / "run" / "in.shearbox"));
 }
 
-TEST(LiggghtsRefusal, StateFilesAreRefused) {
-  TempDirectory scratch("liggghts_state");
-  const CommandResult save = run_liggghts(kPour + " --save-state '" + (scratch.path() / "s.json").string() + "'", scratch);
-  EXPECT_EQ(save.exit_code, 2);
-  EXPECT_NE(save.err.find("--save-state/--from-state"), std::string::npos) << save.err;
-  const CommandResult from = run_liggghts(kPour + " --from-state " + kTiny, scratch);
-  EXPECT_EQ(from.exit_code, 2);
-  EXPECT_NE(from.err.find("--save-state/--from-state"), std::string::npos) << from.err;
-}
-
-TEST(LiggghtsRefusal, ResumeAndCheckpointsAreRefused) {
-  TempDirectory scratch("liggghts_resume");
-  const CommandResult resume = run_liggghts(kPour + " --resume", scratch);
-  EXPECT_EQ(resume.exit_code, 2);
-  EXPECT_NE(resume.err.find("cannot restart multisphere"), std::string::npos) << resume.err;
-  const CommandResult checkpoints = run_liggghts(kPour + " --checkpoint-every 0.01", scratch);
-  EXPECT_EQ(checkpoints.exit_code, 2);
-  EXPECT_NE(checkpoints.err.find("--resume/--checkpoint-every"), std::string::npos) << checkpoints.err;
-}
-
-TEST(LiggghtsRefusal, TheLinearContactLawIsRefused) {
-  TempDirectory scratch("liggghts_linear");
-  const CommandResult result = run_liggghts(kPour + " --set /numerics/dem/contact_law=linear", scratch);
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err.find("/numerics/dem/contact_law"), std::string::npos) << result.err;
-}
+INSTANTIATE_TEST_SUITE_P(
+    Liggghts, LiggghtsRefusal,
+    testing::Values(Refusal{"GrowthPacking", "",
+                            "/protocol/packing: the liggghts backend needs \"pour\" (LIGGGHTS cannot grow"},
+                    Refusal{"SaveState", kPour + " --save-state '{dir}/s.json'", "--save-state/--from-state"},
+                    Refusal{"FromState", kPour + " --from-state " + kTiny, "--save-state/--from-state"},
+                    Refusal{"Resume", kPour + " --resume", "cannot restart multisphere"},
+                    Refusal{"Checkpoints", kPour + " --checkpoint-every 0.01", "--resume/--checkpoint-every"},
+                    Refusal{"LinearContactLaw", kPour + " --set /numerics/dem/contact_law=linear",
+                            "/numerics/dem/contact_law"}),
+    [](const testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
 
 // A LIGGGHTS that stops with an error (here a bad command-line argument through the launcher
 // option): exit 3, LIGGGHTS's own ERROR line and the deck's path.
-TEST(LiggghtsRefusal, ALiggghtsErrorIsExitThreeWithItsMessageAndTheDeck) {
+TEST(LiggghtsError, IsExitThreeWithItsMessageAndTheDeck) {
   TempDirectory scratch("liggghts_error");
   const CommandResult result = run_liggghts(kPour + " --mpirun 'liggghts -no-such-option'", scratch);
   EXPECT_EQ(result.exit_code, 3) << result.err;
