@@ -26,7 +26,7 @@ RunRequest run_request(const CompareRequest& options, const std::string& backend
   request.backend = backend;
   request.out = out;
   request.overrides = options.overrides;
-  if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
+  request.arguments = threads_arguments(options.threads);
   return request;
 }
 
@@ -37,8 +37,7 @@ std::string command_line(const CompareRequest& options) {
   if (options.skip_elementary) argv.push_back("--skip-elementary");
   if (options.skip_snapshot) argv.push_back("--skip-snapshot");
   if (options.seeds > 0) argv.insert(argv.end(), {"--seeds", std::to_string(options.seeds)});
-  if (options.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(options.threads)});
-  for (const std::string& set : options.overrides) argv.insert(argv.end(), {"--set", set});
+  append_run_options(argv, options.threads, options.overrides);
   return report::shell_command(argv);
 }
 
@@ -93,8 +92,7 @@ int run_compare(const CompareRequest& options) {
     run.backend = backend;
     if (options.seeds > 0) {
       // Own pours: no shared state; the first seed's packing of a backend that can write one is the snapshot's.
-      request.arguments.clear();
-      if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
+      request.arguments = threads_arguments(options.threads);
       for (int seed = 1; seed <= options.seeds; ++seed) {
         RunRequest seeded = request;
         seeded.out = out / "runs" / fmt::format("{}-seed{}", backend, seed);

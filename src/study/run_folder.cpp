@@ -68,6 +68,17 @@ RunFolder read_run_folder(const std::filesystem::path& directory) {
   return folder;
 }
 
+std::vector<std::string> threads_arguments(int threads) {
+  if (threads <= 0) return {};
+  return {"--threads", std::to_string(threads)};
+}
+
+void append_run_options(std::vector<std::string>& argv, int threads, const std::vector<std::string>& overrides) {
+  const std::vector<std::string> thread_options = threads_arguments(threads);
+  argv.insert(argv.end(), thread_options.begin(), thread_options.end());
+  for (const std::string& set : overrides) argv.insert(argv.end(), {"--set", set});
+}
+
 RunOutcome run_shearbox(const RunRequest& request) {
   std::vector<std::string> argv{request.executable.string(), "run",   request.scene, "--backend",
                                 request.backend,             "--out", request.out.string(), "--force"};

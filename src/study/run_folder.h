@@ -44,6 +44,12 @@ struct RunRequest {
   double time_limit_s = 0.0;            // 0 = none; past it the run is interrupted (exit 143)
 };
 
+// `--threads N` for N > 0, nothing for 0 (the scene's own): what a study passes to each of its runs.
+std::vector<std::string> threads_arguments(int threads);
+// Appends the options a study hands on to its runs, as its own command line repeats them:
+// threads_arguments(threads), then `--set P=V` for each override.
+void append_run_options(std::vector<std::string>& argv, int threads, const std::vector<std::string>& overrides);
+
 // Runs `EXECUTABLE run SCENE --backend B --out OUT --force [--set ...] [ARGUMENTS]`, stdout and
 // stderr into OUT/stdout.txt and OUT/stderr.txt, and reads the folder back.
 RunOutcome run_shearbox(const RunRequest& request);

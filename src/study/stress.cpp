@@ -105,8 +105,7 @@ std::string command_line(const StressRequest& options) {
                                 "--out", options.out_directory};
   if (!options.only.empty()) argv.insert(argv.end(), {"--cases", fmt::format("{}", fmt::join(options.only, ","))});
   if (options.skip_elementary) argv.push_back("--skip-elementary");
-  if (options.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(options.threads)});
-  for (const std::string& set : options.overrides) argv.insert(argv.end(), {"--set", set});
+  append_run_options(argv, options.threads, options.overrides);
   return report::shell_command(argv);
 }
 
@@ -149,7 +148,7 @@ int run_stress(const StressRequest& options) {
       request.overrides = options.overrides;
       const auto& own = backend == "dem" ? c.dem_overrides : c.bullet_overrides;
       request.overrides.insert(request.overrides.end(), own.begin(), own.end());
-      if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
+      request.arguments = threads_arguments(options.threads);
       request.time_limit_s = options.time_limit_s;
       std::fprintf(stderr, "stress: %s on %s\n", c.name.c_str(), backend.c_str());
       result.run = run_shearbox(request);

@@ -58,8 +58,7 @@ std::string command_line(const TradeoffRequest& options) {
   if (options.reference_fraction != 0.02)
     argv.insert(argv.end(), {"--reference-fraction", fmt::format("{:g}", options.reference_fraction)});
   if (!options.only.empty()) argv.insert(argv.end(), {"--settings", fmt::format("{}", fmt::join(options.only, ","))});
-  if (options.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(options.threads)});
-  for (const std::string& set : options.overrides) argv.insert(argv.end(), {"--set", set});
+  append_run_options(argv, options.threads, options.overrides);
   return report::shell_command(argv);
 }
 
@@ -105,7 +104,7 @@ int run_tradeoff(const TradeoffRequest& options) {
       request.overrides = options.overrides;
       request.overrides.push_back(fmt::format("/seed={}", seed));
       request.overrides.insert(request.overrides.end(), setting.overrides.begin(), setting.overrides.end());
-      if (options.threads > 0) request.arguments = {"--threads", std::to_string(options.threads)};
+      request.arguments = threads_arguments(options.threads);
       request.time_limit_s = options.time_limit_s;
       std::fprintf(stderr, "tradeoff: %s seed %llu\n", setting.name.c_str(), static_cast<unsigned long long>(seed));
       runs.runs.push_back(run_shearbox(request));
