@@ -129,11 +129,11 @@ enum class ProtocolType { free, direct_shear };
 //   pour    particles inserted at full size in a column over the box fall into it, then settle
 enum class PackingMethod { growth, pour };
 
-// With packing "pour" only settle_time applies (the particles are inserted at full size).
 // The upper side walls rise half an upper height above the upper box's top (shear_box.h): the
 // plate is not held higher than them in growth.
 inline constexpr double kMaxGrowthHeadroom = 0.5;
 
+// With packing "pour" only settle_time applies (the particles are inserted at full size).
 struct GrowthStage {
   double initial_size_factor = 0.5;  // insertion size / final size, in (0, 1]; default 0.5
   double duration = 0.5;             // s, linear growth from initial to full size; default 0.5
