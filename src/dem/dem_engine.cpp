@@ -358,7 +358,8 @@ void DemEngine::update_sphere_positions() {
 
 // Stage 1: the first half kick and the drift of each body and, in the same pass, its spheres'
 // positions (as update_sphere_positions) and each thread's two largest sphere moves since the last
-// neighbour build (for neighbour_lists_expired).
+// neighbour build (for neighbour_lists_expired). The bodies go in batches of kRotationBatch, whose
+// free rotors turn together (rotate_free_bodies): the same arithmetic per body, interleaved.
 template <bool kClumps>
 void DemEngine::kick_drift() {
   const double dt = model_.time_step;
@@ -367,41 +368,59 @@ void DemEngine::kick_drift() {
 #pragma omp single nowait
   for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
   double largest[2] = {0.0, 0.0};
+  const std::int64_t batch_count = (body_count + kRotationBatch - 1) / kRotationBatch;
 #pragma omp for schedule(static) nowait
-  for (std::int64_t b = 0; b < body_count; ++b) {
-    data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
-    data_.position[b] += dt * data_.velocity[b];
-    Eigen::Quaterniond& q = data_.orientation[b];
-    const Eigen::Vector3d& inertia = laid_out_.body_inertia[b];
-    if constexpr (!kClumps) {
-      // A sphere: isotropic, no gyroscopic term; the orientation is only reported.
-      data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
-      const double angle = data_.angular_velocity[b].norm() * dt;
-      if (angle > 0.0)
-        q = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, data_.angular_velocity[b].normalized())) * q).normalized();
-    } else {
-      Eigen::Vector3d& body_angular_velocity = data_.body_angular_velocity[b];
-      if (splitting) {
-        Eigen::Vector3d momentum = inertia.cwiseProduct(body_angular_velocity) +
-                                   0.5 * dt * (data_.rotation[b].transpose() * data_.torque[b]);
-        rotate_free_body(q, momentum, inertia, dt);
-        body_angular_velocity = laid_out_.body_inverse_inertia[b].cwiseProduct(momentum);
+  for (std::int64_t batch = 0; batch < batch_count; ++batch) {
+    const std::int64_t first = batch * kRotationBatch;
+    const std::int64_t end = std::min(first + kRotationBatch, body_count);
+    Eigen::Vector3d momentum[kRotationBatch];  // L in the body frame, of the splitting's rotor
+    for (std::int64_t b = first; b < end; ++b) {
+      data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
+      data_.position[b] += dt * data_.velocity[b];
+      Eigen::Quaterniond& q = data_.orientation[b];
+      if constexpr (!kClumps) {
+        // A sphere: isotropic, no gyroscopic term; the orientation is only reported.
+        data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
+        const double angle = data_.angular_velocity[b].norm() * dt;
+        if (angle > 0.0)
+          q = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, data_.angular_velocity[b].normalized())) * q).normalized();
+      } else if (splitting) {
+        momentum[b - first] = laid_out_.body_inertia[b].cwiseProduct(data_.body_angular_velocity[b]) +
+                              0.5 * dt * (data_.rotation[b].transpose() * data_.torque[b]);
       } else {
-        paper_euler_rotation(q, body_angular_velocity, inertia, data_.torque[b], dt);
+        paper_euler_rotation(q, data_.body_angular_velocity[b], laid_out_.body_inertia[b], data_.torque[b], dt);
       }
-      data_.rotation[b] = q.toRotationMatrix();
-      data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;  // Eq. 12
     }
-    const std::int32_t first = laid_out_.body_first_sphere[b];
-    for (std::int32_t s = first; s < first + laid_out_.body_sphere_count[b]; ++s) {
-      if constexpr (kClumps)
-        data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
-      else
-        data_.sphere_position[s] = data_.position[b];
-      const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
-      if (move_squared > largest[1]) {
-        largest[1] = std::min(move_squared, largest[0]);
-        largest[0] = std::max(move_squared, largest[0]);
+    if constexpr (kClumps) {
+      if (splitting) {
+        Eigen::Quaterniond* orientation = &data_.orientation[static_cast<std::size_t>(first)];
+        const Eigen::Vector3d* inverse_inertia = &laid_out_.body_inverse_inertia[static_cast<std::size_t>(first)];
+        if (end - first == kRotationBatch) {
+          rotate_free_bodies<kRotationBatch>(orientation, momentum, inverse_inertia, dt);
+        } else {
+          for (std::int64_t n = 0; n < end - first; ++n)
+            rotate_free_bodies<1>(orientation + n, momentum + n, inverse_inertia + n, dt);
+        }
+      }
+    }
+    for (std::int64_t b = first; b < end; ++b) {
+      if constexpr (kClumps) {
+        Eigen::Vector3d& body_angular_velocity = data_.body_angular_velocity[b];
+        if (splitting) body_angular_velocity = laid_out_.body_inverse_inertia[b].cwiseProduct(momentum[b - first]);
+        data_.rotation[b] = data_.orientation[b].toRotationMatrix();
+        data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;  // Eq. 12
+      }
+      const std::int32_t first_sphere = laid_out_.body_first_sphere[b];
+      for (std::int32_t s = first_sphere; s < first_sphere + laid_out_.body_sphere_count[b]; ++s) {
+        if constexpr (kClumps)
+          data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
+        else
+          data_.sphere_position[s] = data_.position[b];
+        const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
+        if (move_squared > largest[1]) {
+          largest[1] = std::min(move_squared, largest[0]);
+          largest[0] = std::max(move_squared, largest[0]);
+        }
       }
     }
   }

@@ -13,44 +13,58 @@ namespace {
 // which needs no trigonometry (sin and cos were a third of a clump step): it is the exact flow
 // of a slightly modified H_k(L_k), so each sub-step stays symplectic and keeps L_k, |L| and the
 // spatial L exactly (to rounding); the error is O(theta^3), below the splitting's own.
-template <int kAxis>
-inline void rotate_about_axis(Eigen::Quaterniond& q, Eigen::Vector3d& momentum,
-                              const Eigen::Vector3d& inverse_inertia, double h) {
+// The turn about axis kAxis of `kCount` bodies, one after the other in each statement: a body's
+// five sub-steps are one chain of dependent multiplications, and a step of one body alone leaves
+// the core waiting on it (a third of a settled pour's step, results/bench/profile_rotation.md);
+// interleaved, the chains of a batch overlap. Each body's arithmetic is that of a batch of one.
+template <int kAxis, int kCount>
+inline void rotate_about_axis(Eigen::Quaterniond* q, Eigen::Vector3d* momentum, const Eigen::Vector3d* inverse_inertia,
+                              double h) {
   constexpr int i = (kAxis + 1) % 3;
   constexpr int j = (kAxis + 2) % 3;
-  const double half_angle = 0.5 * h * momentum[kAxis] * inverse_inertia[kAxis];  // tan(phi / 2)
-  // 1 / (1 + t^2): the division sits on the body's dependency chain, five times a step; for the
-  // small turns of a DEM step the series is exact to rounding (its error t^8 < 1e-24).
-  const double t2 = half_angle * half_angle;
-  const double denominator = t2 < 1e-6 ? 1.0 - t2 * (1.0 - t2 * (1.0 - t2)) : 1.0 / (1.0 + t2);
-  const double c = (1.0 - t2) * denominator;  // cos(phi)
-  const double s = 2.0 * half_angle * denominator;                  // sin(phi)
-  const double li = momentum[i];
-  const double lj = momentum[j];
-  momentum[i] = c * li + s * lj;
-  momentum[j] = -s * li + c * lj;
-  // q <- q (1, tan(phi/2) e_k): the turn times 1/cos(phi/2); rotate_free_body normalises q at
-  // the end. Written out: (w, v) (1, t e_k) = (w - t v_k, v + t w e_k + t v x e_k).
-  const double t = half_angle;
-  const double w = q.w();
-  const Eigen::Vector3d v = q.vec();
-  q.w() = w - t * v[kAxis];
-  q.vec()[kAxis] = v[kAxis] + t * w;
-  q.vec()[i] = v[i] + t * v[j];  // (v x e_k)_i = v_j
-  q.vec()[j] = v[j] - t * v[i];  // (v x e_k)_j = -v_i
+  for (int n = 0; n < kCount; ++n) {
+    const double half_angle = 0.5 * h * momentum[n][kAxis] * inverse_inertia[n][kAxis];  // tan(phi / 2)
+    // 1 / (1 + t^2): a division would sit on the body's dependency chain, five times a step; for
+    // the small turns of a DEM step the series is exact to rounding (its error t^8 < 1e-24).
+    const double t2 = half_angle * half_angle;
+    const double denominator = t2 < 1e-6 ? 1.0 - t2 * (1.0 - t2 * (1.0 - t2)) : 1.0 / (1.0 + t2);
+    const double c = (1.0 - t2) * denominator;        // cos(phi)
+    const double s = 2.0 * half_angle * denominator;  // sin(phi)
+    const double li = momentum[n][i];
+    const double lj = momentum[n][j];
+    momentum[n][i] = c * li + s * lj;
+    momentum[n][j] = -s * li + c * lj;
+    // q <- q (1, tan(phi/2) e_k): the turn times 1/cos(phi/2); rotate_free_bodies normalises q
+    // at the end. Written out: (w, v) (1, t e_k) = (w - t v_k, v + t w e_k + t v x e_k).
+    const double t = half_angle;
+    const double w = q[n].w();
+    const Eigen::Vector3d v = q[n].vec();
+    q[n].w() = w - t * v[kAxis];
+    q[n].vec()[kAxis] = v[kAxis] + t * w;
+    q[n].vec()[i] = v[i] + t * v[j];  // (v x e_k)_i = v_j
+    q[n].vec()[j] = v[j] - t * v[i];  // (v x e_k)_j = -v_i
+  }
 }
 
 }  // namespace
 
+template <int kCount>
+void rotate_free_bodies(Eigen::Quaterniond* q, Eigen::Vector3d* body_momentum, const Eigen::Vector3d* inverse_inertia,
+                        double time_step) {
+  rotate_about_axis<0, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
+  rotate_about_axis<1, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
+  rotate_about_axis<2, kCount>(q, body_momentum, inverse_inertia, time_step);
+  rotate_about_axis<1, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
+  rotate_about_axis<0, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
+  for (int n = 0; n < kCount; ++n) q[n].normalize();
+}
+template void rotate_free_bodies<1>(Eigen::Quaterniond*, Eigen::Vector3d*, const Eigen::Vector3d*, double);
+template void rotate_free_bodies<kRotationBatch>(Eigen::Quaterniond*, Eigen::Vector3d*, const Eigen::Vector3d*, double);
+
 void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
                       double time_step) {
   const Eigen::Vector3d inverse_inertia = inertia.cwiseInverse();
-  rotate_about_axis<0>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  rotate_about_axis<1>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  rotate_about_axis<2>(q, body_momentum, inverse_inertia, time_step);
-  rotate_about_axis<1>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  rotate_about_axis<0>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  q.normalize();
+  rotate_free_bodies<1>(&q, &body_momentum, &inverse_inertia, time_step);
 }
 
 void paper_euler_rotation(Eigen::Quaterniond& q, Eigen::Vector3d& body_angular_velocity,

@@ -15,6 +15,14 @@ namespace shearbox::dem {
 void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
                       double time_step);
 
+// The same for kCount bodies at once (1 or kRotationBatch), with their inverse principal
+// moments: each body's result is bit for bit that of rotate_free_body, but the bodies' chains of
+// dependent operations are interleaved, so the core overlaps them (the engine's drift).
+inline constexpr int kRotationBatch = 8;
+template <int kCount>
+void rotate_free_bodies(Eigen::Quaterniond* q, Eigen::Vector3d* body_momentum, const Eigen::Vector3d* inverse_inertia,
+                        double time_step);
+
 // The paper's explicit scheme: Euler's equations (Eqs. 8-10, Eq. 8 corrected in NOTES.md) for the
 // body angular velocity with the body torque of Eq. 11, the quaternion rate of Eq. 13, both by
 // explicit Euler from the values at the start of the step, then Eq. 6's normalisation.
