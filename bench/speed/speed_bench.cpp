@@ -23,7 +23,9 @@
 // material and walls) on a simple lattice, the pair axes along x, bodies numbered in a random
 // order (a pour's insertion order says nothing of where a body ends up). Dense: neighbours
 // overlap by 0.2 % of D, about five contacts a sphere; dilute: 1.5 times the clump's extent apart,
-// falling freely, no contacts.
+// at rest without gravity, so that every size does the same work a step (no contacts, no
+// rebuilds: a falling lattice reached the floor and rebuilt its lists only in the small case,
+// which runs the most steps).
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -194,7 +196,8 @@ int run_case(const Options& options) {
     steps = kPourSteps;
   } else if (options.scene_case == "dense" || options.scene_case == "dilute") {
     const double spacing = options.scene_case == "dense" ? kDenseSpacing : kDiluteSpacing;
-    const auto built = lattice_world(pour, options.spheres, spacing);
+    auto built = lattice_world(pour, options.spheres, spacing);
+    if (options.scene_case == "dilute") built.world.gravity.setZero();
     engine = std::make_unique<DemEngine>(built.world, pour.numerics.dem);
     steps = std::clamp<std::int64_t>(std::llround(kSphereStepBudget / static_cast<double>(engine->sphere_count())),
                                      100, 10'000);

@@ -31,7 +31,7 @@ struct ContactKinematics {
 };
 
 template <scene::ContactLaw kLaw, bool kFriction>
-inline Eigen::Vector3d contact_force(const ContactParameters& parameters, const ContactKinematics& k,
+[[gnu::always_inline]] inline Eigen::Vector3d contact_force(const ContactParameters& parameters, const ContactKinematics& k,
                                      double time_step, double reference_overlap,
                                      Eigen::Vector3d& tangential_spring) {
   double elastic_force;
