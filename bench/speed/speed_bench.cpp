@@ -142,7 +142,6 @@ void print_memory_breakdown(const DemEngine& engine) {
     return static_cast<double>(bytes) / static_cast<double>(engine.sphere_count());
   };
   const std::vector<std::pair<const char*, std::size_t>> groups = {
-      {"model (input order)", model_bytes(engine.model())},
       {"model (laid out)", model_bytes(engine.laid_out_model())},
       {"body state", held_bytes(d.position) + held_bytes(d.orientation) + held_bytes(d.velocity) +
                          held_bytes(d.angular_velocity) + held_bytes(d.body_angular_velocity) + held_bytes(d.rotation) +

@@ -222,77 +222,77 @@ std::string failure_message(std::int64_t step, const std::string& what) {
 
 DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNumerics& numerics) {
   if (world.bodies.empty()) throw std::invalid_argument("the DEM engine needs at least one body");
-  model_.contact_law = numerics.contact_law;
-  model_.rotation_scheme = numerics.rotation_scheme;
-  model_.reference_overlap = numerics.reference_overlap;
-  model_.gravity = world.gravity;
-  model_.contacts = ContactTable(world.materials, world.interactions, numerics.contact_law);
+  // The model is built in input order: the identity layout, until the first neighbour build.
+  laid_out_.contact_law = numerics.contact_law;
+  laid_out_.rotation_scheme = numerics.rotation_scheme;
+  laid_out_.reference_overlap = numerics.reference_overlap;
+  laid_out_.gravity = world.gravity;
+  laid_out_.contacts = ContactTable(world.materials, world.interactions, numerics.contact_law);
 
   // Every array at its exact size (no growth slack: memory per sphere is a target, issue 17).
   std::size_t sphere_total = 0;
   for (const auto& body : world.bodies) sphere_total += body.sphere_radii.size();
-  for (auto* spheres : {&model_.sphere_body, &model_.sphere_material}) spheres->reserve(sphere_total);
-  model_.sphere_offset.reserve(sphere_total);
-  model_.sphere_radius.reserve(sphere_total);
+  for (auto* spheres : {&laid_out_.sphere_body, &laid_out_.sphere_material}) spheres->reserve(sphere_total);
+  laid_out_.sphere_offset.reserve(sphere_total);
+  laid_out_.sphere_radius.reserve(sphere_total);
   const std::size_t body_total = world.bodies.size();
-  for (auto* bodies : {&model_.body_first_sphere, &model_.body_sphere_count, &model_.body_smallest_sphere})
+  for (auto* bodies : {&laid_out_.body_first_sphere, &laid_out_.body_sphere_count, &laid_out_.body_smallest_sphere})
     bodies->reserve(body_total);
-  for (auto* bodies : {&model_.body_mass, &model_.body_inverse_mass}) bodies->reserve(body_total);
-  for (auto* bodies : {&model_.body_inertia, &model_.body_inverse_inertia}) bodies->reserve(body_total);
+  for (auto* bodies : {&laid_out_.body_mass, &laid_out_.body_inverse_mass}) bodies->reserve(body_total);
+  for (auto* bodies : {&laid_out_.body_inertia, &laid_out_.body_inverse_inertia}) bodies->reserve(body_total);
   for (auto* bodies : {&data_.position, &data_.velocity, &data_.angular_velocity}) bodies->reserve(body_total);
   data_.orientation.reserve(body_total);
   for (const auto& body : world.bodies) {
-    const auto body_index = static_cast<std::int32_t>(model_.body_mass.size());
-    model_.body_first_sphere.push_back(static_cast<std::int32_t>(model_.sphere_radius.size()));
-    model_.body_sphere_count.push_back(static_cast<std::int32_t>(body.sphere_radii.size()));
-    model_.body_mass.push_back(body.mass);
-    model_.body_inverse_mass.push_back(1.0 / body.mass);
-    model_.body_inertia.push_back(body.principal_moments);
-    model_.body_inverse_inertia.push_back(body.principal_moments.cwiseInverse());
+    const auto body_index = static_cast<std::int32_t>(laid_out_.body_mass.size());
+    laid_out_.body_first_sphere.push_back(static_cast<std::int32_t>(laid_out_.sphere_radius.size()));
+    laid_out_.body_sphere_count.push_back(static_cast<std::int32_t>(body.sphere_radii.size()));
+    laid_out_.body_mass.push_back(body.mass);
+    laid_out_.body_inverse_mass.push_back(1.0 / body.mass);
+    laid_out_.body_inertia.push_back(body.principal_moments);
+    laid_out_.body_inverse_inertia.push_back(body.principal_moments.cwiseInverse());
     const auto smallest = std::min_element(body.sphere_radii.begin(), body.sphere_radii.end());
-    model_.body_smallest_sphere.push_back(model_.body_first_sphere.back() +
+    laid_out_.body_smallest_sphere.push_back(laid_out_.body_first_sphere.back() +
                                           static_cast<std::int32_t>(smallest - body.sphere_radii.begin()));
     for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
-      model_.sphere_body.push_back(body_index);
-      model_.sphere_offset.push_back(body.sphere_offsets[s]);
-      model_.sphere_radius.push_back(body.sphere_radii[s]);
-      model_.sphere_material.push_back(body.material);
+      laid_out_.sphere_body.push_back(body_index);
+      laid_out_.sphere_offset.push_back(body.sphere_offsets[s]);
+      laid_out_.sphere_radius.push_back(body.sphere_radii[s]);
+      laid_out_.sphere_material.push_back(body.material);
     }
-    if (body.sphere_radii.size() > 1) model_.features.clumps = true;
+    if (body.sphere_radii.size() > 1) laid_out_.features.clumps = true;
     data_.position.push_back(body.position);
     data_.orientation.push_back(body.orientation.normalized());
     data_.velocity.push_back(body.velocity);
     data_.angular_velocity.push_back(body.angular_velocity);
   }
-  set_input_order(model_, data_);
+  set_input_order(laid_out_, data_);
   for (const auto& wall : world.walls) {
     const Eigen::Vector3d normal = wall.normal.normalized();
-    model_.wall_geometry.push_back({wall.shape, normal, wall.axis_u, normal.cross(wall.axis_u), wall.half_length_u,
+    laid_out_.wall_geometry.push_back({wall.shape, normal, wall.axis_u, normal.cross(wall.axis_u), wall.half_length_u,
                                     wall.half_length_v});
-    model_.wall_material.push_back(wall.material);
+    laid_out_.wall_material.push_back(wall.material);
     data_.wall_point.push_back(wall.point);
     data_.wall_velocity.push_back(wall.velocity);
   }
-  model_.features.friction = model_.contacts.any_friction();
-  model_.features.walls = !world.walls.empty();
-  model_.skin = numerics.neighbour_skin *
-                *std::min_element(model_.sphere_radius.begin(), model_.sphere_radius.end());
-  model_.largest_sphere_radius = *std::max_element(model_.sphere_radius.begin(), model_.sphere_radius.end());
+  laid_out_.features.friction = laid_out_.contacts.any_friction();
+  laid_out_.features.walls = !world.walls.empty();
+  laid_out_.skin = numerics.neighbour_skin *
+                *std::min_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
+  laid_out_.largest_sphere_radius = *std::max_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
 
-  force_stage_ = force_stage(model_);
-  data_.sphere_radius = model_.sphere_radius;  // at size scale 1
-  data_.sphere_offset = model_.sphere_offset;
-  critical_step_ = core::critical_time_step(world, model_.contacts, model_.reference_overlap);
-  model_.time_step = core::chosen_time_step(numerics, critical_step_.limit);
-  laid_out_ = model_;  // the identity layout until the first neighbour build
+  force_stage_ = force_stage(laid_out_);
+  data_.sphere_radius = laid_out_.sphere_radius;  // at size scale 1
+  data_.sphere_offset = laid_out_.sphere_offset;
+  critical_step_ = core::critical_time_step(world, laid_out_.contacts, laid_out_.reference_overlap);
+  laid_out_.time_step = core::chosen_time_step(numerics, critical_step_.limit);
   threads_ = numerics.threads > 0 ? numerics.threads : omp_get_max_threads();
 
   const auto body_count = world.bodies.size();
-  if (model_.features.clumps) set_body_frames();
+  if (laid_out_.features.clumps) set_body_frames();
   data_.force.assign(body_count, Eigen::Vector3d::Zero());
   data_.torque.assign(body_count, Eigen::Vector3d::Zero());
   data_.external_force.assign(body_count, Eigen::Vector3d::Zero());
-  data_.sphere_position.resize(model_.sphere_radius.size());
+  data_.sphere_position.resize(laid_out_.sphere_radius.size());
   data_.wall_force.assign(world.walls.size(), Eigen::Vector3d::Zero());
   update_sphere_positions();
   rebuild_neighbour_lists();
@@ -317,7 +317,7 @@ void DemEngine::set_body_frames() {
 
 void DemEngine::scale_spheres(double factor) {
   data_.size_scale = factor;
-  for (std::int64_t s = 0; s < model_.sphere_count(); ++s) {
+  for (std::int64_t s = 0; s < laid_out_.sphere_count(); ++s) {
     data_.sphere_radius[s] = laid_out_.sphere_radius[s] * factor;
     data_.sphere_offset[s] = laid_out_.sphere_offset[s] * factor;
   }
@@ -337,14 +337,14 @@ void DemEngine::set_size_scale(double factor) {
 void DemEngine::compute_forces() {
   data_.thread_partials.assign(1, ThreadPartials{});
   force_stage_(laid_out_, data_);
-  for (std::int64_t b = 0; b < model_.body_count(); ++b) gather_body_force(laid_out_, data_, b);
+  for (std::int64_t b = 0; b < laid_out_.body_count(); ++b) gather_body_force(laid_out_, data_, b);
   combine_statistics(data_);
   sum_wall_forces(data_);
 }
 
 void DemEngine::update_sphere_positions() {
-  const std::int64_t sphere_count = model_.sphere_count();
-  if (!model_.features.clumps) {
+  const std::int64_t sphere_count = laid_out_.sphere_count();
+  if (!laid_out_.features.clumps) {
 #pragma omp for schedule(static)
     for (std::int64_t s = 0; s < sphere_count; ++s) data_.sphere_position[s] = data_.position[laid_out_.sphere_body[s]];
     return;
@@ -362,9 +362,9 @@ void DemEngine::update_sphere_positions() {
 // free rotors turn together (rotate_free_bodies): the same arithmetic per body, interleaved.
 template <bool kClumps>
 void DemEngine::kick_drift() {
-  const double dt = model_.time_step;
-  const std::int64_t body_count = model_.body_count();
-  const bool splitting = model_.rotation_scheme == scene::RotationScheme::splitting;
+  const double dt = laid_out_.time_step;
+  const std::int64_t body_count = laid_out_.body_count();
+  const bool splitting = laid_out_.rotation_scheme == scene::RotationScheme::splitting;
 #pragma omp single nowait
   for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
   double largest[2] = {0.0, 0.0};
@@ -442,10 +442,10 @@ inline void DemEngine::show_body(std::size_t slot) const {
 // Stages 3 (the gather) and 4 in one pass: each body sums its slots, then takes the second half
 // kick; finds the first body that ran away.
 void DemEngine::gather_and_kick() {
-  const double dt = model_.time_step;
-  const std::int64_t body_count = model_.body_count();
-  const bool clumps = model_.features.clumps;
-  const bool splitting = model_.rotation_scheme == scene::RotationScheme::splitting;
+  const double dt = laid_out_.time_step;
+  const std::int64_t body_count = laid_out_.body_count();
+  const bool clumps = laid_out_.features.clumps;
+  const bool splitting = laid_out_.rotation_scheme == scene::RotationScheme::splitting;
   std::int64_t failed_body = body_count;
 #pragma omp for schedule(static) nowait
   for (std::int64_t b = 0; b < body_count; ++b) {
@@ -472,12 +472,12 @@ void DemEngine::gather_and_kick() {
 
 // After a step: its first fault (a non-finite or runaway body, an overlap beyond the bound), if any.
 protocol::StepFaults DemEngine::faults() const {
-  const double dt = model_.time_step;
+  const double dt = laid_out_.time_step;
   protocol::StepFaults faults;
   faults.step = data_.steps;
-  std::int64_t failed_body = model_.body_count();
+  std::int64_t failed_body = laid_out_.body_count();
   for (const ThreadPartials& partials : data_.thread_partials) failed_body = std::min(failed_body, partials.failed_body);
-  if (failed_body < model_.body_count()) {
+  if (failed_body < laid_out_.body_count()) {
     const std::int32_t slot = data_.body_slot[failed_body];
     const bool finite = std::isfinite(data_.velocity[slot].squaredNorm()) &&
                         std::isfinite(data_.angular_velocity[slot].squaredNorm());
@@ -526,7 +526,7 @@ protocol::StepFaults DemEngine::faults() const {
 // wall loop (or an explicit one), the gather with the kick, the closing single.
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
-  const int team = model_.sphere_count() > kParallelMinimum ? threads_ : 1;
+  const int team = laid_out_.sphere_count() > kParallelMinimum ? threads_ : 1;
   protocol::StepFaults step_faults;
   std::exception_ptr hook_error;  // what the hook threw, carried out of the parallel region
   bool stop = false;
@@ -542,7 +542,7 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
       data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
     }
     for (std::int64_t i = 0; i < count; ++i) {
-      if (model_.features.clumps)
+      if (laid_out_.features.clumps)
         kick_drift<true>();
       else
         kick_drift<false>();
@@ -564,10 +564,10 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
 #pragma omp single
       {
         combine_statistics(data_);
-        if (model_.features.walls) sum_wall_forces(data_);
+        if (laid_out_.features.walls) sum_wall_forces(data_);
         step_faults = faults();
         ++data_.steps;
-        data_.time = static_cast<double>(data_.steps) * model_.time_step;
+        data_.time = static_cast<double>(data_.steps) * laid_out_.time_step;
         if (show_bodies_) shown_step_ = data_.steps;  // the kick copied every body
         stop = step_faults.any();
         // An exception must not leave an OpenMP region (std::terminate): the hook's is kept and
@@ -637,7 +637,7 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
     const Eigen::Vector3d& centre = data_.sphere_position[slot.b];
     // The wall's normal at the contact: along the force's normal part, from the geometry.
     WallProximity proximity;
-    wall_proximity(model_.wall_geometry[slot.a], centre - data_.wall_point[slot.a], 2.0 * radius, proximity);
+    wall_proximity(laid_out_.wall_geometry[slot.a], centre - data_.wall_point[slot.a], 2.0 * radius, proximity);
     contacts.push_back({centre, centre - proximity.distance * proximity.normal, force.dot(proximity.normal),
                         body(slot.b), protocol::kWallBody});
   }
@@ -651,9 +651,9 @@ double DemEngine::elastic_energy() const {
     k.smaller_radius = with_wall ? radius_b : std::min(radius_a, radius_b);
     k.effective_radius = with_wall ? radius_b : radius_a * radius_b / (radius_a + radius_b);
     k.overlap = overlap_ratio * k.smaller_radius;
-    energy += model_.contact_law == scene::ContactLaw::hertz_mindlin
-                  ? normal_elastic_energy<scene::ContactLaw::hertz_mindlin>(parameters, k, model_.reference_overlap)
-                  : normal_elastic_energy<scene::ContactLaw::linear>(parameters, k, model_.reference_overlap);
+    energy += laid_out_.contact_law == scene::ContactLaw::hertz_mindlin
+                  ? normal_elastic_energy<scene::ContactLaw::hertz_mindlin>(parameters, k, laid_out_.reference_overlap)
+                  : normal_elastic_energy<scene::ContactLaw::linear>(parameters, k, laid_out_.reference_overlap);
   };
   // Summed in input order, as the input layout's slots were.
   for (const std::int32_t p : touching_pairs_in_input_order(data_)) {

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "dem/dem_model.h"
+#include "dem/spatial_order.h"
 #include "core/time_step.h"
 #include "core/engine.h"
 #include "scene/scene_spec.h"
@@ -30,7 +31,7 @@ class DemEngine final : public protocol::Engine {
   DemEngine(const protocol::WorldDefinition& world, const scene::DemNumerics& numerics);
 
   std::string backend_name() const override { return "dem"; }
-  double time_step() const override { return model_.time_step; }
+  double time_step() const override { return laid_out_.time_step; }
   std::int64_t steps_taken() const override { return data_.steps; }
   protocol::StepFaults step(std::int64_t count, protocol::StepHook* hook = nullptr) override;
   protocol::EngineCapabilities capabilities() const override { return {.exact_resume = true, .elastic_energy = true}; }
@@ -40,7 +41,7 @@ class DemEngine final : public protocol::Engine {
   }
 
   protocol::BodyStateView bodies() const override;
-  std::int64_t sphere_count() const override { return model_.sphere_count(); }
+  std::int64_t sphere_count() const override { return laid_out_.sphere_count(); }
 
   Eigen::Vector3d wall_force(int wall) const override { return data_.wall_force[wall]; }
   Eigen::Vector3d wall_point(int wall) const override { return data_.wall_point[wall]; }
@@ -60,7 +61,7 @@ class DemEngine final : public protocol::Engine {
   void collect_spheres(std::vector<protocol::SphereView>& spheres) const override;
   void collect_contacts(std::vector<protocol::ContactView>& contacts) const override;
 
-  const DemModel& model() const { return model_; }  // in input order, as built
+  DemModel model() const { return input_order_model(laid_out_, data_); }  // in input order, as built: a copy
   // The model's arrays in the slot order of data() (tests that read both at slot level).
   const DemModel& laid_out_model() const { return laid_out_; }
   const DemData& data() const { return data_; }
@@ -85,13 +86,13 @@ class DemEngine final : public protocol::Engine {
 
   void scale_spheres(double factor);  // data_'s sizes: the laid-out model's x factor
 
-  DemModel model_;  // immutable after construction, in input order: what model() shows
-  // The model's per-body and per-sphere arrays in the layout's slot order (spatial_order.h),
-  // permuted with the data at every neighbour rebuild; the step reads only this. A working copy
-  // rather than a permutation index into model_: the profile (results/bench/profile_layout.md)
-  // puts the step's cost in the D1 misses of streaming per-body arrays, and an index would turn
-  // every model read of the pair loop and the body passes into a scattered load again, undoing
-  // the layout; the copy costs memory instead (40 bytes a sphere and 76 a body).
+  // The model (immutable after construction but for its order), its per-body and per-sphere arrays
+  // in the layout's slot order (spatial_order.h), permuted with the data at every neighbour
+  // rebuild; model() shows it in input order, a copy made on demand. Held in slot order rather
+  // than as a permutation index into an input-order model: the profile
+  // (results/bench/profile_layout.md) puts the step's cost in the D1 misses of streaming per-body
+  // arrays, and an index would turn every model read of the pair loop and the body passes into a
+  // scattered load again, undoing the layout.
   DemModel laid_out_;
   DemData data_;
   CriticalTimeStep critical_step_;

@@ -241,12 +241,12 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   check_contact_lengths(contacts);
   data_ = std::move(restored);
   // The blob is in input order: the identity layout, until the rebuild below lays it out.
-  laid_out_ = model_;
-  set_input_order(model_, data_);
+  laid_out_ = input_order_model(laid_out_, data_);  // the maps are still those of the old layout
+  set_input_order(laid_out_, data_);
   data_.pairs.clear();  // slots of the old layout: no spring to carry (the blob's are scattered below)
   data_.wall_contacts.clear();
-  data_.time = static_cast<double>(data_.steps) * model_.time_step;
-  if (model_.features.clumps)
+  data_.time = static_cast<double>(data_.steps) * laid_out_.time_step;
+  if (laid_out_.features.clumps)
     for (std::size_t b = 0; b < data_.orientation.size(); ++b) data_.rotation[b] = data_.orientation[b].toRotationMatrix();
   // The lists (and the layout) of the last build, from its positions, walls and sizes.
   const double size_scale = data_.size_scale;

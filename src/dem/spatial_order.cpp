@@ -132,6 +132,28 @@ std::vector<std::int32_t> touching_pairs_in_input_order(const DemData& data) {
   return touching;
 }
 
+DemModel input_order_model(const DemModel& laid_out, const DemData& data) {
+  DemModel model = laid_out;
+  // values[input] = values[slot of input]; a body's spheres keep their order in its slots, so its
+  // first (and smallest) sphere in slot order is its first (and smallest) in input order.
+  permute(model.body_mass, data.body_slot);
+  permute(model.body_inverse_mass, data.body_slot);
+  permute(model.body_inertia, data.body_slot);
+  permute(model.body_inverse_inertia, data.body_slot);
+  permute(model.body_sphere_count, data.body_slot);
+  for (std::size_t b = 0; b < data.body_slot.size(); ++b) {
+    const auto slot = static_cast<std::size_t>(data.body_slot[b]);
+    model.body_first_sphere[b] = data.sphere_id[static_cast<std::size_t>(laid_out.body_first_sphere[slot])];
+    model.body_smallest_sphere[b] = data.sphere_id[static_cast<std::size_t>(laid_out.body_smallest_sphere[slot])];
+  }
+  permute(model.sphere_offset, data.sphere_slot);
+  permute(model.sphere_radius, data.sphere_slot);
+  permute(model.sphere_material, data.sphere_slot);
+  for (std::size_t s = 0; s < data.sphere_slot.size(); ++s)
+    model.sphere_body[s] = data.body_id[static_cast<std::size_t>(laid_out.sphere_body[static_cast<std::size_t>(data.sphere_slot[s])])];
+  return model;
+}
+
 void set_input_order(const DemModel& model, DemData& data) {
   data.body_id.resize(static_cast<std::size_t>(model.body_count()));
   std::iota(data.body_id.begin(), data.body_id.end(), 0);

@@ -46,6 +46,11 @@ void permute(std::vector<T>& values, const std::vector<std::int32_t>& order) {
   values = std::move(permuted);
 }
 
+// The model in input order (what DemEngine::model() shows) from the laid-out one and the maps of
+// `data`: a copy made on demand, so that the engine holds one model, not two (issue 17's bytes
+// per sphere).
+DemModel input_order_model(const DemModel& laid_out, const DemData& data);
+
 // The identity layout: slot i holds input body (sphere) i.
 void set_input_order(const DemModel& model, DemData& data);
 
