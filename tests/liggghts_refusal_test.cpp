@@ -48,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Refusal{"Checkpoints", kPour + " --checkpoint-every 0.01", "--resume/--checkpoint-every"},
                     Refusal{"LinearContactLaw", kPour + " --set /numerics/dem/contact_law=linear",
                             "/numerics/dem/contact_law"}),
-    [](const testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
+    [](const testing::TestParamInfo<Refusal>& refusal) { return std::string(refusal.param.name); });
 
 // A LIGGGHTS that stops with an error (here a bad command-line argument through the launcher
 // option): exit 3, LIGGGHTS's own ERROR line and the deck's path.
