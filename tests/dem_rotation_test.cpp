@@ -3,8 +3,11 @@
 // (numerics.dem.rotation_scheme), and the splitting scheme must do better than paper_euler.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdio>
+#include <random>
 
 #include "dem_test_worlds.h"
 
@@ -78,6 +81,51 @@ TEST(DemRotation, TorqueFreeAsymmetricClumpConservesEnergyAndMomentum) {
   EXPECT_LT(euler.momentum, 0.5);
   EXPECT_LT(splitting.energy, euler.energy);
   EXPECT_LT(splitting.momentum, euler.momentum);
+}
+
+// The engine turns its clumps kRotationBatch at a time (rotate_free_bodies): each body must come
+// out bit for bit as when turned alone, or a result would depend on its neighbours in the layout.
+// Eight bodies of random orientation, momentum and inertia; two of them turn by more than the
+// series' range (tan^2(phi/2) >= 1e-6, the division), one does not turn at all.
+TEST(DemRotation, ABatchTurnsEachBodyBitForBitAsAlone) {
+  static_assert(kRotationBatch == 8, "the test fills one batch");
+  std::mt19937_64 random(20261223);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::Quaterniond orientation[kRotationBatch];
+  Eigen::Vector3d momentum[kRotationBatch];
+  Eigen::Vector3d inverse_inertia[kRotationBatch];
+  const double time_step = 1e-5;  // s
+  for (int n = 0; n < kRotationBatch; ++n) {
+    orientation[n] = Eigen::Quaterniond(unit(random), unit(random), unit(random), unit(random)).normalized();
+    const Eigen::Vector3d inertia(1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)));
+    inverse_inertia[n] = inertia.cwiseInverse();
+    // |L| / I dt ~ 1e-3 rad a step: the series; n = 6, 7: ~0.3 rad, the division
+    const double spin = n >= 6 ? 3e4 : 1e2;  // rad/s
+    momentum[n] = inertia.cwiseProduct(spin * Eigen::Vector3d(unit(random), unit(random), unit(random)));
+  }
+  momentum[3].setZero();
+  Eigen::Quaterniond initial[kRotationBatch];
+  std::copy(std::begin(orientation), std::end(orientation), std::begin(initial));
+  Eigen::Quaterniond alone[kRotationBatch];
+  Eigen::Vector3d alone_momentum[kRotationBatch];
+  for (int n = 0; n < kRotationBatch; ++n) {
+    alone[n] = orientation[n];
+    alone_momentum[n] = momentum[n];
+    rotate_free_bodies<1>(&alone[n], &alone_momentum[n], &inverse_inertia[n], time_step);
+  }
+  rotate_free_bodies<kRotationBatch>(orientation, momentum, inverse_inertia, time_step);
+  for (int n = 0; n < kRotationBatch; ++n) {
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(orientation[n].coeffs()[i], alone[n].coeffs()[i]) << "body " << n;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(momentum[n][i], alone_momentum[n][i]) << "body " << n;
+  }
+  // And they did turn, by about |w| dt (1e-3 rad; 0.3 rad for the last two), but for body 3.
+  for (int n = 0; n < kRotationBatch; ++n) {
+    const double angle = orientation[n].angularDistance(initial[n]);
+    if (n == 3)
+      EXPECT_LT(angle, 1e-12);
+    else
+      EXPECT_GT(angle, n >= 6 ? 0.01 : 1e-5) << "body " << n;
+  }
 }
 
 }  // namespace

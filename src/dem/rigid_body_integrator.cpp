@@ -13,10 +13,12 @@ namespace {
 // which needs no trigonometry (sin and cos were a third of a clump step): it is the exact flow
 // of a slightly modified H_k(L_k), so each sub-step stays symplectic and keeps L_k, |L| and the
 // spatial L exactly (to rounding); the error is O(theta^3), below the splitting's own.
-// The turn about axis kAxis of `kCount` bodies, one after the other in each statement: a body's
-// five sub-steps are one chain of dependent multiplications, and a step of one body alone leaves
-// the core waiting on it (a third of a settled pour's step, results/bench/profile_rotation.md);
-// interleaved, the chains of a batch overlap. Each body's arithmetic is that of a batch of one.
+//
+// The turn about axis kAxis of `kCount` bodies, each statement done for the whole batch before
+// the next: a body's five sub-steps are one chain of dependent multiplications, and one body
+// alone left the core waiting on it (a third of a settled pour's step before the batch,
+// results/bench/profile_2026-12-23.md); across a batch the chains overlap. Each body's
+// arithmetic is that of a batch of one.
 template <int kAxis, int kCount>
 inline void rotate_about_axis(Eigen::Quaterniond* q, Eigen::Vector3d* momentum, const Eigen::Vector3d* inverse_inertia,
                               double h) {
