@@ -300,10 +300,14 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 }
 
 void DemEngine::rebuild_neighbour_lists() {
+  lay_out_bodies();
+  build_neighbour_lists(laid_out_, data_, neighbour_build_);
+  data_.size_scale_at_build = data_.size_scale;
+}
+
+void DemEngine::lay_out_bodies() {
   const std::vector<std::int32_t> body_order = spatial_body_order(laid_out_, data_);
   if (!body_order.empty()) apply_body_order(body_order, laid_out_, data_);
-  build_neighbour_lists(laid_out_, data_);
-  data_.size_scale_at_build = data_.size_scale;
 }
 
 void DemEngine::set_body_frames() {
@@ -521,9 +525,11 @@ protocol::StepFaults DemEngine::faults() const {
 }
 
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
-// parts (neighbour rebuilds; the wall sums, statistics and checks) run in two `omp single`
-// blocks. Barriers per step (5): the drift with the sphere placement, the rebuild's single, the
-// wall loop (or an explicit one), the gather with the kick, the closing single.
+// parts (the rebuild check, a rebuild's layout and its first and last parts; the wall sums,
+// statistics and checks) run in `omp single` blocks; a rebuild's candidate search is shared out.
+// Barriers per step (5): the drift with the sphere placement, the rebuild check's single, the
+// wall loop (or an explicit one), the gather with the kick, the closing single; a rebuild adds
+// two (its search, its last part).
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = laid_out_.sphere_count() > kParallelMinimum ? threads_ : 1;
@@ -555,8 +561,19 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
               largest[1] = std::min(move_squared, largest[0]);
               largest[0] = std::max(move_squared, largest[0]);
             }
-        if (neighbour_lists_expired(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1])))
-          rebuild_neighbour_lists();
+        rebuild_now_ = neighbour_lists_expired(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
+        if (rebuild_now_) {
+          lay_out_bodies();
+          begin_neighbour_build(laid_out_, data_, neighbour_build_, team_size_);
+        }
+      }
+      if (rebuild_now_) {  // the same for every thread, set before the single's barrier
+        search_neighbour_candidates(laid_out_, data_, neighbour_build_);
+#pragma omp single
+        {
+          finish_neighbour_build(laid_out_, data_, neighbour_build_);
+          data_.size_scale_at_build = data_.size_scale;
+        }
       }
       force_stage_(laid_out_, data_);
       gather_and_kick();

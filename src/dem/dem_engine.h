@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "dem/dem_model.h"
+#include "dem/neighbour_list.h"
 #include "dem/spatial_order.h"
 #include "core/time_step.h"
 #include "core/engine.h"
@@ -82,7 +83,8 @@ class DemEngine final : public protocol::Engine {
   protocol::StepFaults faults() const;  // of the step just taken
   void update_sphere_positions();
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
-  void rebuild_neighbour_lists();  // and notes the size scale they were built at
+  void rebuild_neighbour_lists();  // by one thread, and notes the size scale they were built at
+  void lay_out_bodies();           // along the space-filling curve, for a rebuild (spatial_order.h)
 
   void scale_spheres(double factor);  // data_'s sizes: the laid-out model's x factor
 
@@ -97,6 +99,8 @@ class DemEngine final : public protocol::Engine {
   DemData data_;
   CriticalTimeStep critical_step_;
   ForceStage force_stage_ = nullptr;  // chosen once from the features
+  NeighbourBuild neighbour_build_;  // a rebuild's parts share it (step: the team searches)
+  bool rebuild_now_ = false;        // this step rebuilds its lists (step's team)
   int threads_ = 1;
   int team_size_ = 1;
   bool in_step_ = false;  // inside step(): size changes wait for the next drift

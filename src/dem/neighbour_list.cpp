@@ -1,31 +1,24 @@
 #include "dem/neighbour_list.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <utility>
 
 namespace shearbox::dem {
+
+std::int64_t CellGrid::coordinate(const Eigen::Vector3d& x, int axis) const {
+  const auto c = static_cast<std::int64_t>(std::floor((x[axis] - origin[axis]) / cell_size));
+  return std::clamp<std::int64_t>(c, 0, dims[axis] - 1);
+}
+
+std::int64_t CellGrid::cell_of(const Eigen::Vector3d& x) const {
+  return (coordinate(x, 2) * dims[1] + coordinate(x, 1)) * dims[0] + coordinate(x, 0);
+}
+
 namespace {
-
-// A uniform grid over the spheres' bounding box with cells no smaller than the largest
-// interaction distance, so that every neighbour of a sphere lies in its cell or the 26 around.
-// Spheres are counting-sorted by cell (cell_start is CSR over cells).
-struct CellGrid {
-  Eigen::Vector3d origin;
-  double cell_size = 0.0;
-  std::int64_t dims[3] = {1, 1, 1};
-  std::vector<std::int32_t> cell_start;
-  std::vector<std::int32_t> sorted_spheres;
-
-  std::int64_t coordinate(const Eigen::Vector3d& x, int axis) const {
-    const auto c = static_cast<std::int64_t>(std::floor((x[axis] - origin[axis]) / cell_size));
-    return std::clamp<std::int64_t>(c, 0, dims[axis] - 1);
-  }
-  std::int64_t cell_of(const Eigen::Vector3d& x) const {
-    return (coordinate(x, 2) * dims[1] + coordinate(x, 1)) * dims[0] + coordinate(x, 0);
-  }
-};
 
 CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_size) {
   CellGrid grid;
@@ -97,27 +90,38 @@ void carry_springs(std::vector<ContactSlot> touching, std::vector<ContactSlot>& 
 
 }  // namespace
 
-void build_neighbour_lists(const DemModel& model, DemData& data) {
+void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build, int team) {
   const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
   const double largest_radius = model.largest_sphere_radius * data.size_scale;
   // A rebuild holds one list at a time: the springs in force are kept, then the last build's
   // slots and what they output are released before the new ones are made (a run's peak memory is
   // a rebuild's; issue 17's target is bytes per sphere).
-  const std::size_t last_pair_count = data.pairs.size();
-  std::vector<ContactSlot> touching_pairs = touching_slots(data.pairs);
+  build.last_pair_count = data.pairs.size();
+  build.touching_pairs = touching_slots(data.pairs);
   release(data.pairs);
   release(data.pair_force);
   release(data.pair_torque_a);
   release(data.pair_torque_b);
   release(data.sphere_pair_entries);
-  const CellGrid grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
+  build.grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
+  build.row_count.assign(sphere_count + 1, 0);
+  build.thread_rows.assign(static_cast<std::size_t>(team), {});
+  build.thread_first.assign(static_cast<std::size_t>(team), -1);
+}
 
-  // The candidates of each sphere a (the spheres b > a in reach, ascending) as CSR rows of 4-byte
-  // indices, so that the 48-byte slots are then allocated at their exact count.
-  std::vector<std::int32_t> row_start(sphere_count + 1, 0);
-  std::vector<std::int32_t> others;
-  others.reserve(last_pair_count + last_pair_count / 8 + 64);
-  for (std::size_t a = 0; a < sphere_count; ++a) {
+// The candidates of each sphere a (the spheres b > a in reach, ascending) as rows of 4-byte
+// indices, each thread's share of the spheres in its own vector, so that the 48-byte slots are
+// then allocated at their exact count.
+void search_neighbour_candidates(const DemModel& model, const DemData& data, NeighbourBuild& build) {
+  const auto sphere_count = static_cast<std::int64_t>(model.sphere_count());
+  const CellGrid& grid = build.grid;
+  const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+  std::vector<std::int32_t>& others = build.thread_rows[thread];
+  others.reserve(build.last_pair_count / build.thread_rows.size() + build.last_pair_count / 8 + 64);
+#pragma omp for schedule(static)
+  for (std::int64_t sphere = 0; sphere < sphere_count; ++sphere) {
+    const auto a = static_cast<std::size_t>(sphere);
+    if (build.thread_first[thread] < 0) build.thread_first[thread] = sphere;
     const Eigen::Vector3d& xa = data.sphere_position[a];
     const std::int64_t cx = grid.coordinate(xa, 0), cy = grid.coordinate(xa, 1), cz = grid.coordinate(xa, 2);
     const auto row = static_cast<std::ptrdiff_t>(others.size());
@@ -135,8 +139,24 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
           }
         }
     std::sort(others.begin() + row, others.end());
-    row_start[a + 1] = static_cast<std::int32_t>(others.size());
+    build.row_count[a + 1] = static_cast<std::int32_t>(others.size() - static_cast<std::size_t>(row));
   }
+}
+
+void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build) {
+  const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
+  const double largest_radius = model.largest_sphere_radius * data.size_scale;
+  // The threads' rows in sphere order (a static schedule gives each thread one run of spheres).
+  std::vector<std::int32_t> row_start = std::move(build.row_count);
+  for (std::size_t a = 0; a < sphere_count; ++a) row_start[a + 1] += row_start[a];
+  std::vector<std::int32_t> others(static_cast<std::size_t>(row_start[sphere_count]));
+  for (std::size_t t = 0; t < build.thread_rows.size(); ++t)
+    if (build.thread_first[t] >= 0)
+      std::copy(build.thread_rows[t].begin(), build.thread_rows[t].end(),
+                others.begin() + row_start[static_cast<std::size_t>(build.thread_first[t])]);
+  release(build.thread_rows);
+  std::vector<ContactSlot> touching_pairs = std::move(build.touching_pairs);
+  build = NeighbourBuild{};
   std::vector<ContactSlot> pairs;
   pairs.reserve(others.size());
   for (std::size_t a = 0; a < sphere_count; ++a) {
@@ -209,6 +229,12 @@ void build_neighbour_lists(const DemModel& model, DemData& data) {
   data.wall_point_at_build = data.wall_point;
   data.largest_radius_at_build = largest_radius;
   ++data.neighbour_builds;
+}
+
+void build_neighbour_lists(const DemModel& model, DemData& data, NeighbourBuild& build) {
+  begin_neighbour_build(model, data, build, 1);
+  search_neighbour_candidates(model, data, build);
+  finish_neighbour_build(model, data, build);
 }
 
 bool neighbour_lists_expired(const DemModel& model, const DemData& data, double largest_move,

@@ -5,16 +5,50 @@
 // moves instead of twice the largest) or a sphere and a wall together have moved a skin.
 #pragma once
 
+#include <cstdint>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "dem/dem_model.h"
 
 namespace shearbox::dem {
 
+// A uniform grid over the spheres' bounding box with cells no smaller than the largest
+// interaction distance, so that every neighbour of a sphere lies in its cell or the 26 around.
+// Spheres are counting-sorted by cell (cell_start is CSR over cells).
+struct CellGrid {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double cell_size = 0.0;
+  std::int64_t dims[3] = {1, 1, 1};
+  std::vector<std::int32_t> cell_start;
+  std::vector<std::int32_t> sorted_spheres;
+
+  std::int64_t coordinate(const Eigen::Vector3d& x, int axis) const;
+  std::int64_t cell_of(const Eigen::Vector3d& x) const;
+};
+
+// What one build hands from part to part; empty between builds.
+struct NeighbourBuild {
+  CellGrid grid;
+  std::vector<ContactSlot> touching_pairs;  // the last build's slots in contact: their springs
+  std::size_t last_pair_count = 0;
+  std::vector<std::int32_t> row_count;                 // [sphere_count + 1]: candidates of sphere a at a + 1
+  std::vector<std::vector<std::int32_t>> thread_rows;  // [team]: each thread's rows, in sphere order
+  std::vector<std::int64_t> thread_first;              // [team]: the first sphere of each thread's rows, or -1
+};
+
 // Rebuilds data.pairs, data.wall_contacts and the per-sphere CSR from data.sphere_position,
-// carrying the tangential springs of the contacts that stay in the list.
-void build_neighbour_lists(const DemModel& model, DemData& data);
+// carrying the tangential springs of the contacts that stay in the list. In three parts, so that
+// a step's team shares the search, the build's dearest part (80 % of it on a falling column of
+// 2e5 spheres): begin and finish by one thread (an `omp single`), search by every thread of the
+// team (an `omp for`); the lists are the same for any team. build_neighbour_lists runs all three
+// on the calling thread.
+void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build, int team);
+void search_neighbour_candidates(const DemModel& model, const DemData& data, NeighbourBuild& build);
+void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build);
+void build_neighbour_lists(const DemModel& model, DemData& data, NeighbourBuild& build);
 
 // True when the lists built last may miss a contact now, given the largest and the second largest
 // distance (m) a sphere has moved since the build (DemEngine tracks them while placing spheres).
