@@ -22,7 +22,7 @@ constexpr double kSize = 0.01;  // m: the clumps' D, the spheres' mean diameter
 // (voxels) on a lattice of 1.6 D (dense: the pairs' bounding spheres are 1.6 D across) with
 // random turns and velocities of up to 0.5 m/s, e = 0.8, mu = 0.3, inside a box, under a
 // gravity of 20 g that collapses it into a dense pile within the first 1500 steps.
-protocol::WorldDefinition moving_packing() {
+protocol::WorldDefinition moving_packing(int per_side = 6) {
   protocol::WorldDefinition world;
   world.gravity = {0.0, 0.0, -20.0 * 9.81};
   world.materials = {testing::elastic_material(1.0e7), testing::rigid_material()};
@@ -33,7 +33,7 @@ protocol::WorldDefinition moving_packing() {
                      Eigen::Quaterniond::Identity(), scene::MassPropertiesMethod::exact),
       testing::clump(testing::asymmetric_triplet_template(), kSize, 2500.0, 0, Eigen::Vector3d::Zero())};
   testing::LatticeOptions lattice;
-  lattice.nx = lattice.ny = lattice.nz = 6;
+  lattice.nx = lattice.ny = lattice.nz = per_side;
   lattice.spacing = 1.6 * kSize;
   lattice.low = Eigen::Vector3d::Constant(0.8 * kSize);
   lattice.jitter = 0.02 * kSize;
@@ -41,7 +41,7 @@ protocol::WorldDefinition moving_packing() {
   lattice.spin = 20.0;
   lattice.seed = 11;
   testing::add_lattice(world.bodies, kinds, lattice);
-  testing::add_box(world.walls, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(9.6 * kSize), 1);
+  testing::add_box(world.walls, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(1.6 * per_side * kSize), 1);
   return world;
 }
 
@@ -122,6 +122,41 @@ TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) 
               static_cast<long long>(rebuild_checks), most_touching, most_wall_touching);
   EXPECT_GE(rebuild_checks, 5) << "the packing must move enough for several rebuilds";
   EXPECT_GT(most_touching, 50u) << "the packing must be dense enough to have contacts";
+}
+
+// A step's team shares a rebuild's candidate search (neighbour_list.h); each thread keeps its rows
+// apart and the finish joins them in sphere order, so the lists must be those of one thread: the
+// moving packing at 7 x 7 x 7 bodies (over 512 spheres, so that two threads are used), stepped
+// side by side on one thread and on two, the same slots, spheres, springs and outputs after every
+// step through the collapse and 300 steps more, and the same rebuilds.
+TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
+  DemEngine alone(moving_packing(7), packing_numerics(0.5));
+  DemEngine team(moving_packing(7), packing_numerics(0.5));
+  ASSERT_GT(alone.sphere_count(), 512);
+  alone.set_threads(1);
+  team.set_threads(2);
+  const DemData& one = alone.data();
+  const DemData& two = team.data();
+  for (int step = 0; step < kCollapseSteps + 300; ++step) {
+    alone.step(1);
+    team.step(1);
+    ASSERT_EQ(team.team_size(), 2) << "the runtime gave fewer threads: the test would test nothing";
+    ASSERT_EQ(one.neighbour_builds, two.neighbour_builds) << "step " << step;
+    ASSERT_EQ(one.pairs.size(), two.pairs.size()) << "step " << step;
+    for (std::size_t p = 0; p < one.pairs.size(); ++p) {
+      ASSERT_EQ(one.pairs[p].a, two.pairs[p].a) << "step " << step << ", slot " << p;
+      ASSERT_EQ(one.pairs[p].b, two.pairs[p].b) << "step " << step << ", slot " << p;
+      ASSERT_EQ(one.pairs[p].touching, two.pairs[p].touching) << "step " << step << ", slot " << p;
+      ASSERT_EQ(one.pairs[p].tangential_spring, two.pairs[p].tangential_spring) << "step " << step << ", slot " << p;
+      ASSERT_EQ(one.pair_force[p], two.pair_force[p]) << "step " << step << ", slot " << p;
+    }
+    ASSERT_EQ(one.sphere_pair_entries, two.sphere_pair_entries) << "step " << step;
+    ASSERT_EQ(one.position, two.position) << "step " << step;
+  }
+  std::printf("[neighbours] %lld spheres on 1 and 2 threads: %lld builds, %zu candidate pairs at the end\n",
+              static_cast<long long>(alone.sphere_count()), static_cast<long long>(one.neighbour_builds),
+              one.pairs.size());
+  EXPECT_GE(one.neighbour_builds, 5) << "the packing must rebuild several times, or the test tests little";
 }
 
 // Over the collapse and 500 steps more (2000), every step: the skin only decides which pairs are candidates; the touching ones, their order in each
