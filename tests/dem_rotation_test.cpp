@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <cstdio>
+#include <iterator>
 #include <random>
 
 #include "dem_test_worlds.h"
@@ -97,7 +97,8 @@ TEST(DemRotation, ABatchTurnsEachBodyBitForBitAsAlone) {
   const double time_step = 1e-5;  // s
   for (int n = 0; n < kRotationBatch; ++n) {
     orientation[n] = Eigen::Quaterniond(unit(random), unit(random), unit(random), unit(random)).normalized();
-    const Eigen::Vector3d inertia(1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)));
+    const Eigen::Vector3d inertia(1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)),
+                                  1e-9 * (1.5 + unit(random)));
     inverse_inertia[n] = inertia.cwiseInverse();
     // |L| / I dt ~ 1e-3 rad a step: the series; n = 6, 7: ~0.3 rad, the division
     const double spin = n >= 6 ? 3e4 : 1e2;  // rad/s

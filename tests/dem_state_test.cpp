@@ -74,6 +74,10 @@ TEST(DemState, TheSizeScaleIsDataAndLeavesTheModelAlone) {
   const protocol::WorldDefinition world = clump_box();
   DemEngine engine(world, numerics());
   const std::vector<double> defined = engine.model().sphere_radius;
+  // model() is in input order (a copy made from the laid-out model): the world's radii, in order.
+  std::vector<double> world_radii;
+  for (const auto& body : world.bodies) world_radii.insert(world_radii.end(), body.sphere_radii.begin(), body.sphere_radii.end());
+  EXPECT_EQ(defined, world_radii);
   engine.set_size_scale(0.5);
   engine.step(10);
   EXPECT_EQ(engine.model().sphere_radius, defined);

@@ -148,7 +148,8 @@ void print_memory_breakdown(const DemEngine& engine) {
                          held_bytes(d.force) + held_bytes(d.torque) + held_bytes(d.external_force)},
       {"sphere state", held_bytes(d.sphere_radius) + held_bytes(d.sphere_offset) + held_bytes(d.sphere_position) +
                            held_bytes(d.sphere_position_at_build)},
-      {"layout maps", held_bytes(d.body_id) + held_bytes(d.body_slot) + held_bytes(d.sphere_id) + held_bytes(d.sphere_slot)},
+      {"layout maps",
+       held_bytes(d.body_id) + held_bytes(d.body_slot) + held_bytes(d.sphere_id) + held_bytes(d.sphere_slot)},
       {"pair slots", held_bytes(d.pairs)},
       {"pair outputs", held_bytes(d.pair_force) + held_bytes(d.pair_torque_a) + held_bytes(d.pair_torque_b)},
       {"pair CSR", held_bytes(d.sphere_pair_start) + held_bytes(d.sphere_pair_entries)},

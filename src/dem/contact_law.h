@@ -31,9 +31,10 @@ struct ContactKinematics {
 };
 
 template <scene::ContactLaw kLaw, bool kFriction>
-[[gnu::always_inline]] inline Eigen::Vector3d contact_force(const ContactParameters& parameters, const ContactKinematics& k,
-                                     double time_step, double reference_overlap,
-                                     Eigen::Vector3d& tangential_spring) {
+[[gnu::always_inline]] inline Eigen::Vector3d contact_force(const ContactParameters& parameters,
+                                                            const ContactKinematics& k, double time_step,
+                                                            double reference_overlap,
+                                                            Eigen::Vector3d& tangential_spring) {
   double elastic_force;
   double normal_stiffness;  // S_n, tangent stiffness, N/m
   if constexpr (kLaw == scene::ContactLaw::hertz_mindlin) {

@@ -252,7 +252,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
     laid_out_.body_inverse_inertia.push_back(body.principal_moments.cwiseInverse());
     const auto smallest = std::min_element(body.sphere_radii.begin(), body.sphere_radii.end());
     laid_out_.body_smallest_sphere.push_back(laid_out_.body_first_sphere.back() +
-                                          static_cast<std::int32_t>(smallest - body.sphere_radii.begin()));
+                                             static_cast<std::int32_t>(smallest - body.sphere_radii.begin()));
     for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
       laid_out_.sphere_body.push_back(body_index);
       laid_out_.sphere_offset.push_back(body.sphere_offsets[s]);
@@ -268,16 +268,16 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   set_input_order(laid_out_, data_);
   for (const auto& wall : world.walls) {
     const Eigen::Vector3d normal = wall.normal.normalized();
-    laid_out_.wall_geometry.push_back({wall.shape, normal, wall.axis_u, normal.cross(wall.axis_u), wall.half_length_u,
-                                    wall.half_length_v});
+    laid_out_.wall_geometry.push_back(
+        {wall.shape, normal, wall.axis_u, normal.cross(wall.axis_u), wall.half_length_u, wall.half_length_v});
     laid_out_.wall_material.push_back(wall.material);
     data_.wall_point.push_back(wall.point);
     data_.wall_velocity.push_back(wall.velocity);
   }
   laid_out_.features.friction = laid_out_.contacts.any_friction();
   laid_out_.features.walls = !world.walls.empty();
-  laid_out_.skin = numerics.neighbour_skin *
-                *std::min_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
+  laid_out_.skin =
+      numerics.neighbour_skin * *std::min_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
   laid_out_.largest_sphere_radius = *std::max_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
 
   force_stage_ = force_stage(laid_out_);
@@ -299,15 +299,22 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   compute_forces();
 }
 
+// Called by every thread of the step's team, or by one outside a parallel region (where the
+// worksharing constructs below bind to that thread alone): the layout and a build's first and
+// last parts by one thread, the candidate search shared out.
 void DemEngine::rebuild_neighbour_lists() {
-  lay_out_bodies();
-  build_neighbour_lists(laid_out_, data_, neighbour_build_);
-  data_.size_scale_at_build = data_.size_scale;
-}
-
-void DemEngine::lay_out_bodies() {
-  const std::vector<std::int32_t> body_order = spatial_body_order(laid_out_, data_);
-  if (!body_order.empty()) apply_body_order(body_order, laid_out_, data_);
+#pragma omp single
+  {
+    const std::vector<std::int32_t> body_order = spatial_body_order(laid_out_, data_);
+    if (!body_order.empty()) apply_body_order(body_order, laid_out_, data_);
+    begin_neighbour_build(laid_out_, data_, neighbour_build_, omp_get_num_threads());
+  }
+  search_neighbour_candidates(laid_out_, data_, neighbour_build_);
+#pragma omp single
+  {
+    finish_neighbour_build(laid_out_, data_, neighbour_build_);
+    data_.size_scale_at_build = data_.size_scale;
+  }
 }
 
 void DemEngine::set_body_frames() {
@@ -529,13 +536,14 @@ protocol::StepFaults DemEngine::faults() const {
 // statistics and checks) run in `omp single` blocks; a rebuild's candidate search is shared out.
 // Barriers per step (5): the drift with the sphere placement, the rebuild check's single, the
 // wall loop (or an explicit one), the gather with the kick, the closing single; a rebuild adds
-// two (its search, its last part).
+// three (its first part, its search, its last part).
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = laid_out_.sphere_count() > kParallelMinimum ? threads_ : 1;
   protocol::StepFaults step_faults;
   std::exception_ptr hook_error;  // what the hook threw, carried out of the parallel region
   bool stop = false;
+  bool rebuild_now = false;  // this step rebuilds its lists: set by one thread, read by the team
   in_step_ = true;
   show_bodies_ = bodies_asked_;  // asked since the last step: the kick keeps them shown
   bodies_asked_ = false;
@@ -561,20 +569,9 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
               largest[1] = std::min(move_squared, largest[0]);
               largest[0] = std::max(move_squared, largest[0]);
             }
-        rebuild_now_ = neighbour_lists_expired(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
-        if (rebuild_now_) {
-          lay_out_bodies();
-          begin_neighbour_build(laid_out_, data_, neighbour_build_, team_size_);
-        }
+        rebuild_now = neighbour_lists_expired(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
       }
-      if (rebuild_now_) {  // the same for every thread, set before the single's barrier
-        search_neighbour_candidates(laid_out_, data_, neighbour_build_);
-#pragma omp single
-        {
-          finish_neighbour_build(laid_out_, data_, neighbour_build_);
-          data_.size_scale_at_build = data_.size_scale;
-        }
-      }
+      if (rebuild_now) rebuild_neighbour_lists();  // the same for every thread: set before the barrier
       force_stage_(laid_out_, data_);
       gather_and_kick();
 #pragma omp barrier

@@ -15,11 +15,11 @@
 
 #include <memory>
 
+#include "core/engine.h"
+#include "core/time_step.h"
 #include "dem/dem_model.h"
 #include "dem/neighbour_list.h"
 #include "dem/spatial_order.h"
-#include "core/time_step.h"
-#include "core/engine.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::dem {
@@ -83,8 +83,7 @@ class DemEngine final : public protocol::Engine {
   protocol::StepFaults faults() const;  // of the step just taken
   void update_sphere_positions();
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
-  void rebuild_neighbour_lists();  // by one thread, and notes the size scale they were built at
-  void lay_out_bodies();           // along the space-filling curve, for a rebuild (spatial_order.h)
+  void rebuild_neighbour_lists();  // laid out afresh; notes the size scale they were built at
 
   void scale_spheres(double factor);  // data_'s sizes: the laid-out model's x factor
 
@@ -99,8 +98,7 @@ class DemEngine final : public protocol::Engine {
   DemData data_;
   CriticalTimeStep critical_step_;
   ForceStage force_stage_ = nullptr;  // chosen once from the features
-  NeighbourBuild neighbour_build_;  // a rebuild's parts share it (step: the team searches)
-  bool rebuild_now_ = false;        // this step rebuilds its lists (step's team)
+  NeighbourBuild neighbour_build_;    // a rebuild's parts share it (step: the team searches)
   int threads_ = 1;
   int team_size_ = 1;
   bool in_step_ = false;  // inside step(): size changes wait for the next drift

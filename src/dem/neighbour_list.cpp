@@ -231,12 +231,6 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   ++data.neighbour_builds;
 }
 
-void build_neighbour_lists(const DemModel& model, DemData& data, NeighbourBuild& build) {
-  begin_neighbour_build(model, data, build, 1);
-  search_neighbour_candidates(model, data, build);
-  finish_neighbour_build(model, data, build);
-}
-
 bool neighbour_lists_expired(const DemModel& model, const DemData& data, double largest_move,
                              double second_largest_move) {
   double wall_move = 0.0;

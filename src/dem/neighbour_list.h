@@ -43,12 +43,10 @@ struct NeighbourBuild {
 // carrying the tangential springs of the contacts that stay in the list. In three parts, so that
 // a step's team shares the search, the build's dearest part (80 % of it on a falling column of
 // 2e5 spheres): begin and finish by one thread (an `omp single`), search by every thread of the
-// team (an `omp for`); the lists are the same for any team. build_neighbour_lists runs all three
-// on the calling thread.
+// team (an `omp for`); the lists are the same for any team (DemEngine::rebuild_neighbour_lists).
 void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build, int team);
 void search_neighbour_candidates(const DemModel& model, const DemData& data, NeighbourBuild& build);
 void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build);
-void build_neighbour_lists(const DemModel& model, DemData& data, NeighbourBuild& build);
 
 // True when the lists built last may miss a contact now, given the largest and the second largest
 // distance (m) a sphere has moved since the build (DemEngine tracks them while placing spheres).

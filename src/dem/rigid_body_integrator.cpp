@@ -63,12 +63,6 @@ void rotate_free_bodies(Eigen::Quaterniond* q, Eigen::Vector3d* body_momentum, c
 template void rotate_free_bodies<1>(Eigen::Quaterniond*, Eigen::Vector3d*, const Eigen::Vector3d*, double);
 template void rotate_free_bodies<kRotationBatch>(Eigen::Quaterniond*, Eigen::Vector3d*, const Eigen::Vector3d*, double);
 
-void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
-                      double time_step) {
-  const Eigen::Vector3d inverse_inertia = inertia.cwiseInverse();
-  rotate_free_bodies<1>(&q, &body_momentum, &inverse_inertia, time_step);
-}
-
 void paper_euler_rotation(Eigen::Quaterniond& q, Eigen::Vector3d& body_angular_velocity,
                           const Eigen::Vector3d& inertia, const Eigen::Vector3d& space_torque, double time_step) {
   const Eigen::Vector3d& w = body_angular_velocity;

@@ -10,14 +10,10 @@ namespace shearbox::dem {
 // a rotation about one principal axis, composed symmetrically (x/2, y/2, z, y/2, x/2):
 // Dullweber, Leimkuhler and McLachlan (1997), with Cayley rotations (rigid_body_integrator.cpp).
 // Symplectic and time-reversible; |L| and the space-frame L are conserved to rounding, energy
-// errors stay bounded.
-// q: body -> space; body_momentum: L in the body frame (updated); inertia: principal moments.
-void rotate_free_body(Eigen::Quaterniond& q, Eigen::Vector3d& body_momentum, const Eigen::Vector3d& inertia,
-                      double time_step);
-
-// The same for kCount bodies at once (1 or kRotationBatch), with their inverse principal
-// moments: each body's result is bit for bit that of rotate_free_body, but the bodies' chains of
-// dependent operations are interleaved, so the core overlaps them (the engine's drift).
+// errors stay bounded. It turns kCount bodies at once (1 or kRotationBatch): q[n] body -> space, body_momentum[n] L in
+// the body frame (both updated), inverse_inertia[n] the inverse principal moments. Each body's result is bit for bit
+// that of a batch of one, but the bodies' chains of dependent operations are interleaved, so the core overlaps them
+// (the engine's drift turns kRotationBatch at a time).
 inline constexpr int kRotationBatch = 8;
 template <int kCount>
 void rotate_free_bodies(Eigen::Quaterniond* q, Eigen::Vector3d* body_momentum, const Eigen::Vector3d* inverse_inertia,

@@ -64,34 +64,44 @@ std::vector<std::int32_t> spatial_body_order(const DemModel& model, const DemDat
   return order;
 }
 
-void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& laid_out, DemData& data) {
+namespace {
+
+// The model's per-body and per-sphere arrays moved to `body_order` (new slot -> old slot), the
+// spheres following their bodies, each body's in their own order. Returns that sphere order.
+std::vector<std::int32_t> permute_model(const std::vector<std::int32_t>& body_order, DemModel& model) {
   const std::size_t body_count = body_order.size();
-  // Spheres follow their bodies, each body's in their own order.
   std::vector<std::int32_t> sphere_order;
-  sphere_order.reserve(laid_out.sphere_radius.size());
+  sphere_order.reserve(model.sphere_radius.size());
   std::vector<std::int32_t> first_sphere(body_count);
   std::vector<std::int32_t> smallest_sphere(body_count);
   for (std::size_t b = 0; b < body_count; ++b) {
     const auto old = static_cast<std::size_t>(body_order[b]);
     first_sphere[b] = static_cast<std::int32_t>(sphere_order.size());
-    smallest_sphere[b] = first_sphere[b] + (laid_out.body_smallest_sphere[old] - laid_out.body_first_sphere[old]);
-    for (std::int32_t k = 0; k < laid_out.body_sphere_count[old]; ++k)
-      sphere_order.push_back(laid_out.body_first_sphere[old] + k);
+    smallest_sphere[b] = first_sphere[b] + (model.body_smallest_sphere[old] - model.body_first_sphere[old]);
+    for (std::int32_t k = 0; k < model.body_sphere_count[old]; ++k)
+      sphere_order.push_back(model.body_first_sphere[old] + k);
   }
-
-  permute(laid_out.body_mass, body_order);
-  permute(laid_out.body_inverse_mass, body_order);
-  permute(laid_out.body_inertia, body_order);
-  permute(laid_out.body_inverse_inertia, body_order);
-  permute(laid_out.body_sphere_count, body_order);
-  laid_out.body_first_sphere = std::move(first_sphere);
-  laid_out.body_smallest_sphere = std::move(smallest_sphere);
+  permute(model.body_mass, body_order);
+  permute(model.body_inverse_mass, body_order);
+  permute(model.body_inertia, body_order);
+  permute(model.body_inverse_inertia, body_order);
+  permute(model.body_sphere_count, body_order);
+  model.body_first_sphere = std::move(first_sphere);
+  model.body_smallest_sphere = std::move(smallest_sphere);
   for (std::size_t b = 0; b < body_count; ++b)
-    for (std::int32_t k = 0; k < laid_out.body_sphere_count[b]; ++k)
-      laid_out.sphere_body[static_cast<std::size_t>(laid_out.body_first_sphere[b] + k)] = static_cast<std::int32_t>(b);
-  permute(laid_out.sphere_offset, sphere_order);
-  permute(laid_out.sphere_radius, sphere_order);
-  permute(laid_out.sphere_material, sphere_order);
+    for (std::int32_t k = 0; k < model.body_sphere_count[b]; ++k)
+      model.sphere_body[static_cast<std::size_t>(model.body_first_sphere[b] + k)] = static_cast<std::int32_t>(b);
+  permute(model.sphere_offset, sphere_order);
+  permute(model.sphere_radius, sphere_order);
+  permute(model.sphere_material, sphere_order);
+  return sphere_order;
+}
+
+}  // namespace
+
+void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& laid_out, DemData& data) {
+  const std::size_t body_count = body_order.size();
+  const std::vector<std::int32_t> sphere_order = permute_model(body_order, laid_out);
 
   permute(data.position, body_order);
   permute(data.orientation, body_order);
@@ -133,24 +143,10 @@ std::vector<std::int32_t> touching_pairs_in_input_order(const DemData& data) {
 }
 
 DemModel input_order_model(const DemModel& laid_out, const DemData& data) {
+  // Input body b sits in slot body_slot[b]; its spheres follow it in their own order, which is
+  // the input order of the spheres (a body's spheres are contiguous in the input).
   DemModel model = laid_out;
-  // values[input] = values[slot of input]; a body's spheres keep their order in its slots, so its
-  // first (and smallest) sphere in slot order is its first (and smallest) in input order.
-  permute(model.body_mass, data.body_slot);
-  permute(model.body_inverse_mass, data.body_slot);
-  permute(model.body_inertia, data.body_slot);
-  permute(model.body_inverse_inertia, data.body_slot);
-  permute(model.body_sphere_count, data.body_slot);
-  for (std::size_t b = 0; b < data.body_slot.size(); ++b) {
-    const auto slot = static_cast<std::size_t>(data.body_slot[b]);
-    model.body_first_sphere[b] = data.sphere_id[static_cast<std::size_t>(laid_out.body_first_sphere[slot])];
-    model.body_smallest_sphere[b] = data.sphere_id[static_cast<std::size_t>(laid_out.body_smallest_sphere[slot])];
-  }
-  permute(model.sphere_offset, data.sphere_slot);
-  permute(model.sphere_radius, data.sphere_slot);
-  permute(model.sphere_material, data.sphere_slot);
-  for (std::size_t s = 0; s < data.sphere_slot.size(); ++s)
-    model.sphere_body[s] = data.body_id[static_cast<std::size_t>(laid_out.sphere_body[static_cast<std::size_t>(data.sphere_slot[s])])];
+  permute_model(data.body_slot, model);
   return model;
 }
 
