@@ -146,7 +146,7 @@ TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
     for (std::size_t p = 0; p < one.pairs.size(); ++p) {
       ASSERT_EQ(one.pairs[p].a, two.pairs[p].a) << "step " << step << ", slot " << p;
       ASSERT_EQ(one.pairs[p].b, two.pairs[p].b) << "step " << step << ", slot " << p;
-      ASSERT_EQ(one.pairs[p].touching, two.pairs[p].touching) << "step " << step << ", slot " << p;
+      ASSERT_EQ(one.pair_touching[p], two.pair_touching[p]) << "step " << step << ", slot " << p;
       ASSERT_EQ(one.pairs[p].tangential_spring, two.pairs[p].tangential_spring) << "step " << step << ", slot " << p;
       ASSERT_EQ(one.pair_force[p], two.pair_force[p]) << "step " << step << ", slot " << p;
     }
@@ -225,7 +225,7 @@ TEST(DemNeighbourList, ListsASphereBehindAndBesideAPanelBeforeItRisesPastThePlan
       continue;
     ++touching_steps;
     ASSERT_EQ(data.wall_contacts.size(), 1u) << "step " << step << ": the sphere touches the panel unlisted";
-    EXPECT_TRUE(data.wall_contacts[0].touching) << "step " << step;
+    EXPECT_TRUE(data.wall_contact_touching[0]) << "step " << step;
   }
   EXPECT_EQ(touching_steps, 1) << "the sphere must reach the panel's face within 5000 steps";
   EXPECT_EQ(data.neighbour_builds, 1) << "the rise past the plane must not trigger a rebuild, or it tests nothing";
@@ -274,7 +274,7 @@ TEST(DemNeighbourList, RebuildsWhenTheTwoLargestMovesReachTheSkinNotTwiceTheLarg
     if (distance >= 2.0 * kRadius) continue;
     touched = true;
     ASSERT_EQ(engine.data().pairs.size(), 1u) << "step " << step << ": the spheres touch unlisted";
-    EXPECT_TRUE(engine.data().pairs[0].touching) << "step " << step;
+    EXPECT_TRUE(engine.data().pair_touching[0]) << "step " << step;
   }
   ASSERT_TRUE(touched) << "the spheres must meet within 20000 steps";
   engine.step(2000);

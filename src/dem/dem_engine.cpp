@@ -8,9 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dem/contact_geometry.h"
 #include "dem/contact_law.h"
 #include "dem/neighbour_list.h"
 #include "dem/rigid_body_integrator.h"
+#include "dem/sphere_placement.h"
 #include "dem/spatial_order.h"
 
 namespace shearbox::dem {
@@ -74,46 +76,38 @@ void pair_forces(const DemModel& model, DemData& data) {
 #pragma omp for schedule(static) nowait
   for (std::int64_t p = 0; p < pair_count; ++p) {
     ContactSlot& slot = data.pairs[p];
-    const Eigen::Vector3d between = data.sphere_position[slot.b] - data.sphere_position[slot.a];
-    const double radius_a = data.sphere_radius[slot.a];
-    const double radius_b = data.sphere_radius[slot.b];
-    const double reach = radius_a + radius_b;
-    const double distance_squared = between.squaredNorm();
-    if (distance_squared >= reach * reach) {
-      if (slot.touching) {
-        slot.touching = false;
+    ContactGeometry geometry;
+    if (!pair_contact_geometry(data, data.sphere_position, slot.a, slot.b, geometry)) {
+      if (data.pair_touching[p]) {
+        data.pair_touching[p] = 0;
         if constexpr (kFriction) slot.tangential_spring.setZero();
         data.pair_force[p].setZero();
-        data.pair_torque_a[p].setZero();
-        data.pair_torque_b[p].setZero();
+        data.pair_point[p].setZero();
       }
       continue;
     }
-    const double distance = std::sqrt(distance_squared);
     ContactKinematics k;
-    k.normal = between / distance;
-    k.overlap = reach - distance;
-    k.effective_radius = radius_a * radius_b / reach;
-    k.smaller_radius = std::min(radius_a, radius_b);
+    k.normal = geometry.normal;
+    k.overlap = geometry.overlap;
+    const double radius_a = data.sphere_radius[slot.a];
+    const double radius_b = data.sphere_radius[slot.b];
+    k.effective_radius = radius_a * radius_b / (radius_a + radius_b);
+    k.smaller_radius = geometry.smaller_radius;
     const std::int32_t body_a = model.sphere_body[slot.a];
     const std::int32_t body_b = model.sphere_body[slot.b];
     k.effective_mass = 1.0 / (model.body_inverse_mass[body_a] + model.body_inverse_mass[body_b]);
-    const Eigen::Vector3d point = data.sphere_position[slot.a] + (radius_a - 0.5 * k.overlap) * k.normal;
-    const Eigen::Vector3d arm_a = point - data.position[body_a];
-    const Eigen::Vector3d arm_b = point - data.position[body_b];
+    const Eigen::Vector3d arm_a = geometry.point - data.position[body_a];
+    const Eigen::Vector3d arm_b = geometry.point - data.position[body_b];
     k.relative_velocity = data.velocity[body_b] - data.velocity[body_a] + data.angular_velocity[body_b].cross(arm_b) -
                           data.angular_velocity[body_a].cross(arm_a);
     const ContactParameters& parameters =
         model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
-    const Eigen::Vector3d force =
+    data.pair_force[p] =
         contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
-    data.pair_force[p] = force;
-    data.pair_torque_a[p] = force.cross(arm_a);  // arm x (-force)
-    data.pair_torque_b[p] = arm_b.cross(force);
-    slot.touching = true;
-    slot.overlap_ratio = k.overlap / k.smaller_radius;
+    data.pair_point[p] = geometry.point;
+    data.pair_touching[p] = 1;
     ++contacts;
-    max_ratio = std::max(max_ratio, slot.overlap_ratio);
+    max_ratio = std::max(max_ratio, geometry.overlap_ratio());
   }
   add_statistics(data, contacts, contacts, max_ratio);
 }
@@ -129,62 +123,61 @@ void wall_forces(const DemModel& model, DemData& data) {
     ContactSlot& slot = data.wall_contacts[c];
     const std::int32_t sphere = slot.b;
     const std::int32_t wall = slot.a;
-    const double radius = data.sphere_radius[sphere];
-    WallProximity proximity;
-    if (!wall_proximity(model.wall_geometry[wall], data.sphere_position[sphere] - data.wall_point[wall], radius,
-                        proximity)) {
-      if (slot.touching) {
-        slot.touching = false;
+    ContactGeometry geometry;
+    if (!wall_contact_geometry(model, data, data.sphere_position, wall, sphere, geometry)) {
+      if (data.wall_contact_touching[c]) {
+        data.wall_contact_touching[c] = 0;
         if constexpr (kFriction) slot.tangential_spring.setZero();
         data.wall_contact_force[c].setZero();
-        data.wall_contact_torque[c].setZero();
+        data.wall_contact_point[c].setZero();
       }
       continue;
     }
     ContactKinematics k;
-    k.normal = proximity.normal;
-    k.overlap = radius - proximity.distance;
-    k.effective_radius = radius;
-    k.smaller_radius = radius;
+    k.normal = geometry.normal;
+    k.overlap = geometry.overlap;
+    k.effective_radius = geometry.smaller_radius;
+    k.smaller_radius = geometry.smaller_radius;
     const std::int32_t body = model.sphere_body[sphere];
     k.effective_mass = model.body_mass[body];
-    const Eigen::Vector3d point = data.sphere_position[sphere] - (radius - 0.5 * k.overlap) * k.normal;
-    const Eigen::Vector3d arm = point - data.position[body];
+    const Eigen::Vector3d arm = geometry.point - data.position[body];
     k.relative_velocity = data.velocity[body] + data.angular_velocity[body].cross(arm) - data.wall_velocity[wall];
     const ContactParameters& parameters = model.contacts(model.wall_material[wall], model.sphere_material[sphere]);
-    const Eigen::Vector3d force =
+    data.wall_contact_force[c] =
         contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
-    data.wall_contact_force[c] = force;
-    data.wall_contact_torque[c] = arm.cross(force);
-    slot.touching = true;
-    slot.overlap_ratio = k.overlap / radius;
+    data.wall_contact_point[c] = geometry.point;
+    data.wall_contact_touching[c] = 1;
     ++contacts;
-    max_ratio = std::max(max_ratio, slot.overlap_ratio);
+    max_ratio = std::max(max_ratio, geometry.overlap_ratio());
   }
   add_statistics(data, contacts, 0, max_ratio);
 }
 
 // Body b's force and torque: gravity, its external force and the slots of its spheres in CSR
-// order (fixed whatever the threads and the layout).
+// order (fixed whatever the threads and the layout). A slot's torque on the body is
+// (point - centre) x force, the force on this body's side.
 inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t b) {
   Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
   // A slot out of contact holds zeros: it adds exact zeros, with no branch.
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d& centre = data.position[b];
   const std::int32_t first = model.body_first_sphere[b];
   for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
     for (std::int32_t e = data.sphere_pair_start[s]; e < data.sphere_pair_start[s + 1]; ++e) {
       const std::int32_t entry = data.sphere_pair_entries[e];
       if (entry >= 0) {
-        force += data.pair_force[entry];
-        torque += data.pair_torque_b[entry];
+        const Eigen::Vector3d& pair_force = data.pair_force[entry];
+        force += pair_force;
+        torque += (data.pair_point[entry] - centre).cross(pair_force);
       } else {
-        force -= data.pair_force[~entry];
-        torque += data.pair_torque_a[~entry];
+        const Eigen::Vector3d& pair_force = data.pair_force[~entry];
+        force -= pair_force;
+        torque += pair_force.cross(data.pair_point[~entry] - centre);  // arm x (-force)
       }
     }
     for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
       force += data.wall_contact_force[c];
-      torque += data.wall_contact_torque[c];
+      torque += (data.wall_contact_point[c] - centre).cross(data.wall_contact_force[c]);
     }
   }
   data.force[b] = force;
@@ -353,19 +346,7 @@ void DemEngine::compute_forces() {
   sum_wall_forces(data_);
 }
 
-void DemEngine::update_sphere_positions() {
-  const std::int64_t sphere_count = laid_out_.sphere_count();
-  if (!laid_out_.features.clumps) {
-#pragma omp for schedule(static)
-    for (std::int64_t s = 0; s < sphere_count; ++s) data_.sphere_position[s] = data_.position[laid_out_.sphere_body[s]];
-    return;
-  }
-#pragma omp for schedule(static)
-  for (std::int64_t s = 0; s < sphere_count; ++s) {
-    const std::int32_t b = laid_out_.sphere_body[s];
-    data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
-  }
-}
+void DemEngine::update_sphere_positions() { place_spheres(laid_out_, data_, data_.sphere_position); }
 
 // Stage 1: the first half kick and the drift of each body and, in the same pass, its spheres'
 // positions (as update_sphere_positions) and each thread's two largest sphere moves since the last
@@ -507,10 +488,12 @@ protocol::StepFaults DemEngine::faults() const {
     auto body = [&](std::int32_t s) { return data_.body_id[laid_out_.sphere_body[s]]; };
     for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
       const ContactSlot& slot = data_.pairs[p];
-      if (slot.overlap_ratio < 1.0) continue;
+      ContactGeometry geometry;
+      if (!pair_contact_geometry(data_, data_.sphere_position, slot.a, slot.b, geometry) || geometry.overlap_ratio() < 1.0) continue;
       std::ostringstream what;
       what << "contact of sphere " << sphere(slot.a) << " (body " << body(slot.a) << ") and sphere " << sphere(slot.b)
-           << " (body " << body(slot.b) << ") overlaps by " << slot.overlap_ratio << " of the smaller radius (bound 1)";
+           << " (body " << body(slot.b) << ") overlaps by " << geometry.overlap_ratio()
+           << " of the smaller radius (bound 1)";
       faults.overlap_beyond_bound = true;
       faults.body = body(slot.a);
       faults.message = failure_message(data_.steps, what.str());
@@ -518,10 +501,13 @@ protocol::StepFaults DemEngine::faults() const {
     }
     for (const std::int32_t c : data_.wall_sum_order) {
       const ContactSlot& slot = data_.wall_contacts[c];
-      if (!slot.touching || slot.overlap_ratio < 1.0) continue;
+      ContactGeometry geometry;
+      if (!data_.wall_contact_touching[c] || !wall_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry) ||
+          geometry.overlap_ratio() < 1.0)
+        continue;
       std::ostringstream what;
       what << "contact of sphere " << sphere(slot.b) << " (body " << body(slot.b) << ") with wall " << slot.a
-           << " overlaps by " << slot.overlap_ratio << " of the radius (bound 1)";
+           << " overlaps by " << geometry.overlap_ratio() << " of the radius (bound 1)";
       faults.overlap_beyond_bound = true;
       faults.body = body(slot.b);
       faults.message = failure_message(data_.steps, what.str());
@@ -624,10 +610,14 @@ protocol::ContactStatistics DemEngine::contact_statistics() const {
 }
 
 void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
-  for (const auto& slot : data_.pairs)
-    if (slot.touching) ratios.push_back(slot.overlap_ratio);
-  for (const auto& slot : data_.wall_contacts)
-    if (slot.touching) ratios.push_back(slot.overlap_ratio);
+  ContactGeometry geometry;
+  for (std::size_t p = 0; p < data_.pairs.size(); ++p)
+    if (data_.pair_touching[p] && pair_contact_geometry(data_, data_.sphere_position, data_.pairs[p].a, data_.pairs[p].b, geometry))
+      ratios.push_back(geometry.overlap_ratio());
+  for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c)
+    if (data_.wall_contact_touching[c] &&
+        wall_contact_geometry(laid_out_, data_, data_.sphere_position, data_.wall_contacts[c].a, data_.wall_contacts[c].b, geometry))
+      ratios.push_back(geometry.overlap_ratio());
 }
 
 void DemEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
@@ -644,8 +634,8 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
                         body(slot.a), body(slot.b)});
   }
   for (const std::int32_t c : data_.wall_sum_order) {
+    if (!data_.wall_contact_touching[c]) continue;
     const ContactSlot& slot = data_.wall_contacts[c];
-    if (!slot.touching) continue;
     const Eigen::Vector3d& force = data_.wall_contact_force[c];
     const double radius = data_.sphere_radius[slot.b];
     const Eigen::Vector3d& centre = data_.sphere_position[slot.b];
@@ -659,26 +649,32 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
 
 double DemEngine::elastic_energy() const {
   double energy = 0.0;
-  auto add = [&](const ContactParameters& parameters, double radius_a, double radius_b, double overlap_ratio,
+  // The overlap as the force loop had it, through its ratio to the smaller radius (as the slots
+  // stored it when they did: the same sum, bit for bit).
+  auto add = [&](const ContactParameters& parameters, double radius_a, double radius_b, const ContactGeometry& geometry,
                  bool with_wall) {
     ContactKinematics k{};
     k.smaller_radius = with_wall ? radius_b : std::min(radius_a, radius_b);
     k.effective_radius = with_wall ? radius_b : radius_a * radius_b / (radius_a + radius_b);
-    k.overlap = overlap_ratio * k.smaller_radius;
+    k.overlap = geometry.overlap_ratio() * k.smaller_radius;
     energy += laid_out_.contact_law == scene::ContactLaw::hertz_mindlin
                   ? normal_elastic_energy<scene::ContactLaw::hertz_mindlin>(parameters, k, laid_out_.reference_overlap)
                   : normal_elastic_energy<scene::ContactLaw::linear>(parameters, k, laid_out_.reference_overlap);
   };
   // Summed in input order, as the input layout's slots were.
+  ContactGeometry geometry;
   for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
     const ContactSlot& slot = data_.pairs[p];
+    if (!pair_contact_geometry(data_, data_.sphere_position, slot.a, slot.b, geometry)) continue;
     add(laid_out_.contacts(laid_out_.sphere_material[slot.a], laid_out_.sphere_material[slot.b]),
-        data_.sphere_radius[slot.a], data_.sphere_radius[slot.b], slot.overlap_ratio, false);
+        data_.sphere_radius[slot.a], data_.sphere_radius[slot.b], geometry, false);
   }
-  for (const std::int32_t c : data_.wall_sum_order)
-    if (const ContactSlot& slot = data_.wall_contacts[c]; slot.touching)
+  for (const std::int32_t c : data_.wall_sum_order) {
+    const ContactSlot& slot = data_.wall_contacts[c];
+    if (data_.wall_contact_touching[c] && wall_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry))
       add(laid_out_.contacts(laid_out_.wall_material[slot.a], laid_out_.sphere_material[slot.b]), 0.0,
-          data_.sphere_radius[slot.b], slot.overlap_ratio, true);
+          data_.sphere_radius[slot.b], geometry, true);
+  }
   return energy;
 }
 

@@ -63,18 +63,18 @@ struct DemModel {
 
 // One candidate contact of the Verlet list: two spheres of different bodies (a the one of the
 // smaller input index, so that the arithmetic does not depend on the layout), or a sphere (b) and
-// a wall (a). Each contact writes only its own slot (and its entries of the force arrays of
-// DemData); bodies gather in a fixed order.
+// a wall (a). Each contact writes only its own slot (and its entries of the output arrays of
+// DemData); bodies gather in a fixed order. Whether it touches, its outputs and its overlap are
+// not here: the flag and the outputs are arrays of their own, read only by the contacts in force,
+// and the overlap is derived from the positions where it is shown (contact_geometry.h).
 struct ContactSlot {
   std::int32_t a;  // sphere index (pairs) or wall index (wall contacts)
   std::int32_t b;  // sphere index, b > a for pairs
-  bool touching;
-  double overlap_ratio;               // overlap / smaller radius, when touching
-  Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane
+  Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane; zero out of contact
 };
-// Hot: every candidate contact reads and writes its slot each step. 4 + 4 + 1 (+ 7 padding) + 8 +
-// 24 bytes; a change of layout is deliberate (measure it with bench/dem_bench.cpp).
-static_assert(sizeof(ContactSlot) == 48, "ContactSlot is hot: keep it at 48 bytes or restate its size");
+// Hot: every candidate contact reads its slot each step. 4 + 4 + 24 bytes; a change of layout is
+// deliberate (measure it with bench/speed: bytes per sphere and the cost per sphere-step).
+static_assert(sizeof(ContactSlot) == 32, "ContactSlot is hot: keep it at 32 bytes or restate its size");
 
 // One thread's share of a step's reductions, a cache line of its own (no false sharing).
 struct alignas(64) ThreadPartials {
@@ -136,14 +136,18 @@ struct DemData {
   // [wall_contacts]: the wall slots in input order of their spheres (then wall), the order of the
   // walls' force sums whatever the layout.
   std::vector<std::int32_t> wall_sum_order;
-  // What each slot contributes, zero when not touching; apart from the slots so that the gather
-  // reads only these compact arrays. [pairs]:
-  std::vector<Eigen::Vector3d> pair_force;     // N, on sphere b (sphere a gets minus this)
-  std::vector<Eigen::Vector3d> pair_torque_a;  // N m, on a's body about its centre of mass
-  std::vector<Eigen::Vector3d> pair_torque_b;  // N m, on b's body
+  // Whether each slot touches, and what it contributes (zero when not touching): apart from the
+  // slots so that the gather reads only these compact arrays. A body's torque is not stored but
+  // made by the gather from the force and the contact point, (point - centre of mass) x force:
+  // the arithmetic the force loop did when it stored torques, 24 bytes a slot less to hold and
+  // to stream. [pairs]:
+  std::vector<std::uint8_t> pair_touching;   // 1 in contact (bytes, not vector<bool>: threads write them)
+  std::vector<Eigen::Vector3d> pair_force;   // N, on sphere b (sphere a gets minus this)
+  std::vector<Eigen::Vector3d> pair_point;   // m, the contact point, space frame
   // [wall_contacts]:
-  std::vector<Eigen::Vector3d> wall_contact_force;   // N, on the sphere (the wall gets minus this)
-  std::vector<Eigen::Vector3d> wall_contact_torque;  // N m, on the sphere's body
+  std::vector<std::uint8_t> wall_contact_touching;
+  std::vector<Eigen::Vector3d> wall_contact_force;  // N, on the sphere (the wall gets minus this)
+  std::vector<Eigen::Vector3d> wall_contact_point;  // m, space frame
   // Per sphere, the slots that act on it, CSR [sphere_count + 1] -> entries, in input order of the
   // other sphere (the order of the sums whatever the layout). An entry p >= 0 is pairs[p] with the
   // sphere as b; ~p is pairs[p] with the sphere as a.

@@ -1,8 +1,11 @@
 // The DEM engine's state blob (core/engine.h save_state / restore_state): every field of DemData
 // that the next step reads, listed once (visit_state) for saving and for restoring. Derived data
 // is not saved but recomputed alike: the time (steps x dt), R(q) of the clumps, the sphere
-// positions, and the neighbour lists, built again from the positions and sizes of their last
-// build so that the same contacts are candidates and the lists expire at the same step.
+// positions, the contact points, and the neighbour lists, built again from the positions and
+// sizes of their last build so that the same contacts are candidates and the lists expire at the
+// same step. The contacts' overlaps and torques are saved, as version 1 has them (the committed
+// packings of results/compare are such blobs), though the engine no longer stores them: they are
+// derived from the positions, sizes and forces when saved, and not read back.
 //
 // The blob is in input order whatever the engine's layout (spatial_order.h): bodies and spheres
 // by their input index, the contacts in the order of the input layout's slots. So its content is
@@ -16,8 +19,10 @@
 #include <utility>
 
 #include "core/state_fields.h"
+#include "dem/contact_geometry.h"
 #include "dem/dem_engine.h"
 #include "dem/neighbour_list.h"
+#include "dem/sphere_placement.h"
 #include "dem/spatial_order.h"
 
 namespace shearbox::dem {
@@ -119,26 +124,48 @@ DemData in_input_order(const DemData& data) {
 
 // The contacts in force in the input layout's slot order (pairs by input (a, b), wall contacts
 // by (input sphere, wall)), spheres by input index; one element per contact.
-ContactHistory gather_contacts(const DemData& data) {
+ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
   ContactHistory c;
+  ContactGeometry geometry;
+  // The spheres where a restored engine places them: from the bodies and the sizes now (the
+  // growth stage's hook may have set new sizes after the step placed the spheres).
+  std::vector<Eigen::Vector3d> placed;
+  place_spheres(model, data, placed);
   for (const std::int32_t p : touching_pairs_in_input_order(data)) {
-    const ContactSlot& slot = data.pairs[static_cast<std::size_t>(p)];
+    const auto pair = static_cast<std::size_t>(p);
+    const ContactSlot& slot = data.pairs[pair];
     c.pair_spheres.insert(c.pair_spheres.end(), {data.sphere_id[static_cast<std::size_t>(slot.a)],
                                                  data.sphere_id[static_cast<std::size_t>(slot.b)]});
     c.pair_spring.push_back(slot.tangential_spring);
-    c.pair_overlap_ratio.push_back(slot.overlap_ratio);
-    c.pair_force.push_back(data.pair_force[static_cast<std::size_t>(p)]);
-    c.pair_torque_a.push_back(data.pair_torque_a[static_cast<std::size_t>(p)]);
-    c.pair_torque_b.push_back(data.pair_torque_b[static_cast<std::size_t>(p)]);
+    c.pair_force.push_back(data.pair_force[pair]);
+    // Derived from the positions and sizes now (a restored engine derives them alike): zeros for a
+    // contact the sizes set after its step's forces (the growth stage's hook) have parted.
+    const Eigen::Vector3d& force = c.pair_force.back();
+    if (pair_contact_geometry(data, placed, slot.a, slot.b, geometry)) {
+      c.pair_overlap_ratio.push_back(geometry.overlap_ratio());
+      c.pair_torque_a.push_back(force.cross(geometry.point - data.position[model.sphere_body[slot.a]]));
+      c.pair_torque_b.push_back((geometry.point - data.position[model.sphere_body[slot.b]]).cross(force));
+    } else {
+      c.pair_overlap_ratio.push_back(0.0);
+      c.pair_torque_a.push_back(Eigen::Vector3d::Zero());
+      c.pair_torque_b.push_back(Eigen::Vector3d::Zero());
+    }
   }
   for (const std::int32_t w : data.wall_sum_order) {
-    const ContactSlot& slot = data.wall_contacts[static_cast<std::size_t>(w)];
-    if (!slot.touching) continue;
+    const auto contact = static_cast<std::size_t>(w);
+    if (!data.wall_contact_touching[contact]) continue;
+    const ContactSlot& slot = data.wall_contacts[contact];
     c.wall_contact_ends.insert(c.wall_contact_ends.end(), {data.sphere_id[static_cast<std::size_t>(slot.b)], slot.a});
     c.wall_contact_spring.push_back(slot.tangential_spring);
-    c.wall_contact_overlap_ratio.push_back(slot.overlap_ratio);
-    c.wall_contact_force.push_back(data.wall_contact_force[static_cast<std::size_t>(w)]);
-    c.wall_contact_torque.push_back(data.wall_contact_torque[static_cast<std::size_t>(w)]);
+    c.wall_contact_force.push_back(data.wall_contact_force[contact]);
+    const Eigen::Vector3d& force = c.wall_contact_force.back();
+    if (wall_contact_geometry(model, data, placed, slot.a, slot.b, geometry)) {
+      c.wall_contact_overlap_ratio.push_back(geometry.overlap_ratio());
+      c.wall_contact_torque.push_back((geometry.point - data.position[model.sphere_body[slot.b]]).cross(force));
+    } else {
+      c.wall_contact_overlap_ratio.push_back(0.0);
+      c.wall_contact_torque.push_back(Eigen::Vector3d::Zero());
+    }
   }
   return c;
 }
@@ -179,17 +206,17 @@ void check_contact_lengths(const ContactHistory& c) {
       throw std::invalid_argument("engine state ('dem'): the wall contact fields have different lengths");
 }
 
-// Every slot out of contact (zeros: the force loop's invariant), then the contacts in force.
-void scatter_contacts(const ContactHistory& c, DemData& data) {
+// Every slot out of contact (zeros: the force loop's invariant), then the contacts in force: their
+// springs and forces from the blob, their contact points derived from the restored positions and
+// sizes as the force loop derives them (the blob's torques and overlaps are derived fields: not
+// read back).
+void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& data) {
   for (auto* slots : {&data.pairs, &data.wall_contacts})
-    for (ContactSlot& slot : *slots) {
-      slot.touching = false;
-      slot.overlap_ratio = 0.0;
-      slot.tangential_spring.setZero();
-    }
-  for (auto* outputs : {&data.pair_force, &data.pair_torque_a, &data.pair_torque_b, &data.wall_contact_force,
-                        &data.wall_contact_torque})
+    for (ContactSlot& slot : *slots) slot.tangential_spring.setZero();
+  for (auto* flags : {&data.pair_touching, &data.wall_contact_touching}) std::fill(flags->begin(), flags->end(), 0);
+  for (auto* outputs : {&data.pair_force, &data.pair_point, &data.wall_contact_force, &data.wall_contact_point})
     for (Eigen::Vector3d& v : *outputs) v.setZero();
+  ContactGeometry geometry;
   for (std::size_t i = 0; i < c.pair_spring.size(); ++i) {
     // Side a is the sphere of the smaller input index; the list is sorted by (min, max) slot.
     const std::pair named{c.pair_spheres[2 * i], c.pair_spheres[2 * i + 1]};
@@ -201,29 +228,27 @@ void scatter_contacts(const ContactHistory& c, DemData& data) {
     if (data.pairs[p].a != slot_a)
       throw std::invalid_argument("engine state ('dem'): the contact in force (" + std::to_string(named.first) + ", " +
                                   std::to_string(named.second) + ") is not named by the smaller input index first");
-    data.pairs[p].touching = true;
+    data.pair_touching[p] = 1;
     data.pairs[p].tangential_spring = c.pair_spring[i];
-    data.pairs[p].overlap_ratio = c.pair_overlap_ratio[i];
     data.pair_force[p] = c.pair_force[i];
-    data.pair_torque_a[p] = c.pair_torque_a[i];
-    data.pair_torque_b[p] = c.pair_torque_b[i];
+    if (pair_contact_geometry(data, data.sphere_position, slot_a, slot_b, geometry)) data.pair_point[p] = geometry.point;
   }
   for (std::size_t i = 0; i < c.wall_contact_spring.size(); ++i) {
     const std::pair named{c.wall_contact_ends[2 * i], c.wall_contact_ends[2 * i + 1]};
     const std::size_t w = slot_index(data.wall_contacts, {sphere_slot_of(data, named.first), named.second},
                                      [](const ContactSlot& s) { return std::pair{s.b, s.a}; }, named);
-    data.wall_contacts[w].touching = true;
+    const ContactSlot& slot = data.wall_contacts[w];
+    data.wall_contact_touching[w] = 1;
     data.wall_contacts[w].tangential_spring = c.wall_contact_spring[i];
-    data.wall_contacts[w].overlap_ratio = c.wall_contact_overlap_ratio[i];
     data.wall_contact_force[w] = c.wall_contact_force[i];
-    data.wall_contact_torque[w] = c.wall_contact_torque[i];
+    if (wall_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry)) data.wall_contact_point[w] = geometry.point;
   }
 }
 
 }  // namespace
 
 scene::EngineState DemEngine::save_state() const {
-  const ContactHistory contacts = gather_contacts(data_);
+  const ContactHistory contacts = gather_contacts(laid_out_, data_);
   scene::EngineState state;
   core::StateWriter writer(state, backend_name(), kStateVersion);
   const DemData input = in_input_order(data_);
@@ -260,7 +285,7 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   data_.wall_point = wall_point;
   scale_spheres(size_scale);
   update_sphere_positions();
-  scatter_contacts(contacts, data_);
+  scatter_contacts(contacts, laid_out_, data_);
   shown_step_ = -1;
 }
 

@@ -57,14 +57,14 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_si
   return grid;
 }
 
-ContactSlot new_slot(std::int32_t a, std::int32_t b) { return {a, b, false, 0.0, Eigen::Vector3d::Zero()}; }
+ContactSlot new_slot(std::int32_t a, std::int32_t b) { return {a, b, Eigen::Vector3d::Zero()}; }
 
 // The slots of `slots` in contact: their springs outlive the rebuild.
-std::vector<ContactSlot> touching_slots(const std::vector<ContactSlot>& slots) {
-  std::vector<ContactSlot> touching;
-  for (const auto& slot : slots)
-    if (slot.touching) touching.push_back(slot);
-  return touching;
+std::vector<ContactSlot> touching_slots(const std::vector<ContactSlot>& slots, const std::vector<std::uint8_t>& touching) {
+  std::vector<ContactSlot> in_contact;
+  for (std::size_t i = 0; i < slots.size(); ++i)
+    if (touching[i]) in_contact.push_back(slots[i]);
+  return in_contact;
 }
 
 // Gives a vector's memory back (clear() keeps the capacity).
@@ -73,17 +73,21 @@ void release(std::vector<T>& values) {
   std::vector<T>().swap(values);
 }
 
-// Carries the springs of `touching` (slots of the last build in contact, their spheres already
-// renumbered to the current layout) into `current`, which is sorted by `key`.
+// Carries the springs of `in_contact` (slots of the last build in contact, their spheres already
+// renumbered to the current layout) into `current`, which is sorted by `key`, and marks them in
+// `touching` (one flag per slot of `current`).
 template <class Key>
-void carry_springs(std::vector<ContactSlot> touching, std::vector<ContactSlot>& current, Key key) {
-  std::sort(touching.begin(), touching.end(), [&](const ContactSlot& l, const ContactSlot& r) { return key(l) < key(r); });
+void carry_springs(std::vector<ContactSlot> in_contact, std::vector<ContactSlot>& current,
+                   std::vector<std::uint8_t>& touching, Key key) {
+  std::sort(in_contact.begin(), in_contact.end(),
+            [&](const ContactSlot& l, const ContactSlot& r) { return key(l) < key(r); });
+  touching.assign(current.size(), 0);
   std::size_t p = 0;
-  for (auto& slot : current) {
-    while (p < touching.size() && key(touching[p]) < key(slot)) ++p;
-    if (p < touching.size() && key(touching[p]) == key(slot)) {
-      slot.tangential_spring = touching[p].tangential_spring;
-      slot.touching = true;
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    while (p < in_contact.size() && key(in_contact[p]) < key(current[i])) ++p;
+    if (p < in_contact.size() && key(in_contact[p]) == key(current[i])) {
+      current[i].tangential_spring = in_contact[p].tangential_spring;
+      touching[i] = 1;
     }
   }
 }
@@ -97,11 +101,11 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   // slots and what they output are released before the new ones are made (a run's peak memory is
   // a rebuild's; issue 17's target is bytes per sphere).
   build.last_pair_count = data.pairs.size();
-  build.touching_pairs = touching_slots(data.pairs);
+  build.touching_pairs = touching_slots(data.pairs, data.pair_touching);
   release(data.pairs);
+  release(data.pair_touching);
   release(data.pair_force);
-  release(data.pair_torque_a);
-  release(data.pair_torque_b);
+  release(data.pair_point);
   release(data.sphere_pair_entries);
   build.grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
   build.row_count.assign(sphere_count + 1, 0);
@@ -170,11 +174,10 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   release(others);
   release(row_start);
   auto pair_key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
-  carry_springs(std::move(touching_pairs), pairs, pair_key);
+  carry_springs(std::move(touching_pairs), pairs, data.pair_touching, pair_key);
   data.pairs = std::move(pairs);
   data.pair_force.assign(data.pairs.size(), Eigen::Vector3d::Zero());
-  data.pair_torque_a.assign(data.pairs.size(), Eigen::Vector3d::Zero());
-  data.pair_torque_b.assign(data.pairs.size(), Eigen::Vector3d::Zero());
+  data.pair_point.assign(data.pairs.size(), Eigen::Vector3d::Zero());
 
   // Per-sphere CSR of the pair slots acting on it, in input order of the other sphere: the order
   // the input layout's slot order gave, so the sums are those of the input order.
@@ -200,7 +203,7 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
               data.sphere_pair_entries.begin() + data.sphere_pair_start[s + 1],
               [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
 
-  std::vector<ContactSlot> touching_walls = touching_slots(data.wall_contacts);
+  std::vector<ContactSlot> touching_walls = touching_slots(data.wall_contacts, data.wall_contact_touching);
   std::vector<ContactSlot> wall_contacts;
   wall_contacts.reserve(data.wall_contacts.size() + data.wall_contacts.size() / 8 + 16);
   release(data.wall_contacts);
@@ -215,7 +218,9 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
       data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());
     }
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
-    carry_springs(std::move(touching_walls), wall_contacts, wall_key);
+    carry_springs(std::move(touching_walls), wall_contacts, data.wall_contact_touching, wall_key);
+  } else {
+    data.wall_contact_touching.clear();
   }
   data.wall_contacts = std::move(wall_contacts);
   data.wall_sum_order.clear();
@@ -224,7 +229,7 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
          c < data.sphere_wall_start[static_cast<std::size_t>(s) + 1]; ++c)
       data.wall_sum_order.push_back(c);
   data.wall_contact_force.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
-  data.wall_contact_torque.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
+  data.wall_contact_point.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
   data.sphere_position_at_build = data.sphere_position;
   data.wall_point_at_build = data.wall_point;
   data.largest_radius_at_build = largest_radius;
