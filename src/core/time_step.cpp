@@ -23,16 +23,11 @@ struct MaterialExtremes {
   double tangential_mass_ratio = 1.0;
 };
 
-// Largest (p x t) . I^-1 (p x t) over unit t: the largest eigenvalue of [p]x^T I^-1 [p]x, with
-// I diagonal (body frame). 1/M plus this is the inverse effective mass at p for the worst force
-// direction.
-double rotational_compliance(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia) {
+// [p]x^T I^-1 [p]x, I diagonal (the body frame): (p x t) . I^-1 (p x t) = t . C t.
+Eigen::Matrix3d compliance_matrix(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia) {
   Eigen::Matrix3d cross;
   cross << 0.0, -p.z(), p.y(), p.z(), 0.0, -p.x(), -p.y(), p.x(), 0.0;
-  const Eigen::Matrix3d compliance = cross.transpose() * inverse_inertia.asDiagonal() * cross;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(compliance, Eigen::EigenvaluesOnly);
-  return solver.eigenvalues().maxCoeff();
+  return cross.transpose() * inverse_inertia.asDiagonal() * cross;
 }
 
 // Directions on the unit sphere (Fibonacci lattice) where tangential contacts are sampled.
@@ -52,6 +47,24 @@ double verlet_limit(double stiffness, double mass, double damping_ratio) {
 }
 
 }  // namespace
+
+double rotational_compliance(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(compliance_matrix(p, inverse_inertia), Eigen::EigenvaluesOnly);
+  return solver.eigenvalues().maxCoeff();
+}
+
+// C = [p]x^T I^-1 [p]x has rank 2 (p is its null vector), so its largest eigenvalue is
+// (tr + sqrt(tr^2 - 4 s)) / 2, s the sum of its principal 2 x 2 minors. Rounding can move that by
+// at most ~1e-7 tr (the root of a cancelling difference of ~1e-15 tr^2), hence the margin of
+// 1e-6 tr: the bound holds for the eigenvalue the solver computes too.
+double rotational_compliance_bound(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia) {
+  const Eigen::Matrix3d c = compliance_matrix(p, inverse_inertia);
+  const double trace = c.trace();
+  const double minors = c(0, 0) * c(1, 1) - c(0, 1) * c(0, 1) + c(0, 0) * c(2, 2) - c(0, 2) * c(0, 2) +
+                        c(1, 1) * c(2, 2) - c(1, 2) * c(1, 2);
+  return 0.5 * (trace + std::sqrt(std::max(0.0, trace * trace - 4.0 * minors))) + 1e-6 * trace;
+}
 
 CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, const ContactTable& contacts,
                                     double reference_overlap) {
@@ -75,8 +88,13 @@ CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, cons
         tangential_compliance = std::max(tangential_compliance, radius * radius * inverse_inertia.maxCoeff());
         continue;
       }
-      for (const Eigen::Vector3d& n : directions)
-        tangential_compliance = std::max(tangential_compliance, rotational_compliance(centre + radius * n, inverse_inertia));
+      for (const Eigen::Vector3d& n : directions) {
+        const Eigen::Vector3d point = centre + radius * n;
+        // The eigen solve only where it may raise the maximum: a point whose bound is below it
+        // cannot, so the maximum is the one solving at every point gives, bit for bit.
+        if (rotational_compliance_bound(point, inverse_inertia) < tangential_compliance) continue;
+        tangential_compliance = std::max(tangential_compliance, rotational_compliance(point, inverse_inertia));
+      }
     }
     auto& e = extremes[static_cast<std::size_t>(body.material)];
     e.present = true;

@@ -22,6 +22,15 @@
 
 namespace shearbox::core {
 
+// Largest (p x t) . I^-1 (p x t) over unit t (1/kg): the largest eigenvalue of
+// [p]x^T I^-1 [p]x, I diagonal (the body frame); 1/M plus this is the inverse effective mass at
+// the contact point p for the worst force direction.
+double rotational_compliance(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia);
+// An upper bound of it without the eigen solve, within a millionth of it: critical_time_step
+// solves only at the sampled points whose bound exceeds the maximum so far (the same maximum,
+// bit for bit, at a tenth of the solves).
+double rotational_compliance_bound(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia);
+
 struct CriticalTimeStep {
   double limit = 0.0;     // s, the stability limit above
   double rayleigh = 0.0;  // s, pi r sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest sphere, for reference
