@@ -54,15 +54,20 @@ double rotational_compliance(const Eigen::Vector3d& p, const Eigen::Vector3d& in
   return solver.eigenvalues().maxCoeff();
 }
 
-// C = [p]x^T I^-1 [p]x has rank 2 (p is its null vector), so its largest eigenvalue is
-// (tr + sqrt(tr^2 - 4 s)) / 2, s the sum of its principal 2 x 2 minors. Rounding can move that by
-// at most ~1e-7 tr (the root of a cancelling difference of ~1e-15 tr^2), hence the margin of
-// 1e-6 tr: the bound holds for the eigenvalue the solver computes too.
+// C = [p]x^T I^-1 [p]x = sum_k d_k r_k r_k^T (d = I^-1, r_k the rows of [p]x) has rank 2 (p is
+// its null vector), so its largest eigenvalue is (tr + sqrt(tr^2 - 4 s)) / 2 with
+//   tr = d_x (y^2 + z^2) + d_y (x^2 + z^2) + d_z (x^2 + y^2),
+//   s  = sum of its principal 2 x 2 minors = |p|^2 (d_x d_y z^2 + d_x d_z y^2 + d_y d_z x^2)
+// (Cauchy-Binet: r_x x r_y = z p, r_x x r_z = -y p, r_y x r_z = x p). Every term is positive but
+// tr^2 - 4 s = (l1 - l2)^2, whose rounding (~1e-15 tr^2) moves the root by at most ~1e-7 tr:
+// hence the margin of 1e-6 tr, so that the bound holds for the eigenvalue the solver computes too.
 double rotational_compliance_bound(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia) {
-  const Eigen::Matrix3d c = compliance_matrix(p, inverse_inertia);
-  const double trace = c.trace();
-  const double minors = c(0, 0) * c(1, 1) - c(0, 1) * c(0, 1) + c(0, 0) * c(2, 2) - c(0, 2) * c(0, 2) +
-                        c(1, 1) * c(2, 2) - c(1, 2) * c(1, 2);
+  const Eigen::Vector3d squared = p.cwiseProduct(p);
+  const Eigen::Vector3d& d = inverse_inertia;
+  const double trace = d.x() * (squared.y() + squared.z()) + d.y() * (squared.x() + squared.z()) +
+                       d.z() * (squared.x() + squared.y());
+  const double minors = (squared.x() + squared.y() + squared.z()) *
+                        (d.x() * d.y() * squared.z() + d.x() * d.z() * squared.y() + d.y() * d.z() * squared.x());
   return 0.5 * (trace + std::sqrt(std::max(0.0, trace * trace - 4.0 * minors))) + 1e-6 * trace;
 }
 
