@@ -147,7 +147,7 @@ TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
       ASSERT_EQ(one.pairs[p].a, two.pairs[p].a) << "step " << step << ", slot " << p;
       ASSERT_EQ(one.pairs[p].b, two.pairs[p].b) << "step " << step << ", slot " << p;
       ASSERT_EQ(one.pair_touching[p], two.pair_touching[p]) << "step " << step << ", slot " << p;
-      ASSERT_EQ(one.pairs[p].tangential_spring, two.pairs[p].tangential_spring) << "step " << step << ", slot " << p;
+      ASSERT_EQ(one.pair_spring[p], two.pair_spring[p]) << "step " << step << ", slot " << p;
       ASSERT_EQ(one.pair_force[p], two.pair_force[p]) << "step " << step << ", slot " << p;
     }
     ASSERT_EQ(one.sphere_pair_entries, two.sphere_pair_entries) << "step " << step;

@@ -75,12 +75,12 @@ void pair_forces(const DemModel& model, DemData& data) {
   // nowait: the wall loop writes other arrays; the gather waits for both at the wall loop's barrier.
 #pragma omp for schedule(static) nowait
   for (std::int64_t p = 0; p < pair_count; ++p) {
-    ContactSlot& slot = data.pairs[p];
+    const ContactSlot slot = data.pairs[p];
     ContactGeometry geometry;
     if (!pair_contact_geometry(data, data.sphere_position, slot.a, slot.b, geometry)) {
       if (data.pair_touching[p]) {
         data.pair_touching[p] = 0;
-        if constexpr (kFriction) slot.tangential_spring.setZero();
+        if constexpr (kFriction) data.pair_spring[p].setZero();
         data.pair_force[p].setZero();
         data.pair_point[p].setZero();
       }
@@ -103,7 +103,7 @@ void pair_forces(const DemModel& model, DemData& data) {
     const ContactParameters& parameters =
         model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
     data.pair_force[p] =
-        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
+        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, data.pair_spring[p]);
     data.pair_point[p] = geometry.point;
     data.pair_touching[p] = 1;
     ++contacts;
@@ -120,14 +120,14 @@ void wall_forces(const DemModel& model, DemData& data) {
   double max_ratio = 0.0;
 #pragma omp for schedule(static)
   for (std::int64_t c = 0; c < slot_count; ++c) {
-    ContactSlot& slot = data.wall_contacts[c];
+    const ContactSlot slot = data.wall_contacts[c];
     const std::int32_t sphere = slot.b;
     const std::int32_t wall = slot.a;
     ContactGeometry geometry;
     if (!wall_contact_geometry(model, data, data.sphere_position, wall, sphere, geometry)) {
       if (data.wall_contact_touching[c]) {
         data.wall_contact_touching[c] = 0;
-        if constexpr (kFriction) slot.tangential_spring.setZero();
+        if constexpr (kFriction) data.wall_contact_spring[c].setZero();
         data.wall_contact_force[c].setZero();
         data.wall_contact_point[c].setZero();
       }
@@ -144,7 +144,7 @@ void wall_forces(const DemModel& model, DemData& data) {
     k.relative_velocity = data.velocity[body] + data.angular_velocity[body].cross(arm) - data.wall_velocity[wall];
     const ContactParameters& parameters = model.contacts(model.wall_material[wall], model.sphere_material[sphere]);
     data.wall_contact_force[c] =
-        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, slot.tangential_spring);
+        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, data.wall_contact_spring[c]);
     data.wall_contact_point[c] = geometry.point;
     data.wall_contact_touching[c] = 1;
     ++contacts;

@@ -64,17 +64,17 @@ struct DemModel {
 // One candidate contact of the Verlet list: two spheres of different bodies (a the one of the
 // smaller input index, so that the arithmetic does not depend on the layout), or a sphere (b) and
 // a wall (a). Each contact writes only its own slot (and its entries of the output arrays of
-// DemData); bodies gather in a fixed order. Whether it touches, its outputs and its overlap are
-// not here: the flag and the outputs are arrays of their own, read only by the contacts in force,
-// and the overlap is derived from the positions where it is shown (contact_geometry.h).
+// DemData); bodies gather in a fixed order. Its spring, whether it touches, its outputs and its
+// overlap are not here: the first three are arrays of their own, read only by the contacts in
+// force (a candidate out of contact costs its 8 bytes and a distance test), and the overlap is
+// derived from the positions where it is shown (contact_geometry.h).
 struct ContactSlot {
   std::int32_t a;  // sphere index (pairs) or wall index (wall contacts)
   std::int32_t b;  // sphere index, b > a for pairs
-  Eigen::Vector3d tangential_spring;  // m, xi, in the tangent plane; zero out of contact
 };
-// Hot: every candidate contact reads its slot each step. 4 + 4 + 24 bytes; a change of layout is
-// deliberate (measure it with bench/speed: bytes per sphere and the cost per sphere-step).
-static_assert(sizeof(ContactSlot) == 32, "ContactSlot is hot: keep it at 32 bytes or restate its size");
+// Hot: every candidate contact reads its slot each step. A change of layout is deliberate
+// (measure it with bench/speed: bytes per sphere and the cost per sphere-step).
+static_assert(sizeof(ContactSlot) == 8, "ContactSlot is hot: keep it at 8 bytes or restate its size");
 
 // One thread's share of a step's reductions, a cache line of its own (no false sharing).
 struct alignas(64) ThreadPartials {
@@ -141,10 +141,12 @@ struct DemData {
   // made by the gather from the force and the contact point, (point - centre of mass) x force:
   // the arithmetic the force loop did when it stored torques, 24 bytes a slot less to hold and
   // to stream. [pairs]:
+  std::vector<Eigen::Vector3d> pair_spring;  // m, xi, in the tangent plane; zero out of contact
   std::vector<std::uint8_t> pair_touching;   // 1 in contact (bytes, not vector<bool>: threads write them)
   std::vector<Eigen::Vector3d> pair_force;   // N, on sphere b (sphere a gets minus this)
   std::vector<Eigen::Vector3d> pair_point;   // m, the contact point, space frame
   // [wall_contacts]:
+  std::vector<Eigen::Vector3d> wall_contact_spring;
   std::vector<std::uint8_t> wall_contact_touching;
   std::vector<Eigen::Vector3d> wall_contact_force;  // N, on the sphere (the wall gets minus this)
   std::vector<Eigen::Vector3d> wall_contact_point;  // m, space frame

@@ -136,7 +136,7 @@ ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
     const ContactSlot& slot = data.pairs[pair];
     c.pair_spheres.insert(c.pair_spheres.end(), {data.sphere_id[static_cast<std::size_t>(slot.a)],
                                                  data.sphere_id[static_cast<std::size_t>(slot.b)]});
-    c.pair_spring.push_back(slot.tangential_spring);
+    c.pair_spring.push_back(data.pair_spring[pair]);
     c.pair_force.push_back(data.pair_force[pair]);
     // Derived from the positions and sizes now (a restored engine derives them alike): zeros for a
     // contact the sizes set after its step's forces (the growth stage's hook) have parted.
@@ -156,7 +156,7 @@ ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
     if (!data.wall_contact_touching[contact]) continue;
     const ContactSlot& slot = data.wall_contacts[contact];
     c.wall_contact_ends.insert(c.wall_contact_ends.end(), {data.sphere_id[static_cast<std::size_t>(slot.b)], slot.a});
-    c.wall_contact_spring.push_back(slot.tangential_spring);
+    c.wall_contact_spring.push_back(data.wall_contact_spring[contact]);
     c.wall_contact_force.push_back(data.wall_contact_force[contact]);
     const Eigen::Vector3d& force = c.wall_contact_force.back();
     if (wall_contact_geometry(model, data, placed, slot.a, slot.b, geometry)) {
@@ -211,8 +211,8 @@ void check_contact_lengths(const ContactHistory& c) {
 // sizes as the force loop derives them (the blob's torques and overlaps are derived fields: not
 // read back).
 void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& data) {
-  for (auto* slots : {&data.pairs, &data.wall_contacts})
-    for (ContactSlot& slot : *slots) slot.tangential_spring.setZero();
+  for (auto* springs : {&data.pair_spring, &data.wall_contact_spring})
+    std::fill(springs->begin(), springs->end(), Eigen::Vector3d::Zero());
   for (auto* flags : {&data.pair_touching, &data.wall_contact_touching}) std::fill(flags->begin(), flags->end(), 0);
   for (auto* outputs : {&data.pair_force, &data.pair_point, &data.wall_contact_force, &data.wall_contact_point})
     for (Eigen::Vector3d& v : *outputs) v.setZero();
@@ -229,7 +229,7 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
       throw std::invalid_argument("engine state ('dem'): the contact in force (" + std::to_string(named.first) + ", " +
                                   std::to_string(named.second) + ") is not named by the smaller input index first");
     data.pair_touching[p] = 1;
-    data.pairs[p].tangential_spring = c.pair_spring[i];
+    data.pair_spring[p] = c.pair_spring[i];
     data.pair_force[p] = c.pair_force[i];
     if (pair_contact_geometry(data, data.sphere_position, slot_a, slot_b, geometry)) data.pair_point[p] = geometry.point;
   }
@@ -239,7 +239,7 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
                                      [](const ContactSlot& s) { return std::pair{s.b, s.a}; }, named);
     const ContactSlot& slot = data.wall_contacts[w];
     data.wall_contact_touching[w] = 1;
-    data.wall_contacts[w].tangential_spring = c.wall_contact_spring[i];
+    data.wall_contact_spring[w] = c.wall_contact_spring[i];
     data.wall_contact_force[w] = c.wall_contact_force[i];
     if (wall_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry)) data.wall_contact_point[w] = geometry.point;
   }

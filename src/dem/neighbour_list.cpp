@@ -57,13 +57,13 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_si
   return grid;
 }
 
-ContactSlot new_slot(std::int32_t a, std::int32_t b) { return {a, b, Eigen::Vector3d::Zero()}; }
-
-// The slots of `slots` in contact: their springs outlive the rebuild.
-std::vector<ContactSlot> touching_slots(const std::vector<ContactSlot>& slots, const std::vector<std::uint8_t>& touching) {
-  std::vector<ContactSlot> in_contact;
+// The slots of `slots` in contact, with their springs.
+std::vector<ContactInForce> contacts_in_force(const std::vector<ContactSlot>& slots,
+                                              const std::vector<Eigen::Vector3d>& springs,
+                                              const std::vector<std::uint8_t>& touching) {
+  std::vector<ContactInForce> in_contact;
   for (std::size_t i = 0; i < slots.size(); ++i)
-    if (touching[i]) in_contact.push_back(slots[i]);
+    if (touching[i]) in_contact.push_back({slots[i], springs[i]});
   return in_contact;
 }
 
@@ -74,19 +74,20 @@ void release(std::vector<T>& values) {
 }
 
 // Carries the springs of `in_contact` (slots of the last build in contact, their spheres already
-// renumbered to the current layout) into `current`, which is sorted by `key`, and marks them in
-// `touching` (one flag per slot of `current`).
+// renumbered to the current layout) to the slots of `current`, which is sorted by `key`: sets
+// `springs` and `touching` (one each per slot of `current`).
 template <class Key>
-void carry_springs(std::vector<ContactSlot> in_contact, std::vector<ContactSlot>& current,
-                   std::vector<std::uint8_t>& touching, Key key) {
+void carry_springs(std::vector<ContactInForce> in_contact, const std::vector<ContactSlot>& current,
+                   std::vector<Eigen::Vector3d>& springs, std::vector<std::uint8_t>& touching, Key key) {
   std::sort(in_contact.begin(), in_contact.end(),
-            [&](const ContactSlot& l, const ContactSlot& r) { return key(l) < key(r); });
+            [&](const ContactInForce& l, const ContactInForce& r) { return key(l.slot) < key(r.slot); });
+  springs.assign(current.size(), Eigen::Vector3d::Zero());
   touching.assign(current.size(), 0);
   std::size_t p = 0;
   for (std::size_t i = 0; i < current.size(); ++i) {
-    while (p < in_contact.size() && key(in_contact[p]) < key(current[i])) ++p;
-    if (p < in_contact.size() && key(in_contact[p]) == key(current[i])) {
-      current[i].tangential_spring = in_contact[p].tangential_spring;
+    while (p < in_contact.size() && key(in_contact[p].slot) < key(current[i])) ++p;
+    if (p < in_contact.size() && key(in_contact[p].slot) == key(current[i])) {
+      springs[i] = in_contact[p].spring;
       touching[i] = 1;
     }
   }
@@ -101,8 +102,9 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   // slots and what they output are released before the new ones are made (a run's peak memory is
   // a rebuild's; issue 17's target is bytes per sphere).
   build.last_pair_count = data.pairs.size();
-  build.touching_pairs = touching_slots(data.pairs, data.pair_touching);
+  build.touching_pairs = contacts_in_force(data.pairs, data.pair_spring, data.pair_touching);
   release(data.pairs);
+  release(data.pair_spring);
   release(data.pair_touching);
   release(data.pair_force);
   release(data.pair_point);
@@ -159,7 +161,7 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
       std::copy(build.thread_rows[t].begin(), build.thread_rows[t].end(),
                 others.begin() + row_start[static_cast<std::size_t>(build.thread_first[t])]);
   release(build.thread_rows);
-  std::vector<ContactSlot> touching_pairs = std::move(build.touching_pairs);
+  std::vector<ContactInForce> touching_pairs = std::move(build.touching_pairs);
   build = NeighbourBuild{};
   std::vector<ContactSlot> pairs;
   pairs.reserve(others.size());
@@ -167,14 +169,14 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
     const auto sphere = static_cast<std::int32_t>(a);
     for (std::int32_t k = row_start[a]; k < row_start[a + 1]; ++k) {
       const std::int32_t b = others[static_cast<std::size_t>(k)];
-      pairs.push_back(data.sphere_id[a] < data.sphere_id[static_cast<std::size_t>(b)] ? new_slot(sphere, b)
-                                                                                      : new_slot(b, sphere));
+      pairs.push_back(data.sphere_id[a] < data.sphere_id[static_cast<std::size_t>(b)] ? ContactSlot{sphere, b}
+                                                                                      : ContactSlot{b, sphere});
     }
   }
   release(others);
   release(row_start);
   auto pair_key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
-  carry_springs(std::move(touching_pairs), pairs, data.pair_touching, pair_key);
+  carry_springs(std::move(touching_pairs), pairs, data.pair_spring, data.pair_touching, pair_key);
   data.pairs = std::move(pairs);
   data.pair_force.assign(data.pairs.size(), Eigen::Vector3d::Zero());
   data.pair_point.assign(data.pairs.size(), Eigen::Vector3d::Zero());
@@ -203,7 +205,8 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
               data.sphere_pair_entries.begin() + data.sphere_pair_start[s + 1],
               [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
 
-  std::vector<ContactSlot> touching_walls = touching_slots(data.wall_contacts, data.wall_contact_touching);
+  std::vector<ContactInForce> touching_walls =
+      contacts_in_force(data.wall_contacts, data.wall_contact_spring, data.wall_contact_touching);
   std::vector<ContactSlot> wall_contacts;
   wall_contacts.reserve(data.wall_contacts.size() + data.wall_contacts.size() / 8 + 16);
   release(data.wall_contacts);
@@ -213,13 +216,15 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
       for (std::size_t w = 0; w < static_cast<std::size_t>(model.wall_count()); ++w) {
         if (wall_candidate(model.wall_geometry[w], data.sphere_position[s] - data.wall_point[w],
                            data.sphere_radius[s] + model.skin))
-          wall_contacts.push_back(new_slot(static_cast<std::int32_t>(w), static_cast<std::int32_t>(s)));
+          wall_contacts.push_back({static_cast<std::int32_t>(w), static_cast<std::int32_t>(s)});
       }
       data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());
     }
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
-    carry_springs(std::move(touching_walls), wall_contacts, data.wall_contact_touching, wall_key);
+    carry_springs(std::move(touching_walls), wall_contacts, data.wall_contact_spring, data.wall_contact_touching,
+                  wall_key);
   } else {
+    data.wall_contact_spring.clear();
     data.wall_contact_touching.clear();
   }
   data.wall_contacts = std::move(wall_contacts);

@@ -29,10 +29,16 @@ struct CellGrid {
   std::int64_t cell_of(const Eigen::Vector3d& x) const;
 };
 
+// A slot of the last build in contact, with its spring: the springs outlive a rebuild.
+struct ContactInForce {
+  ContactSlot slot;
+  Eigen::Vector3d spring;  // m
+};
+
 // What one build hands from part to part; empty between builds.
 struct NeighbourBuild {
   CellGrid grid;
-  std::vector<ContactSlot> touching_pairs;  // the last build's slots in contact: their springs
+  std::vector<ContactInForce> touching_pairs;  // the last build's slots in contact
   std::size_t last_pair_count = 0;
   std::vector<std::int32_t> row_count;                 // [sphere_count + 1]: candidates of sphere a at a + 1
   std::vector<std::vector<std::int32_t>> thread_rows;  // [team]: each thread's rows, in sphere order
