@@ -23,9 +23,9 @@ TEST(CriticalStep, TheComplianceBoundHoldsAndIsTight) {
     Eigen::Vector3d p(unit(random), unit(random), unit(random));
     Eigen::Vector3d inverse_inertia(std::pow(10.0, decades(random)), std::pow(10.0, decades(random)),
                                     std::pow(10.0, decades(random)));
-    if (i % 4 == 1) p[i % 3] = 0.0;                                         // in a principal plane
-    if (i % 4 == 2) p = p.x() * Eigen::Vector3d::Unit(i % 3);              // on a principal axis
-    if (i % 8 == 3) inverse_inertia.setConstant(inverse_inertia.x());      // a sphere's moments
+    if (i % 4 == 1) p[i % 3] = 0.0;                                                   // in a principal plane
+    if (i % 4 == 2) p = p.x() * Eigen::Vector3d::Unit(i % 3);                         // on a principal axis
+    if (i % 8 == 3) inverse_inertia.setConstant(inverse_inertia.x());                 // a sphere's moments
     if (i % 8 == 7) inverse_inertia[(i / 8) % 3] = inverse_inertia[(i / 8 + 1) % 3];  // two equal
     degenerate += i % 4 != 0;
     p *= std::pow(10.0, decades(random));

@@ -154,7 +154,8 @@ void print_memory_breakdown(const DemEngine& engine) {
       {"pair outputs", held_bytes(d.pair_force) + held_bytes(d.pair_point)},
       {"pair CSR", held_bytes(d.sphere_pair_start) + held_bytes(d.sphere_pair_entries)},
       {"wall contacts", held_bytes(d.wall_contacts) + held_bytes(d.wall_contact_force) +
-                            held_bytes(d.wall_contact_point) + held_bytes(d.wall_contact_spring) + held_bytes(d.wall_contact_touching) + held_bytes(d.sphere_wall_start) +
+                            held_bytes(d.wall_contact_point) + held_bytes(d.wall_contact_spring) +
+                            held_bytes(d.wall_contact_touching) + held_bytes(d.sphere_wall_start) +
                             held_bytes(d.wall_sum_order)}};
   std::size_t total = 0;
   for (const auto& [name, bytes] : groups) {

@@ -64,8 +64,8 @@ double rotational_compliance(const Eigen::Vector3d& p, const Eigen::Vector3d& in
 double rotational_compliance_bound(const Eigen::Vector3d& p, const Eigen::Vector3d& inverse_inertia) {
   const Eigen::Vector3d squared = p.cwiseProduct(p);
   const Eigen::Vector3d& d = inverse_inertia;
-  const double trace = d.x() * (squared.y() + squared.z()) + d.y() * (squared.x() + squared.z()) +
-                       d.z() * (squared.x() + squared.y());
+  const double trace =
+      d.x() * (squared.y() + squared.z()) + d.y() * (squared.x() + squared.z()) + d.z() * (squared.x() + squared.y());
   const double minors = (squared.x() + squared.y() + squared.z()) *
                         (d.x() * d.y() * squared.z() + d.x() * d.z() * squared.y() + d.y() * d.z() * squared.x());
   return 0.5 * (trace + std::sqrt(std::max(0.0, trace * trace - 4.0 * minors))) + 1e-6 * trace;

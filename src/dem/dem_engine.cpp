@@ -12,8 +12,8 @@
 #include "dem/contact_law.h"
 #include "dem/neighbour_list.h"
 #include "dem/rigid_body_integrator.h"
-#include "dem/sphere_placement.h"
 #include "dem/spatial_order.h"
+#include "dem/sphere_placement.h"
 
 namespace shearbox::dem {
 namespace {
@@ -489,7 +489,9 @@ protocol::StepFaults DemEngine::faults() const {
     for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
       const ContactSlot& slot = data_.pairs[p];
       ContactGeometry geometry;
-      if (!pair_contact_geometry(data_, data_.sphere_position, slot.a, slot.b, geometry) || geometry.overlap_ratio() < 1.0) continue;
+      if (!pair_contact_geometry(data_, data_.sphere_position, slot.a, slot.b, geometry) ||
+          geometry.overlap_ratio() < 1.0)
+        continue;
       std::ostringstream what;
       what << "contact of sphere " << sphere(slot.a) << " (body " << body(slot.a) << ") and sphere " << sphere(slot.b)
            << " (body " << body(slot.b) << ") overlaps by " << geometry.overlap_ratio()
@@ -502,7 +504,8 @@ protocol::StepFaults DemEngine::faults() const {
     for (const std::int32_t c : data_.wall_sum_order) {
       const ContactSlot& slot = data_.wall_contacts[c];
       ContactGeometry geometry;
-      if (!data_.wall_contact_touching[c] || !wall_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry) ||
+      if (!data_.wall_contact_touching[c] ||
+          !wall_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry) ||
           geometry.overlap_ratio() < 1.0)
         continue;
       std::ostringstream what;
@@ -612,11 +615,13 @@ protocol::ContactStatistics DemEngine::contact_statistics() const {
 void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
   ContactGeometry geometry;
   for (std::size_t p = 0; p < data_.pairs.size(); ++p)
-    if (data_.pair_touching[p] && pair_contact_geometry(data_, data_.sphere_position, data_.pairs[p].a, data_.pairs[p].b, geometry))
+    if (data_.pair_touching[p] &&
+        pair_contact_geometry(data_, data_.sphere_position, data_.pairs[p].a, data_.pairs[p].b, geometry))
       ratios.push_back(geometry.overlap_ratio());
   for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c)
     if (data_.wall_contact_touching[c] &&
-        wall_contact_geometry(laid_out_, data_, data_.sphere_position, data_.wall_contacts[c].a, data_.wall_contacts[c].b, geometry))
+        wall_contact_geometry(laid_out_, data_, data_.sphere_position, data_.wall_contacts[c].a,
+                              data_.wall_contacts[c].b, geometry))
       ratios.push_back(geometry.overlap_ratio());
 }
 
@@ -671,7 +676,8 @@ double DemEngine::elastic_energy() const {
   }
   for (const std::int32_t c : data_.wall_sum_order) {
     const ContactSlot& slot = data_.wall_contacts[c];
-    if (data_.wall_contact_touching[c] && wall_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry))
+    if (data_.wall_contact_touching[c] &&
+        wall_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry))
       add(laid_out_.contacts(laid_out_.wall_material[slot.a], laid_out_.sphere_material[slot.b]), 0.0,
           data_.sphere_radius[slot.b], geometry, true);
   }

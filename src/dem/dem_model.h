@@ -136,17 +136,17 @@ struct DemData {
   // [wall_contacts]: the wall slots in input order of their spheres (then wall), the order of the
   // walls' force sums whatever the layout.
   std::vector<std::int32_t> wall_sum_order;
-  // Whether each slot touches, and what it contributes (zero when not touching): apart from the
-  // slots so that the gather reads only these compact arrays. A body's torque is not stored but
-  // made by the gather from the force and the contact point, (point - centre of mass) x force:
-  // the arithmetic the force loop did when it stored torques, 24 bytes a slot less to hold and
-  // to stream. [pairs]:
+  // Each slot's spring, whether it touches, and what it contributes (zero when not touching):
+  // apart from the slots, so that a candidate out of contact reads none of them and the gather
+  // reads only the compact outputs. A body's torque is not stored but made by the gather from the
+  // force and the contact point, (point - centre of mass) x force: the arithmetic the force loop
+  // did when it stored torques, 24 bytes a slot less to hold and to stream. [pairs]:
   std::vector<Eigen::Vector3d> pair_spring;  // m, xi, in the tangent plane; zero out of contact
   std::vector<std::uint8_t> pair_touching;   // 1 in contact (bytes, not vector<bool>: threads write them)
   std::vector<Eigen::Vector3d> pair_force;   // N, on sphere b (sphere a gets minus this)
   std::vector<Eigen::Vector3d> pair_point;   // m, the contact point, space frame
   // [wall_contacts]:
-  std::vector<Eigen::Vector3d> wall_contact_spring;
+  std::vector<Eigen::Vector3d> wall_contact_spring;  // m
   std::vector<std::uint8_t> wall_contact_touching;
   std::vector<Eigen::Vector3d> wall_contact_force;  // N, on the sphere (the wall gets minus this)
   std::vector<Eigen::Vector3d> wall_contact_point;  // m, space frame

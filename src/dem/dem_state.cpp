@@ -22,8 +22,8 @@
 #include "dem/contact_geometry.h"
 #include "dem/dem_engine.h"
 #include "dem/neighbour_list.h"
-#include "dem/sphere_placement.h"
 #include "dem/spatial_order.h"
+#include "dem/sphere_placement.h"
 
 namespace shearbox::dem {
 namespace {
@@ -129,7 +129,7 @@ ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
   ContactGeometry geometry;
   // The spheres where a restored engine places them: from the bodies and the sizes now (the
   // growth stage's hook may have set new sizes after the step placed the spheres).
-  std::vector<Eigen::Vector3d> placed;
+  std::vector<Eigen::Vector3d> placed(static_cast<std::size_t>(model.sphere_count()));
   place_spheres(model, data, placed);
   for (const std::int32_t p : touching_pairs_in_input_order(data)) {
     const auto pair = static_cast<std::size_t>(p);
@@ -231,7 +231,8 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
     data.pair_touching[p] = 1;
     data.pair_spring[p] = c.pair_spring[i];
     data.pair_force[p] = c.pair_force[i];
-    if (pair_contact_geometry(data, data.sphere_position, slot_a, slot_b, geometry)) data.pair_point[p] = geometry.point;
+    if (pair_contact_geometry(data, data.sphere_position, slot_a, slot_b, geometry))
+      data.pair_point[p] = geometry.point;
   }
   for (std::size_t i = 0; i < c.wall_contact_spring.size(); ++i) {
     const std::pair named{c.wall_contact_ends[2 * i], c.wall_contact_ends[2 * i + 1]};
@@ -241,7 +242,8 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
     data.wall_contact_touching[w] = 1;
     data.wall_contact_spring[w] = c.wall_contact_spring[i];
     data.wall_contact_force[w] = c.wall_contact_force[i];
-    if (wall_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry)) data.wall_contact_point[w] = geometry.point;
+    if (wall_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry))
+      data.wall_contact_point[w] = geometry.point;
   }
 }
 

@@ -9,8 +9,9 @@
 
 namespace shearbox::dem {
 
-// Every sphere's position from its body's position and R(q) in `data` into `positions` (sized to
-// the spheres): an `omp for` shared by a team, or one thread's loop outside a parallel region.
+// Every sphere's position from its body's position and R(q) in `data` into `positions`, which the
+// caller sizes to the spheres: an `omp for` shared by a team, or one thread's loop outside a
+// parallel region.
 // The drift places its bodies' spheres with the same expressions, so the positions are those
 // of the step (DemEngine::kick_drift).
 void place_spheres(const DemModel& model, const DemData& data, std::vector<Eigen::Vector3d>& positions);
