@@ -1,7 +1,7 @@
 // The DEM engine's state blob (src/dem/dem_state.cpp, core/state_fields.h): a restored engine
 // continues bit for bit, mid-growth included; the size scale is data, not a rewrite of the
 // model; a blob of another engine, another version or another world is refused naming what
-// differs; the blob's JSON form reads back bit for bit.
+// differs; the blob's JSON form reads back bit for bit; a committed packing saves back its own blob.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,9 +10,11 @@
 #include <string>
 
 #include "dem_test_worlds.h"
+#include "protocol/direct_shear_setup.h"
 #include "scene/engine_state_json.h"
 #include "scene/packing_state.h"
 #include "scene/scene_error.h"
+#include "scene/scene_parser.h"
 
 namespace shearbox::dem {
 namespace {
@@ -142,6 +144,22 @@ TEST(DemState, TheBlobsJsonReadsBackBitForBit) {
   scene::read_engine_state(scene::ValueReader(&broken, "/engine", broken_issues));
   ASSERT_FALSE(broken_issues.empty());
   EXPECT_EQ(broken_issues.issues()[0].pointer, "/engine/integers/steps");
+}
+
+// A committed packing (results/compare/quick: saved after loading by the engine of 16 December,
+// whose slots stored their overlaps and torques) restores into today's engine, which derives
+// those fields instead, and saves back the same blob bit for bit: the derived overlaps and
+// torques are the ones the force loop stored.
+TEST(DemState, ACommittedPackingSavesBackItsOwnBlob) {
+  const scene::SceneSpec scene = scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/quick.json");
+  const scene::PackingState packing =
+      scene::load_packing_state(SHEARBOX_SOURCE_DIR "/results/compare/quick/packing.json");
+  ASSERT_TRUE(packing.engine.has_value());
+  const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, &packing);
+  DemEngine engine(world.built.world, scene.numerics.dem);
+  engine.restore_state(*packing.engine);
+  ASSERT_GT(engine.contact_statistics().contact_count, 100) << "a loaded packing has contacts";
+  EXPECT_EQ(engine.save_state(), *packing.engine);
 }
 
 // A state file of the previous format (version 1: the DEM's fixed layout) is refused naming the
