@@ -19,6 +19,7 @@ struct ContactGeometry {
   Eigen::Vector3d normal;  // unit, from side a to side b (a wall contact: from the wall to the sphere)
   double overlap;          // m, > 0
   double smaller_radius;   // m (a wall contact: the sphere's radius)
+  double effective_radius; // R* = r_a r_b / (r_a + r_b), m (a wall contact: the sphere's radius)
   Eigen::Vector3d point;   // m, space frame: mid-way through the overlap
   double overlap_ratio() const { return overlap / smaller_radius; }
 };
@@ -39,6 +40,7 @@ struct ContactGeometry {
   geometry.normal = between / distance;
   geometry.overlap = reach - distance;
   geometry.smaller_radius = std::min(radius_a, radius_b);
+  geometry.effective_radius = radius_a * radius_b / reach;
   geometry.point = sphere_position[a] + (radius_a - 0.5 * geometry.overlap) * geometry.normal;
   return true;
 }
@@ -55,6 +57,7 @@ struct ContactGeometry {
   geometry.normal = proximity.normal;
   geometry.overlap = radius - proximity.distance;
   geometry.smaller_radius = radius;
+  geometry.effective_radius = radius;
   geometry.point = sphere_position[sphere] - (radius - 0.5 * geometry.overlap) * geometry.normal;
   return true;
 }

@@ -89,9 +89,7 @@ void pair_forces(const DemModel& model, DemData& data) {
     ContactKinematics k;
     k.normal = geometry.normal;
     k.overlap = geometry.overlap;
-    const double radius_a = data.sphere_radius[slot.a];
-    const double radius_b = data.sphere_radius[slot.b];
-    k.effective_radius = radius_a * radius_b / (radius_a + radius_b);
+    k.effective_radius = geometry.effective_radius;
     k.smaller_radius = geometry.smaller_radius;
     const std::int32_t body_a = model.sphere_body[slot.a];
     const std::int32_t body_b = model.sphere_body[slot.b];
@@ -136,7 +134,7 @@ void wall_forces(const DemModel& model, DemData& data) {
     ContactKinematics k;
     k.normal = geometry.normal;
     k.overlap = geometry.overlap;
-    k.effective_radius = geometry.smaller_radius;
+    k.effective_radius = geometry.effective_radius;
     k.smaller_radius = geometry.smaller_radius;
     const std::int32_t body = model.sphere_body[sphere];
     k.effective_mass = model.body_mass[body];
@@ -404,10 +402,7 @@ void DemEngine::kick_drift() {
       }
       const std::int32_t first_sphere = laid_out_.body_first_sphere[b];
       for (std::int32_t s = first_sphere; s < first_sphere + laid_out_.body_sphere_count[b]; ++s) {
-        if constexpr (kClumps)
-          data_.sphere_position[s] = data_.position[b] + data_.rotation[b] * data_.sphere_offset[s];
-        else
-          data_.sphere_position[s] = data_.position[b];
+        data_.sphere_position[s] = placed_sphere<kClumps>(data_, b, s);
         const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
         if (move_squared > largest[1]) {
           largest[1] = std::min(move_squared, largest[0]);
@@ -656,11 +651,10 @@ double DemEngine::elastic_energy() const {
   double energy = 0.0;
   // The overlap as the force loop had it, through its ratio to the smaller radius (as the slots
   // stored it when they did: the same sum, bit for bit).
-  auto add = [&](const ContactParameters& parameters, double radius_a, double radius_b, const ContactGeometry& geometry,
-                 bool with_wall) {
+  auto add = [&](const ContactParameters& parameters, const ContactGeometry& geometry) {
     ContactKinematics k{};
-    k.smaller_radius = with_wall ? radius_b : std::min(radius_a, radius_b);
-    k.effective_radius = with_wall ? radius_b : radius_a * radius_b / (radius_a + radius_b);
+    k.smaller_radius = geometry.smaller_radius;
+    k.effective_radius = geometry.effective_radius;
     k.overlap = geometry.overlap_ratio() * k.smaller_radius;
     energy += laid_out_.contact_law == scene::ContactLaw::hertz_mindlin
                   ? normal_elastic_energy<scene::ContactLaw::hertz_mindlin>(parameters, k, laid_out_.reference_overlap)
@@ -671,15 +665,13 @@ double DemEngine::elastic_energy() const {
   for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
     const ContactSlot& slot = data_.pairs[p];
     if (!pair_contact_geometry(data_, data_.sphere_position, slot.a, slot.b, geometry)) continue;
-    add(laid_out_.contacts(laid_out_.sphere_material[slot.a], laid_out_.sphere_material[slot.b]),
-        data_.sphere_radius[slot.a], data_.sphere_radius[slot.b], geometry, false);
+    add(laid_out_.contacts(laid_out_.sphere_material[slot.a], laid_out_.sphere_material[slot.b]), geometry);
   }
   for (const std::int32_t c : data_.wall_sum_order) {
     const ContactSlot& slot = data_.wall_contacts[c];
     if (data_.wall_contact_touching[c] &&
         wall_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry))
-      add(laid_out_.contacts(laid_out_.wall_material[slot.a], laid_out_.sphere_material[slot.b]), 0.0,
-          data_.sphere_radius[slot.b], geometry, true);
+      add(laid_out_.contacts(laid_out_.wall_material[slot.a], laid_out_.sphere_material[slot.b]), geometry);
   }
   return energy;
 }
