@@ -300,8 +300,7 @@ protocol::WorldDefinition small_world() {
 protocol::WorldDefinition scaled(protocol::WorldDefinition world, double alpha) {
   const double root = std::sqrt(alpha);
   for (auto& body : world.bodies) {
-    for (auto& offset : body.sphere_offsets) offset *= alpha;
-    for (auto& radius : body.sphere_radii) radius *= alpha;
+    body.scale *= alpha;
     body.mass *= alpha * alpha * alpha;
     body.principal_moments *= alpha * alpha * alpha * alpha * alpha;
     body.position *= alpha;

@@ -156,8 +156,7 @@ protocol::WorldDefinition scaled(protocol::WorldDefinition world) {
   world.gravity *= kLength / (kTime * kTime);
   for (auto& m : world.materials) m.youngs_modulus *= (kLength / kTime) * (kLength / kTime);
   for (auto& b : world.bodies) {
-    for (auto& offset : b.sphere_offsets) offset *= kLength;
-    for (auto& radius : b.sphere_radii) radius *= kLength;
+    b.scale *= kLength;  // exact: a power of two
     b.mass *= kLength * kLength * kLength;
     b.principal_moments *= kLength * kLength * kLength * kLength * kLength;
     b.position *= kLength;

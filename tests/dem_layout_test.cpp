@@ -86,9 +86,9 @@ TEST(DemLayout, StoresBodiesAlongTheCurveAndShowsThemInInputOrder) {
   engine.collect_spheres(spheres);
   std::size_t s = 0;
   for (std::size_t b = 0; b < world.bodies.size(); ++b)
-    for (std::size_t k = 0; k < world.bodies[b].sphere_radii.size(); ++k, ++s) {
+    for (std::size_t k = 0; k < world.bodies[b].sphere_count(); ++k, ++s) {
       ASSERT_EQ(spheres[s].body, static_cast<std::int32_t>(b)) << "sphere " << s;
-      ASSERT_EQ(spheres[s].radius, world.bodies[b].sphere_radii[k]) << "sphere " << s;
+      ASSERT_EQ(spheres[s].radius, world.bodies[b].sphere_radius(k)) << "sphere " << s;
     }
   EXPECT_EQ(s, spheres.size());
 }
@@ -132,7 +132,7 @@ TEST(DemLayout, AFaultNamesTheBodyByItsInputIndex) {
   ASSERT_GT(pushed, 0) << "a fault of body 0 would also be the first in slot order";
   // Over a step of dt, F dt^2 / m = 1000 smallest radii: a runaway in the first kick.
   const auto body = static_cast<std::size_t>(pushed);
-  const double radius = *std::min_element(world.bodies[body].sphere_radii.begin(), world.bodies[body].sphere_radii.end());
+  const double radius = world.bodies[body].smallest_sphere_radius();
   const double dt = engine.time_step();
   engine.set_external_force(pushed, Eigen::Vector3d(1000.0 * radius * world.bodies[body].mass / (dt * dt), 0.0, 0.0));
   const protocol::StepFaults faults = engine.step(3);

@@ -78,7 +78,8 @@ TEST(DemState, TheSizeScaleIsDataAndLeavesTheModelAlone) {
   const std::vector<double> defined = engine.model().sphere_radius;
   // model() is in input order (a copy made from the laid-out model): the world's radii, in order.
   std::vector<double> world_radii;
-  for (const auto& body : world.bodies) world_radii.insert(world_radii.end(), body.sphere_radii.begin(), body.sphere_radii.end());
+  for (const auto& body : world.bodies)
+    for (std::size_t s = 0; s < body.sphere_count(); ++s) world_radii.push_back(body.sphere_radius(s));
   EXPECT_EQ(defined, world_radii);
   engine.set_size_scale(0.5);
   engine.step(10);

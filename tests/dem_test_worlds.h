@@ -66,8 +66,7 @@ inline double sphere_mass(double radius, double density) {
 inline protocol::BodyDefinition sphere(double radius, double density, int material, const Eigen::Vector3d& position,
                                        const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero()) {
   protocol::BodyDefinition body;
-  body.sphere_offsets = {Eigen::Vector3d::Zero()};
-  body.sphere_radii = {radius};
+  body.set_spheres({Eigen::Vector3d::Zero()}, {radius});
   body.material = material;
   body.mass = sphere_mass(radius, density);
   body.principal_moments = Eigen::Vector3d::Constant(0.4 * body.mass * radius * radius);
@@ -111,8 +110,7 @@ inline protocol::BodyDefinition clump(const scene::ClumpTemplate& t, double diam
   const clump::ClumpShape shape =
       clump::make_clump_shape(t, diameter, density, method, smallest * diameter / voxels_per_diameter);
   protocol::BodyDefinition body;
-  body.sphere_offsets = shape.body_offsets;
-  body.sphere_radii = shape.radii;
+  body.set_spheres(shape.body_offsets, shape.radii);
   body.material = material;
   body.mass = shape.mass_properties.mass;
   body.principal_moments = shape.mass_properties.principal_moments;
@@ -171,10 +169,10 @@ inline void add_lattice(std::vector<protocol::BodyDefinition>& bodies,
         const protocol::BodyDefinition& kind = kinds[next++ % kinds.size()];
         protocol::BodyDefinition body =
             placed(kind, site, o.random_turns ? random_turn(random) : Eigen::Quaterniond::Identity());
-        if (kind.sphere_radii.size() == 1) {
+        if (kind.sphere_count() == 1) {
           // Polydisperse spheres: the same density, radius x [0.8, 1.2].
           const double factor = random.uniform(0.8, 1.2);
-          body.sphere_radii[0] *= factor;
+          body.set_spheres({body.sphere_offset(0)}, {body.sphere_radius(0) * factor});
           body.mass *= factor * factor * factor;
           body.principal_moments *= factor * factor * factor * factor * factor;
         }

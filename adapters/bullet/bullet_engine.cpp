@@ -382,12 +382,12 @@ std::vector<SoftContactCheck> BulletEngine::Impl::check_soft_contacts(const prot
     const auto material = static_cast<std::size_t>(def.material);
     const Eigen::Vector3d inverse_inertia = (def.principal_moments / m.units.inertia()).cwiseInverse();
     const Impl::PairConstants& self = m.pair(def.material, def.material);
-    for (std::size_t s = 0; s < def.sphere_radii.size(); ++s) {
-      const Eigen::Vector3d c = def.sphere_offsets[s] / m.units.length;
+    for (std::size_t s = 0; s < def.sphere_count(); ++s) {
+      const Eigen::Vector3d c = def.sphere_offset(s) / m.units.length;
       Eigen::Matrix3d cross;
       cross << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
       const Eigen::Matrix3d lever = cross.transpose() * inverse_inertia.asDiagonal() * cross;
-      const StiffestSphere candidate{def.sphere_radii[s] / m.units.length,
+      const StiffestSphere candidate{def.sphere_radius(s) / m.units.length,
                                      m.units.mass / def.mass + Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(lever).eigenvalues().maxCoeff(),
                                      true, stiffest[material].bodies};
       if (!stiffest[material].present || omega_squared_on_plane(candidate, self) > omega_squared_on_plane(stiffest[material], self))
@@ -487,7 +487,7 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
   // ---- units: D = median sphere diameter, sqrt(D/g), rho D^3 ----
   std::vector<double> diameters;
   for (const auto& body : world.bodies)
-    for (const double r : body.sphere_radii) diameters.push_back(2.0 * r);
+    for (std::size_t s = 0; s < body.sphere_count(); ++s) diameters.push_back(2.0 * body.sphere_radius(s));
   std::sort(diameters.begin(), diameters.end());
   const std::size_t n = diameters.size();
   const double median = n % 2 == 1 ? diameters[n / 2] : 0.5 * (diameters[n / 2 - 1] + diameters[n / 2]);
@@ -558,7 +558,7 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
   m.external_force.assign(body_count, Eigen::Vector3d::Zero());
   for (std::size_t b = 0; b < body_count; ++b) {
     const protocol::BodyDefinition& def = world.bodies[b];
-    if (def.sphere_radii.empty() || def.sphere_radii.size() != def.sphere_offsets.size())
+    if (!def.shape || def.shape->sphere_radii.empty() || def.sphere_count() != def.shape->sphere_offsets.size())
       throw std::invalid_argument("body " + std::to_string(b) + ": needs as many sphere offsets as radii (at least one)");
     if (!(def.mass > 0.0)) throw std::invalid_argument("body " + std::to_string(b) + ": mass must be > 0");
     std::vector<btSphereShape*> children;
@@ -567,16 +567,16 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
     btCollisionShape* shape = nullptr;
     btCompoundShape* compound = nullptr;
     double smallest = std::numeric_limits<double>::infinity();
-    for (std::size_t s = 0; s < def.sphere_radii.size(); ++s) {
-      const double r = def.sphere_radii[s] / m.units.length;
+    for (std::size_t s = 0; s < def.sphere_count(); ++s) {
+      const double r = def.sphere_radius(s) / m.units.length;
       auto sphere = std::make_unique<btSphereShape>(bt(r));
       children.push_back(sphere.get());
       radii.push_back(r);
-      offsets.push_back(to_bt(def.sphere_offsets[s], m.units.length));
-      smallest = std::min(smallest, def.sphere_radii[s]);
+      offsets.push_back(to_bt(def.sphere_offset(s), m.units.length));
+      smallest = std::min(smallest, def.sphere_radius(s));
       m.shapes.push_back(std::move(sphere));
     }
-    if (children.size() == 1 && def.sphere_offsets[0].isZero()) {
+    if (children.size() == 1 && def.sphere_offset(0).isZero()) {
       shape = children[0];
     } else {
       // Children at the body-frame offsets: the compound's frame is the principal frame.
@@ -617,7 +617,7 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
     m.defined_offset.push_back(std::move(offsets));
     m.body_mass.push_back(mass);
     m.smallest_radius.push_back(smallest);
-    m.sphere_total += static_cast<std::int64_t>(def.sphere_radii.size());
+    m.sphere_total += static_cast<std::int64_t>(def.sphere_count());
   }
 
   // ---- walls: planes as btStaticPlaneShape, panels as thin boxes behind their face ----

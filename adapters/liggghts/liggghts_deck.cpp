@@ -136,22 +136,20 @@ LiggghtsDeck write_liggghts_deck(const scene::SceneSpec& scene, const protocol::
   std::string templates, distribution;
   double mean_body_mass = 0.0;
   for (std::size_t k = 0; k < bins.size(); ++k) {
-    protocol::BodyOrigin origin;
     const protocol::BodyDefinition body = factory.make(population.template_name, bins[k].diameter, particle_type - 1,
-                                                       density, Eigen::Vector3d::Zero(),
-                                                       Eigen::Quaterniond::Identity(), origin);
-    deck.spheres_per_body = static_cast<std::int64_t>(body.sphere_radii.size());
+                                                       density, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
+    deck.spheres_per_body = static_cast<std::int64_t>(body.sphere_count());
     std::string spheres;
-    for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
-      spheres += fmt::format(" {:.17g} {:.17g} {:.17g} {:.17g}", body.sphere_offsets[s].x(), body.sphere_offsets[s].y(),
-                             body.sphere_offsets[s].z(), body.sphere_radii[s]);
-      smallest_radius = std::min(smallest_radius, body.sphere_radii[s]);
+    for (std::size_t s = 0; s < body.sphere_count(); ++s) {
+      spheres += fmt::format(" {:.17g} {:.17g} {:.17g} {:.17g}", body.sphere_offset(s).x(), body.sphere_offset(s).y(),
+                             body.sphere_offset(s).z(), body.sphere_radius(s));
+      smallest_radius = std::min(smallest_radius, body.sphere_radius(s));
     }
     const Eigen::Vector3d& I = body.principal_moments;
     templates += fmt::format(
         "fix template{} all particletemplate/multisphere {} atom_type {} density constant {:.17g} nspheres {} "
         "ntry 1000000 spheres{} type {} mass {:.17g} inertia_tensor {:.17g} 0 0 {:.17g} 0 {:.17g} use_density\n",
-        k + 1, prime_seed(scene.seed, static_cast<int>(k) + 1), particle_type, density, body.sphere_radii.size(),
+        k + 1, prime_seed(scene.seed, static_cast<int>(k) + 1), particle_type, density, body.sphere_count(),
         spheres, k + 1, body.mass, I.x(), I.y(), I.z());
     distribution += fmt::format(" template{} {:.17g}", k + 1, bins[k].mass_fraction);
     mean_body_mass += body.mass / static_cast<double>(bins.size());  // equal numbers per bin

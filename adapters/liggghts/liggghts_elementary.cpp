@@ -48,7 +48,7 @@ std::string sphere_atoms(const protocol::WorldDefinition& world) {
   std::string s;
   for (std::size_t b = 0; b < world.bodies.size(); ++b) {
     const protocol::BodyDefinition& body = world.bodies[b];
-    const double r = body.sphere_radii.front();
+    const double r = body.sphere_radius(0);
     const std::size_t id = b + 1;
     s += fmt::format("create_atoms {} single {} units box\n", body.material + 1, vector_text(body.position));
     s += fmt::format("set atom {} diameter {:.17g}\nset atom {} density {:.17g}\n", id, 2.0 * r, id,
@@ -72,9 +72,9 @@ std::string clump_body(const protocol::WorldDefinition& world) {
   const Eigen::Matrix3d rotation = body.orientation.normalized().toRotationMatrix();
   const Eigen::Matrix3d inertia = rotation * body.principal_moments.asDiagonal() * rotation.transpose();
   std::string spheres;
-  for (std::size_t s = 0; s < body.sphere_radii.size(); ++s)
-    spheres += fmt::format(" {} {:.17g}", vector_text(rotation * body.sphere_offsets[s]), body.sphere_radii[s]);
-  const double smallest = *std::min_element(body.sphere_radii.begin(), body.sphere_radii.end());
+  for (std::size_t s = 0; s < body.sphere_count(); ++s)
+    spheres += fmt::format(" {} {:.17g}", vector_text(rotation * body.sphere_offset(s)), body.sphere_radius(s));
+  const double smallest = body.smallest_sphere_radius();
   const double density = world.materials[static_cast<std::size_t>(body.material)].density;
   const Eigen::Vector3d centre = body.position + Eigen::Vector3d(0.0, 0.0, kInsertionLift * smallest);
   const double half = kInsertionHalfWidth * smallest;
@@ -86,7 +86,7 @@ std::string clump_body(const protocol::WorldDefinition& world) {
       "fix insert all insert/pack seed {} distributiontemplate distribution insert_every once overlapcheck no "
       "orientation template all_in no particles_in_region 1 region insertion ntry_mc 100000\n"
       "fix bodies all multisphere\n",
-      kTemplateSeed, body.material + 1, density, body.sphere_radii.size(), spheres, body.mass, inertia(0, 0),
+      kTemplateSeed, body.material + 1, density, body.sphere_count(), spheres, body.mass, inertia(0, 0),
       inertia(0, 1), inertia(0, 2), inertia(1, 1), inertia(1, 2), inertia(2, 2), kDistributionSeed,
       centre.x() - half, centre.x() + half, centre.y() - half, centre.y() + half, centre.z() - half,
       centre.z() + half, kInsertionSeed);
@@ -94,7 +94,7 @@ std::string clump_body(const protocol::WorldDefinition& world) {
 
 std::size_t atom_count(const protocol::WorldDefinition& world) {
   std::size_t n = 0;
-  for (const protocol::BodyDefinition& body : world.bodies) n += body.sphere_radii.size();
+  for (const protocol::BodyDefinition& body : world.bodies) n += body.sphere_count();
   return n;
 }
 
@@ -116,18 +116,18 @@ CaseDeck case_deck(const protocol::ElementaryCase& c, const scene::DemNumerics& 
   const core::ContactTable contacts(world.materials, world.interactions, numerics.contact_law);
   const double dt =
       core::chosen_time_step(numerics, core::critical_time_step(world, contacts, numerics.reference_overlap).limit);
-  const bool clump = world.bodies.size() == 1 && world.bodies.front().sphere_radii.size() > 1;
+  const bool clump = world.bodies.size() == 1 && world.bodies.front().sphere_count() > 1;
   for (const protocol::BodyDefinition& body : world.bodies)
-    if (!clump && body.sphere_radii.size() != 1)
+    if (!clump && body.sphere_count() != 1)
       throw std::logic_error("LIGGGHTS elementary decks take single spheres or one clump");
 
   // The domain: the bodies and the planes, with room for the bodies' travel over the case.
   double smallest = std::numeric_limits<double>::infinity(), largest_reach = 0.0, fastest = 0.0;
   Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), high = -low;
   for (const protocol::BodyDefinition& body : world.bodies) {
-    for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
-      smallest = std::min(smallest, body.sphere_radii[s]);
-      largest_reach = std::max(largest_reach, body.sphere_offsets[s].norm() + body.sphere_radii[s]);
+    for (std::size_t s = 0; s < body.sphere_count(); ++s) {
+      smallest = std::min(smallest, body.sphere_radius(s));
+      largest_reach = std::max(largest_reach, body.sphere_offset(s).norm() + body.sphere_radius(s));
     }
     low = low.cwiseMin(body.position);
     high = high.cwiseMax(body.position);
@@ -242,7 +242,7 @@ std::vector<protocol::ElementaryResult> run_liggghts_elementary_cases(const prot
         seen.velocity = {v[0], v[1], v[2]};
         seen.angular_velocity = {v[3], v[4], v[5]};
         // Left the floor: above it and moving away at the end (no gravity: it flies on once it has left).
-        seen.completed = v[6] > c.world.bodies.front().sphere_radii.front() && v[2] > 0.0;
+        seen.completed = v[6] > c.world.bodies.front().sphere_radius(0) && v[2] > 0.0;
         steps = v[7];
       } else if (c.kind == protocol::ElementaryKind::column) {
         const std::vector<double> v = printed_numbers(log, "shearbox-observe", 3);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -30,11 +31,25 @@ struct InteractionDefinition {
   double restitution = 1.0;
 };
 
+// The spheres of a body at scale 1, in its principal (body) frame about its centre of mass, and
+// how the scene names it. The bodies of a clump template share one shape (the template at D = 1)
+// and differ by their scale, so a world of N bodies holds its templates once, not N copies.
+struct ShapeDefinition {
+  std::vector<Eigen::Vector3d> sphere_offsets;  // body frame, from the centre of mass, at scale 1
+  std::vector<double> sphere_radii;             // at scale 1
+  // The clump template ("sphere" for a single sphere; empty for a body given sphere by sphere),
+  // the template frame in the body frame (q_space_from_template = q_body * body_from_template),
+  // and the centre of mass seen from the template origin (template frame, at scale 1).
+  std::string template_name;
+  Eigen::Quaterniond body_from_template = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d centre_of_mass_in_template = Eigen::Vector3d::Zero();
+};
+
 // A rigid body: a sphere, or a clump of spheres given in its principal (body) frame about its
 // centre of mass, with the mass properties computed by src/clump.
 struct BodyDefinition {
-  std::vector<Eigen::Vector3d> sphere_offsets;  // m, body frame, relative to the centre of mass
-  std::vector<double> sphere_radii;             // m
+  std::shared_ptr<const ShapeDefinition> shape;  // shared with the other bodies of its template
+  double scale = 1.0;  // the shape's lengths times this are the body's, m (a template's body: its D)
   int material = 0;
   double mass = 0.0;                                            // kg
   Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero();  // kg m^2
@@ -42,6 +57,25 @@ struct BodyDefinition {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body (principal) -> space
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // m/s
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, space frame
+
+  std::size_t sphere_count() const { return shape->sphere_radii.size(); }
+  // Sphere s, m: the shape's times the scale, the one product every engine and writer takes (so
+  // they agree to the bit; a body of its own spheres has scale 1, which leaves them exact).
+  Eigen::Vector3d sphere_offset(std::size_t s) const { return shape->sphere_offsets[s] * scale; }
+  double sphere_radius(std::size_t s) const { return shape->sphere_radii[s] * scale; }
+  double smallest_sphere_radius() const {
+    double smallest = sphere_radius(0);
+    for (std::size_t s = 1; s < sphere_count(); ++s) smallest = std::min(smallest, sphere_radius(s));
+    return smallest;
+  }
+  // Gives the body spheres of its own (m, body frame), at scale 1: a body given sphere by sphere.
+  void set_spheres(std::vector<Eigen::Vector3d> offsets, std::vector<double> radii) {
+    auto own = std::make_shared<ShapeDefinition>();
+    own->sphere_offsets = std::move(offsets);
+    own->sphere_radii = std::move(radii);
+    shape = std::move(own);
+    scale = 1.0;
+  }
 };
 
 enum class WallShape {

@@ -79,13 +79,13 @@ CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, cons
   const std::vector<Eigen::Vector3d> directions = sample_directions(128);
   for (const protocol::BodyDefinition& body : world.bodies) {
     const Eigen::Vector3d inverse_inertia = body.principal_moments.cwiseInverse();
-    const bool clump = body.sphere_radii.size() > 1;
+    const bool clump = body.sphere_count() > 1;
     double normal_compliance = 0.0;      // largest over the body's contact points, 1/kg
     double tangential_compliance = 0.0;  // 1/kg
     double smallest_radius = std::numeric_limits<double>::infinity();
-    for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
-      const Eigen::Vector3d& centre = body.sphere_offsets[s];
-      const double radius = body.sphere_radii[s];
+    for (std::size_t s = 0; s < body.sphere_count(); ++s) {
+      const Eigen::Vector3d& centre = body.sphere_offset(s);
+      const double radius = body.sphere_radius(s);
       smallest_radius = std::min(smallest_radius, radius);
       // A normal force passes through the sphere centre: its arm is the centre's offset.
       normal_compliance = std::max(normal_compliance, rotational_compliance(centre, inverse_inertia));

@@ -222,7 +222,7 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 
   // Every array at its exact size (no growth slack: memory per sphere is a target, issue 17).
   std::size_t sphere_total = 0;
-  for (const auto& body : world.bodies) sphere_total += body.sphere_radii.size();
+  for (const auto& body : world.bodies) sphere_total += body.sphere_count();
   for (auto* spheres : {&laid_out_.sphere_body, &laid_out_.sphere_material}) spheres->reserve(sphere_total);
   laid_out_.sphere_offset.reserve(sphere_total);
   laid_out_.sphere_radius.reserve(sphere_total);
@@ -236,21 +236,22 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   for (const auto& body : world.bodies) {
     const auto body_index = static_cast<std::int32_t>(laid_out_.body_mass.size());
     laid_out_.body_first_sphere.push_back(static_cast<std::int32_t>(laid_out_.sphere_radius.size()));
-    laid_out_.body_sphere_count.push_back(static_cast<std::int32_t>(body.sphere_radii.size()));
+    laid_out_.body_sphere_count.push_back(static_cast<std::int32_t>(body.sphere_count()));
     laid_out_.body_mass.push_back(body.mass);
     laid_out_.body_inverse_mass.push_back(1.0 / body.mass);
     laid_out_.body_inertia.push_back(body.principal_moments);
     laid_out_.body_inverse_inertia.push_back(body.principal_moments.cwiseInverse());
-    const auto smallest = std::min_element(body.sphere_radii.begin(), body.sphere_radii.end());
-    laid_out_.body_smallest_sphere.push_back(laid_out_.body_first_sphere.back() +
-                                             static_cast<std::int32_t>(smallest - body.sphere_radii.begin()));
-    for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) {
+    std::size_t smallest = 0;  // the first of the smallest
+    for (std::size_t s = 1; s < body.sphere_count(); ++s)
+      if (body.sphere_radius(s) < body.sphere_radius(smallest)) smallest = s;
+    laid_out_.body_smallest_sphere.push_back(laid_out_.body_first_sphere.back() + static_cast<std::int32_t>(smallest));
+    for (std::size_t s = 0; s < body.sphere_count(); ++s) {
       laid_out_.sphere_body.push_back(body_index);
-      laid_out_.sphere_offset.push_back(body.sphere_offsets[s]);
-      laid_out_.sphere_radius.push_back(body.sphere_radii[s]);
+      laid_out_.sphere_offset.push_back(body.sphere_offset(s));
+      laid_out_.sphere_radius.push_back(body.sphere_radius(s));
       laid_out_.sphere_material.push_back(body.material);
     }
-    if (body.sphere_radii.size() > 1) laid_out_.features.clumps = true;
+    if (body.sphere_count() > 1) laid_out_.features.clumps = true;
     data_.position.push_back(body.position);
     data_.orientation.push_back(body.orientation.normalized());
     data_.velocity.push_back(body.velocity);

@@ -52,12 +52,12 @@ class DirectShearRun final : private StepHook {
     double diameter_sum = 0.0;
     double mass_sum = 0.0;
     for (std::size_t b = 0; b < built.world.bodies.size(); ++b) {
-      diameter_sum += built.origins[b].diameter;
+      diameter_sum += built.world.bodies[b].scale;
       mass_sum += built.world.bodies[b].mass;
       const auto& body = built.world.bodies[b];
       double reach = 0.0;
-      for (std::size_t s = 0; s < body.sphere_radii.size(); ++s)
-        reach = std::max(reach, body.sphere_offsets[s].norm() + body.sphere_radii[s]);
+      for (std::size_t s = 0; s < body.sphere_count(); ++s)
+        reach = std::max(reach, body.sphere_offset(s).norm() + body.sphere_radius(s));
       body_reach_.push_back(reach);
       particle_volume_ += body.mass / built.world.materials[static_cast<std::size_t>(body.material)].density;
     }

@@ -39,8 +39,7 @@ WorldDefinition base_world(const ElementaryParameters& p, double friction, doubl
 
 BodyDefinition sphere_body(double radius, double density, const Eigen::Vector3d& position) {
   BodyDefinition body;
-  body.sphere_offsets = {Eigen::Vector3d::Zero()};
-  body.sphere_radii = {radius};
+  body.set_spheres({Eigen::Vector3d::Zero()}, {radius});
   body.mass = 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
   body.principal_moments = Eigen::Vector3d::Constant(0.4 * body.mass * radius * radius);
   body.position = position;
@@ -57,8 +56,7 @@ BodyDefinition flat_square_clump(double diameter, double density) {
   const clump::ClumpShape shape =
       clump::make_clump_shape(square, diameter, density, scene::MassPropertiesMethod::voxel, 0.5 * diameter / 20.0);
   BodyDefinition body;
-  body.sphere_offsets = shape.body_offsets;
-  body.sphere_radii = shape.radii;
+  body.set_spheres(shape.body_offsets, shape.radii);
   body.mass = shape.mass_properties.mass;
   body.principal_moments = shape.mass_properties.principal_moments;
   body.position = shape.mass_properties.centre_of_mass + Eigen::Vector3d(0.0, 0.0, 0.25 * diameter);

@@ -75,10 +75,10 @@ int material_index(const scene::SceneSpec& scene, const std::string& name) {
   throw std::invalid_argument("unknown material '" + name + "'");
 }
 
-TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& centre_of_mass,
+TemplatePose template_pose(const BodyDefinition& body, const Eigen::Vector3d& centre_of_mass,
                            const Eigen::Quaterniond& body_orientation) {
-  const Eigen::Quaterniond orientation = (body_orientation * origin.body_from_template).normalized();
-  return {centre_of_mass - orientation * origin.centre_of_mass_in_template, orientation};
+  const Eigen::Quaterniond orientation = (body_orientation * body.shape->body_from_template).normalized();
+  return {centre_of_mass - orientation * (body.shape->centre_of_mass_in_template * body.scale), orientation};
 }
 
 BodyFactory::BodyFactory(const scene::SceneSpec& scene) {
@@ -93,6 +93,13 @@ BodyFactory::BodyFactory(const scene::SceneSpec& scene) {
         smallest_diameter / numerics.voxel_resolution);
     for (const auto& sphere : clump_template.spheres)
       unit.bounding_radius = std::max(unit.bounding_radius, to_eigen(sphere.centre).norm() + 0.5 * sphere.diameter);
+    auto spheres = std::make_shared<ShapeDefinition>();
+    spheres->sphere_offsets = unit.shape.body_offsets;
+    spheres->sphere_radii = unit.shape.radii;
+    spheres->template_name = name;
+    spheres->body_from_template = unit.shape.template_from_body.conjugate();
+    spheres->centre_of_mass_in_template = unit.shape.mass_properties.centre_of_mass;
+    unit.spheres = std::move(spheres);
     shapes_.emplace_back(name, std::move(unit));
   };
   scene::ClumpTemplate sphere;
@@ -117,25 +124,19 @@ double BodyFactory::unit_volume(const std::string& template_name) const {
 }
 
 BodyDefinition BodyFactory::make(const std::string& template_name, double diameter, int material, double density,
-                                 const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
-                                 BodyOrigin& origin) const {
-  const clump::ClumpShape& unit = unit_shape(template_name).shape;
+                                 const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) const {
+  const UnitShape& unit_template = unit_shape(template_name);
+  const clump::ClumpShape& unit = unit_template.shape;
   BodyDefinition body;
+  body.shape = unit_template.spheres;
+  body.scale = diameter;  // similarity: lengths ~ D
   body.material = material;
-  // Similarity: mass ~ D^3, inertia ~ D^5 at a fixed density; lengths ~ D.
+  // Similarity: mass ~ D^3, inertia ~ D^5 at a fixed density.
   const double volume_factor = density * diameter * diameter * diameter;
   body.mass = unit.mass_properties.mass * volume_factor;
   body.principal_moments = unit.mass_properties.principal_moments * (volume_factor * diameter * diameter);
-  for (std::size_t s = 0; s < unit.radii.size(); ++s) {
-    body.sphere_offsets.push_back(unit.body_offsets[s] * diameter);
-    body.sphere_radii.push_back(unit.radii[s] * diameter);
-  }
   body.position = position + orientation * (unit.mass_properties.centre_of_mass * diameter);
   body.orientation = (orientation * unit.template_from_body).normalized();
-  origin.body_from_template = unit.template_from_body.conjugate();
-  origin.template_name = template_name;
-  origin.diameter = diameter;
-  origin.centre_of_mass_in_template = unit.mass_properties.centre_of_mass * diameter;
   return body;
 }
 
@@ -147,13 +148,11 @@ void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& b
     const double density = scene.materials[static_cast<std::size_t>(material)].density;
     const bool sphere = b.shape == scene::BodyShape::sphere;
     const Eigen::Quaterniond orientation(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]);
-    BodyOrigin origin;
     BodyDefinition body = factory.make(sphere ? "sphere" : b.template_name, sphere ? 2.0 * b.radius : b.diameter,
-                                       material, density, to_eigen(b.position), orientation, origin);
+                                       material, density, to_eigen(b.position), orientation);
     body.velocity = to_eigen(b.velocity);
     body.angular_velocity = to_eigen(b.angular_velocity);
     world.bodies.push_back(std::move(body));
-    built.origins.push_back(origin);
   }
 }
 
@@ -161,14 +160,15 @@ std::vector<scene::Body> scene_bodies(const Engine& engine, const BuiltWorld& bu
   const BodyStateView view = engine.bodies();
   std::vector<scene::Body> bodies;
   for (std::size_t b = 0; b < view.position.size(); ++b) {
-    const BodyOrigin& origin = built.origins[b];
-    const TemplatePose pose = template_pose(origin, view.position[b], view.orientation[b]);
+    const BodyDefinition& definition = built.world.bodies[b];
+    const TemplatePose pose = template_pose(definition, view.position[b], view.orientation[b]);
     scene::Body body;
-    const bool sphere = origin.template_name == "sphere";
+    const std::string& template_name = definition.shape->template_name;
+    const bool sphere = template_name == "sphere";
     body.shape = sphere ? scene::BodyShape::sphere : scene::BodyShape::clump;
-    body.template_name = sphere ? "" : origin.template_name;
-    body.radius = sphere ? 0.5 * origin.diameter : 0.0;
-    body.diameter = sphere ? 0.0 : origin.diameter;
+    body.template_name = sphere ? "" : template_name;
+    body.radius = sphere ? 0.5 * definition.scale : 0.0;
+    body.diameter = sphere ? 0.0 : definition.scale;
     body.material = built.world.materials[static_cast<std::size_t>(built.world.bodies[b].material)].name;
     body.position = {pose.position.x(), pose.position.y(), pose.position.z()};
     body.orientation = sphere ? scene::Quat{1.0, 0.0, 0.0, 0.0}
@@ -227,8 +227,8 @@ void insert_population(const scene::SceneSpec& scene, std::size_t population_ind
 
   PlacedSpheres placed(region, 2.0 * unit_reach * largest_diameter * size_factor);
   for (const auto& body : built.world.bodies)
-    for (std::size_t s = 0; s < body.sphere_radii.size(); ++s)
-      placed.add(body.position + body.orientation * body.sphere_offsets[s], body.sphere_radii[s]);
+    for (std::size_t s = 0; s < body.sphere_count(); ++s)
+      placed.add(body.position + body.orientation * body.sphere_offset(s), body.sphere_radius(s));
 
   // The body is defined at full size; it is placed as it will be at size_factor, its spheres
   // drawn towards its centre of mass (the engine's set_size_scale does the same).
@@ -238,24 +238,22 @@ void insert_population(const scene::SceneSpec& scene, std::size_t population_ind
     bool inserted = false;
     for (int attempt = 0; attempt < kAttemptsPerParticle && !inserted; ++attempt) {
       const Eigen::Quaterniond orientation = random_orientation(random);
-      BodyOrigin origin;
       BodyDefinition body = factory.make(population.template_name, diameters[n], material, density,
-                                         Eigen::Vector3d::Zero(), orientation, origin);
+                                         Eigen::Vector3d::Zero(), orientation);
       double reach = 0.0;
-      for (std::size_t s = 0; s < body.sphere_radii.size(); ++s)
-        reach = std::max(reach, size_factor * (body.sphere_offsets[s].norm() + body.sphere_radii[s]));
+      for (std::size_t s = 0; s < body.sphere_count(); ++s)
+        reach = std::max(reach, size_factor * (body.sphere_offset(s).norm() + body.sphere_radius(s)));
       for (int axis = 0; axis < 3; ++axis)
         body.position[axis] = random.uniform(region[0][axis] + reach, region[1][axis] - reach);
       centres.clear();
       bool free = true;
-      for (std::size_t s = 0; s < body.sphere_radii.size() && free; ++s) {
-        centres.push_back(body.position + size_factor * (body.orientation * body.sphere_offsets[s]));
-        free = !placed.overlaps(centres.back(), size_factor * body.sphere_radii[s]);
+      for (std::size_t s = 0; s < body.sphere_count() && free; ++s) {
+        centres.push_back(body.position + size_factor * (body.orientation * body.sphere_offset(s)));
+        free = !placed.overlaps(centres.back(), size_factor * body.sphere_radius(s));
       }
       if (!free) continue;
-      for (std::size_t s = 0; s < body.sphere_radii.size(); ++s) placed.add(centres[s], size_factor * body.sphere_radii[s]);
+      for (std::size_t s = 0; s < body.sphere_count(); ++s) placed.add(centres[s], size_factor * body.sphere_radius(s));
       built.world.bodies.push_back(std::move(body));
-      built.origins.push_back(origin);
       inserted = true;
     }
     if (!inserted)

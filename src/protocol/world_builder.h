@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,27 +16,17 @@
 
 namespace shearbox::protocol {
 
-// How to report a body in the scene's terms.
-struct BodyOrigin {
-  // Template frame -> body (principal) frame: q_space_from_template = q_body * body_from_template.
-  Eigen::Quaterniond body_from_template = Eigen::Quaterniond::Identity();
-  std::string template_name;  // "sphere" for a single sphere
-  double diameter = 0.0;  // m: the clump's D, or the sphere's diameter
-  // The centre of mass seen from the template origin, in the template frame, m.
-  Eigen::Vector3d centre_of_mass_in_template = Eigen::Vector3d::Zero();
-};
-
 // The scene's view of a body: its template origin and template orientation.
 struct TemplatePose {
   Eigen::Vector3d position;        // m, template origin
   Eigen::Quaterniond orientation;  // template -> space
 };
-TemplatePose template_pose(const BodyOrigin& origin, const Eigen::Vector3d& centre_of_mass,
+// From the body's shape (its template) and scale, at its centre of mass and orientation now.
+TemplatePose template_pose(const BodyDefinition& body, const Eigen::Vector3d& centre_of_mass,
                            const Eigen::Quaterniond& body_orientation);
 
 struct BuiltWorld {
   WorldDefinition world;
-  std::vector<BodyOrigin> origins;  // [body]
 };
 
 // Makes the bodies of a scene: one clump (or single sphere, template "sphere") of diameter D.
@@ -45,10 +36,9 @@ class BodyFactory {
   explicit BodyFactory(const scene::SceneSpec& scene);
 
   // A body at rest with its template origin at `position` (m) and the template frame turned by
-  // `orientation` (template -> space).
+  // `orientation` (template -> space); it shares its template's shape with the factory's others.
   BodyDefinition make(const std::string& template_name, double diameter, int material, double density,
-                      const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
-                      BodyOrigin& origin) const;
+                      const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) const;
   // Largest distance from the template origin to a point of the body, for D = 1.
   double unit_bounding_radius(const std::string& template_name) const;
   // Volume of the body for D = 1 (the union of its spheres).
@@ -57,6 +47,7 @@ class BodyFactory {
  private:
   struct UnitShape {
     clump::ClumpShape shape;  // D = 1, density 1
+    std::shared_ptr<const ShapeDefinition> spheres;  // the bodies' shared shape, at D = 1
     double bounding_radius = 0.0;
   };
   const UnitShape& unit_shape(const std::string& template_name) const;

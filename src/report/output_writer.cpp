@@ -70,7 +70,7 @@ void OutputWriter::record(const protocol::Engine& engine) {
     // Positions and orientations in the scene's terms: the template origin and frame.
     const protocol::BodyStateView view = engine.bodies();
     for (std::size_t b = 0; b < view.position.size(); ++b) {
-      const auto pose = protocol::template_pose(built_.origins[b], view.position[b], view.orientation[b]);
+      const auto pose = protocol::template_pose(built_.world.bodies[b], view.position[b], view.orientation[b]);
       bodies_->cell(t).cell(static_cast<std::int64_t>(b));
       for (int i = 0; i < 3; ++i) bodies_->cell(pose.position[i]);
       bodies_->cell(pose.orientation.w()).cell(pose.orientation.x()).cell(pose.orientation.y()).cell(pose.orientation.z());

@@ -103,9 +103,9 @@ void write_packing_snapshot(const std::filesystem::path& png_path, const scene::
   std::vector<SnapshotSphere> spheres;
   const auto& bodies = world.built.world.bodies;
   for (std::size_t b = 0; b < bodies.size(); ++b)
-    for (std::size_t s = 0; s < bodies[b].sphere_radii.size(); ++s)
-      spheres.push_back({bodies[b].position + bodies[b].orientation * bodies[b].sphere_offsets[s],
-                         bodies[b].sphere_radii[s], static_cast<int>(b)});
+    for (std::size_t s = 0; s < bodies[b].sphere_count(); ++s)
+      spheres.push_back({bodies[b].position + bodies[b].orientation * bodies[b].sphere_offset(s),
+                         bodies[b].sphere_radius(s), static_cast<int>(b)});
   std::vector<SnapshotPanel> panels;
   const std::vector<protocol::WallDefinition>& walls = world.built.world.walls;
   for (std::size_t w = 0; w < walls.size(); ++w) {
