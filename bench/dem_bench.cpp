@@ -28,8 +28,8 @@ using shearbox::dem::DemEngine;
 constexpr std::int64_t kMeasuredSteps = 10'000;
 
 // The settled pour, made once, and the world it came from.
-const shearbox::protocol::BuiltWorld& pour_built() {
-  static const shearbox::protocol::BuiltWorld built =
+const shearbox::protocol::WorldDefinition& pour_built() {
+  static const shearbox::protocol::WorldDefinition built =
       pour_world(shearbox::scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/pour.json"));
   return built;
 }
@@ -37,7 +37,7 @@ const shearbox::protocol::BuiltWorld& pour_built() {
 const DemEngine& settled_pour() {
   static const std::unique_ptr<DemEngine> engine = [] {
     const auto scene = shearbox::scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/pour.json");
-    auto settled = std::make_unique<DemEngine>(pour_built().world, scene.numerics.dem);
+    auto settled = std::make_unique<DemEngine>(pour_built(), scene.numerics.dem);
     settled->step(std::llround(scene.protocol.duration / settled->time_step()));
     std::fprintf(stderr, "settled pour: %lld spheres, %lld contacts, max overlap %.3f of the radius\n",
                  static_cast<long long>(settled->sphere_count()),
@@ -86,7 +86,7 @@ void FeatureCost(benchmark::State& state) {
     clump.position = {0.0, 0.0, 0.5};
     shearbox::protocol::add_bodies(scene, {clump}, built);
   }
-  DemEngine engine(built.world, scene.numerics.dem);
+  DemEngine engine(built, scene.numerics.dem);
   engine.set_threads(1);
   engine.step(std::llround(scene.protocol.duration / engine.time_step()));  // settle
   constexpr std::int64_t steps = 2000;
@@ -98,7 +98,7 @@ BENCHMARK(FeatureCost)->Arg(0)->Arg(1)->ArgName("with_clump")->Unit(benchmark::k
 
 void BulletSettledPour(benchmark::State& state) {
   const DemEngine& settled = settled_pour();
-  shearbox::protocol::WorldDefinition world = pour_built().world;
+  shearbox::protocol::WorldDefinition world = pour_built();
   const shearbox::protocol::BodyStateView at_rest = settled.bodies();
   for (std::size_t b = 0; b < world.bodies.size(); ++b) {
     world.bodies[b].position = at_rest.position[b];

@@ -15,8 +15,8 @@ inline std::array<Eigen::Vector3d, 2> region_of(const scene::ParticlePopulation&
 }
 
 // The pour scene's world with its particles inserted, as the `free` protocol would start it.
-inline protocol::BuiltWorld pour_world(const scene::SceneSpec& scene) {
-  protocol::BuiltWorld built = protocol::build_world(scene);
+inline protocol::WorldDefinition pour_world(const scene::SceneSpec& scene) {
+  protocol::WorldDefinition built = protocol::build_world(scene);
   clump::Random random(scene.seed);
   protocol::insert_population(scene, 0, region_of(scene.particles[0]), 1.0, random, built);
   return built;

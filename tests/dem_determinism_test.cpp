@@ -123,7 +123,7 @@ Table1Run run_table1_short_shear(int threads) {
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
   scene::DemNumerics numerics = scene.numerics.dem;
   numerics.threads = threads;
-  DemEngine engine(world.built.world, numerics);
+  DemEngine engine(world.built, numerics);
   const protocol::DirectShearOptions options = protocol::prepare_engine(engine, world, scene);
   NoObserver observer;
   protocol::run_direct_shear(engine, world.built, world.walls, scene, options, observer);

@@ -157,7 +157,7 @@ TEST(DemState, ACommittedPackingSavesBackItsOwnBlob) {
       scene::load_packing_state(SHEARBOX_SOURCE_DIR "/results/compare/quick/packing.json");
   ASSERT_TRUE(packing.engine.has_value());
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, &packing);
-  DemEngine engine(world.built.world, scene.numerics.dem);
+  DemEngine engine(world.built, scene.numerics.dem);
   engine.restore_state(*packing.engine);
   ASSERT_GT(engine.contact_statistics().contact_count, 100) << "a loaded packing has contacts";
   EXPECT_EQ(engine.save_state(), *packing.engine);

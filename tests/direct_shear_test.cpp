@@ -34,7 +34,7 @@ ShearRun run_scene(const scene::SceneSpec& scene, int threads, const scene::Pack
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, state);
   scene::DemNumerics numerics = scene.numerics.dem;
   numerics.threads = threads;
-  dem::DemEngine engine(world.built.world, numerics);
+  dem::DemEngine engine(world.built, numerics);
   protocol::DirectShearOptions options = protocol::prepare_engine(engine, world, scene);
   ShearRun run;
   options.after_loading = [&](const protocol::Engine& loaded, double plate_velocity) {
@@ -184,7 +184,7 @@ TEST(NormalControl, ConstantVolumeHoldsThePlateAndMeasuresAVaryingNormalForce) {
   ASSERT_GT(rows.size(), 100u);
   const double z0 = run.result.plate_z_after_loading;
   double particle_weight = 0.0;
-  for (const auto& body : protocol::build_direct_shear_world(scene, nullptr).built.world.bodies)
+  for (const auto& body : protocol::build_direct_shear_world(scene, nullptr).built.bodies)
     particle_weight += body.mass * 9.81;
   for (const auto& r : rows) {
     ASSERT_NEAR(r.plate_z, z0, 1e-9) << "t = " << r.time;

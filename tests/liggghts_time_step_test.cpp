@@ -30,7 +30,7 @@ TEST(LiggghtsTimeStep, IsTheDemEnginesStepBitForBitAndWritesTheSameDeck) {
     const double limit = [&] {
       const scene::SceneSpec scene = pour_scene(name, {});
       const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
-      return dem::DemEngine(world.built.world, scene.numerics.dem).info().time_step_limit;
+      return dem::DemEngine(world.built, scene.numerics.dem).info().time_step_limit;
     }();
     ASSERT_GT(limit, 0.0) << name;
     const std::vector<std::vector<std::string>> numerics{
@@ -41,8 +41,8 @@ TEST(LiggghtsTimeStep, IsTheDemEnginesStepBitForBitAndWritesTheSameDeck) {
     for (const auto& settings : numerics) {
       const scene::SceneSpec scene = pour_scene(name, settings);
       const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
-      const double dem_step = dem::DemEngine(world.built.world, scene.numerics.dem).time_step();
-      const double liggghts_step = liggghts::liggghts_time_step(scene, world.built.world);
+      const double dem_step = dem::DemEngine(world.built, scene.numerics.dem).time_step();
+      const double liggghts_step = liggghts::liggghts_time_step(scene, world.built);
       const std::string label = name + (settings.empty() ? std::string(" default") : " " + settings.front());
       EXPECT_EQ(liggghts_step, dem_step) << label;
       const auto deck_with = [&](double step, const std::string& folder) {

@@ -118,7 +118,7 @@ TEST(PourSetup, ColumnWallsAndPlateReachItsTop) {
   const protocol::ShearBoxLevels levels = protocol::shear_box_levels(box);
   const double top = protocol::fill_top(box, scene.protocol);
   EXPECT_DOUBLE_EQ(top - levels.bottom, 4.0 * (levels.top - levels.bottom));
-  const auto& walls = world.built.world.walls;
+  const auto& walls = world.built.walls;
   EXPECT_EQ(walls[static_cast<std::size_t>(world.walls.plate)].point.z(), top);
   for (const int side : {world.walls.upper_x_minus, world.walls.upper_x_plus, world.walls.upper_y_minus,
                          world.walls.upper_y_plus}) {
@@ -126,9 +126,9 @@ TEST(PourSetup, ColumnWallsAndPlateReachItsTop) {
     EXPECT_NEAR(panel.point.z() + panel.half_length_v, top, 1e-15) << panel.name;
     EXPECT_NEAR(panel.point.z() - panel.half_length_v, 0.5 * box.gap, 1e-15) << panel.name;
   }
-  ASSERT_EQ(world.built.world.bodies.size(), 38u);
+  ASSERT_EQ(world.built.bodies.size(), 38u);
   double highest = levels.bottom;
-  for (const auto& body : world.built.world.bodies) {
+  for (const auto& body : world.built.bodies) {
     EXPECT_GT(body.position.z(), levels.bottom);
     EXPECT_LT(body.position.z(), top);
     highest = std::max(highest, body.position.z());
@@ -138,7 +138,7 @@ TEST(PourSetup, ColumnWallsAndPlateReachItsTop) {
   // Growth keeps the box closed at its top, with the side walls half an upper height above it.
   const scene::SceneSpec growth = tiny();
   const protocol::DirectShearWorld grown = protocol::build_direct_shear_world(growth, nullptr);
-  const auto& grown_walls = grown.built.world.walls;
+  const auto& grown_walls = grown.built.walls;
   EXPECT_EQ(grown_walls[static_cast<std::size_t>(grown.walls.plate)].point.z(), levels.top);
   EXPECT_EQ(grown_walls[static_cast<std::size_t>(grown.walls.upper_x_minus)].half_length_v, 0.75 * box.upper_height);
 }
@@ -150,7 +150,7 @@ TEST(PourRun, TinyScenePoursLoadsAndShears) {
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
   scene::DemNumerics numerics = scene.numerics.dem;
   numerics.threads = 1;
-  dem::DemEngine engine(world.built.world, numerics);
+  dem::DemEngine engine(world.built, numerics);
   const protocol::DirectShearOptions options = protocol::prepare_engine(engine, world, scene);
   struct : protocol::RunObserver {
     void record(const protocol::Engine&) override {}

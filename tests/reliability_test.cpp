@@ -78,7 +78,7 @@ TinyRun run_tiny(const scene::SceneSpec& scene, double checkpoint_every, std::in
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
   scene::DemNumerics numerics = scene.numerics.dem;
   numerics.threads = 1;
-  dem::DemEngine engine(world.built.world, numerics);
+  dem::DemEngine engine(world.built, numerics);
   protocol::DirectShearOptions options = protocol::prepare_engine(engine, world, scene);
   TinyRun run;
   Recorder recorder(stop_after_steps);

@@ -44,7 +44,7 @@ void check_liggghts_request(const scene::SceneSpec& scene, const RequestedFeatur
     refuse("/particles/0/total_mass: the liggghts backend needs a count (fix insert/pack inserts a number of clumps)");
   if (!scene.bodies.empty()) refuse("/bodies: the liggghts backend takes no explicit bodies");
   if (!scene.walls.empty()) refuse("/walls: the liggghts backend takes no scene walls besides the shear box");
-  liggghts_time_step(scene, protocol::build_direct_shear_world(scene, nullptr).built.world);
+  liggghts_time_step(scene, protocol::build_direct_shear_world(scene, nullptr).built);
 }
 
 void run_liggghts_direct_shear(const scene::SceneSpec& scene, const std::string& out_directory,
@@ -52,7 +52,7 @@ void run_liggghts_direct_shear(const scene::SceneSpec& scene, const std::string&
   // The world every backend gets; its random packing is not used (LIGGGHTS pours its own), but
   // it fixes the box and the DEM's time step, which LIGGGHTS runs at.
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
-  const double time_step = liggghts_time_step(scene, world.built.world);
+  const double time_step = liggghts_time_step(scene, world.built);
   const std::filesystem::path directory(out_directory);
   const LiggghtsDeck deck = write_liggghts_deck(scene, world, time_step, directory);
   std::fprintf(stderr, "liggghts: deck %s, %d rank(s)\n", deck.path.c_str(), launch.ranks);

@@ -85,7 +85,7 @@ std::string state_record_file(const std::string& stage) { return "records/" + st
 
 LiggghtsDeck write_liggghts_deck(const scene::SceneSpec& scene, const protocol::DirectShearWorld& world,
                                  double time_step, const std::filesystem::path& directory) {
-  const protocol::WorldDefinition& definition = world.built.world;
+  const protocol::WorldDefinition& definition = world.built;
   const scene::ShearBox& box = *scene.shear_box;
   const scene::Protocol& protocol = scene.protocol;
   const scene::ParticlePopulation& population = scene.particles.front();

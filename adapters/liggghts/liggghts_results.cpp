@@ -80,7 +80,7 @@ nlohmann::json convert_liggghts_output(const scene::SceneSpec& scene, const prot
   const scene::ShearBox& box = *scene.shear_box;
   const scene::Protocol& protocol = scene.protocol;
   const protocol::ShearBoxWalls& walls = world.walls;
-  const auto& definition = world.built.world;
+  const auto& definition = world.built;
   const double g = definition.gravity.norm();
   const double D = scene.particles.front().diameter.mean;
   const double plate_weight = box.plate_mass * g;

@@ -69,9 +69,9 @@ double median(std::vector<double> values) {
 
 // N/2 pair clumps on a lattice of pitch `spacing` x extent, in a box of the pour's walls moved to
 // enclose it, bodies in a shuffled order.
-shearbox::protocol::BuiltWorld lattice_world(const shearbox::scene::SceneSpec& scene, std::int64_t spheres,
+shearbox::protocol::WorldDefinition lattice_world(const shearbox::scene::SceneSpec& scene, std::int64_t spheres,
                                              double spacing) {
-  shearbox::protocol::BuiltWorld built = shearbox::protocol::build_world(scene);
+  shearbox::protocol::WorldDefinition built = shearbox::protocol::build_world(scene);
   const std::int64_t clumps = spheres / 2;
   const double pitch_x = kPairLength * kDiameter * spacing;
   const double pitch_yz = kDiameter * spacing;
@@ -96,7 +96,7 @@ shearbox::protocol::BuiltWorld lattice_world(const shearbox::scene::SceneSpec& s
   std::shuffle(bodies.begin(), bodies.end(), shuffle_random);
   shearbox::protocol::add_bodies(scene, bodies, built);
   const double length_x = static_cast<double>(nx) * pitch_x, length_y = static_cast<double>(ny) * pitch_yz;
-  for (auto& wall : built.world.walls) {  // floor, x_minus, x_plus, y_minus, y_plus of pour.json
+  for (auto& wall : built.walls) {  // floor, x_minus, x_plus, y_minus, y_plus of pour.json
     if (wall.name == "x_minus") wall.point = {0.0, 0.0, 0.0};
     if (wall.name == "x_plus") wall.point = {length_x, 0.0, 0.0};
     if (wall.name == "y_minus") wall.point = {0.0, 0.0, 0.0};
@@ -189,7 +189,7 @@ int run_case(const Options& options) {
   std::int64_t steps = 0;
   if (options.scene_case == "pour") {
     const auto built = pour_world(pour);
-    engine = std::make_unique<DemEngine>(built.world, pour.numerics.dem);
+    engine = std::make_unique<DemEngine>(built, pour.numerics.dem);
     // One thread: the settling is the same on any team, and a team on a loaded machine waits at
     // every barrier for a thread the kernel has put aside.
     engine->set_threads(1);
@@ -198,8 +198,8 @@ int run_case(const Options& options) {
   } else if (options.scene_case == "dense" || options.scene_case == "dilute") {
     const double spacing = options.scene_case == "dense" ? kDenseSpacing : kDiluteSpacing;
     auto built = lattice_world(pour, options.spheres, spacing);
-    if (options.scene_case == "dilute") built.world.gravity.setZero();
-    engine = std::make_unique<DemEngine>(built.world, pour.numerics.dem);
+    if (options.scene_case == "dilute") built.gravity.setZero();
+    engine = std::make_unique<DemEngine>(built, pour.numerics.dem);
     steps = std::clamp<std::int64_t>(std::llround(kSphereStepBudget / static_cast<double>(engine->sphere_count())),
                                      100, 10'000);
     engine->set_threads(options.case_threads);

@@ -29,7 +29,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
     const scene::SceneSpec scene = scene::load_scene(options->scene_path, study::scene_overrides(options->overrides));
     if (scene.protocol.type == scene::ProtocolType::direct_shear) {
       const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
-      protocol::check_step_counts(scene, make_engine("dem", world.built.world, scene, 1)->time_step());
+      protocol::check_step_counts(scene, make_engine("dem", world.built, scene, 1)->time_step());
     }
     std::cout << scene::print_scene(scene) << '\n';
     exit_code = kExitOk;

@@ -72,18 +72,18 @@ std::unique_ptr<study::RunFolderLock> prepare_out_directory(const RunOptions& op
 // prepares the folder, runs and writes; returns the exit code.
 int run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) {
   protocol::check_particle_memory(scene);
-  protocol::BuiltWorld built = protocol::build_world(scene);
+  protocol::WorldDefinition built = protocol::build_world(scene);
   clump::Random random(scene.seed);
   for (std::size_t p = 0; p < scene.particles.size(); ++p)
     protocol::insert_population(scene, p, to_region(*scene.particles[p].insertion_region), 1.0, random, built);
-  const auto engine = make_engine(options.backend, built.world, scene, options.threads);
+  const auto engine = make_engine(options.backend, built, scene, options.threads);
   std::optional<report::RunCheckpoint> no_checkpoint;
   const auto lock = prepare_out_directory(options, scene, engine->capabilities().exact_resume, no_checkpoint);
   if (!lock) return kExitOk;
   report::OutputWriter writer(options.out_directory, scene, built);
   writer.set_stop_flag(&study::install_interrupt_handlers());
   if (options.vtk || options.vtk_contacts) writer.enable_vtk(options.vtk_contacts, options.vtk_every);
-  const protocol::FreeRunResult result = protocol::run_free(*engine, built.world, scene, writer);
+  const protocol::FreeRunResult result = protocol::run_free(*engine, built, scene, writer);
   writer.finish();
   report::write_summary(options.out_directory, report::free_run_summary(result, *engine, scene));
   return result.interrupted ? study::interrupted_exit_code(study::install_interrupt_handlers().load()) : kExitOk;
@@ -92,7 +92,7 @@ int run_free_protocol(const RunOptions& options, const scene::SceneSpec& scene) 
 int run_direct_shear_protocol(const RunOptions& options, const scene::SceneSpec& scene,
                               const std::optional<scene::PackingState>& state) {
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, state ? &*state : nullptr);
-  const auto engine = make_engine(options.backend, world.built.world, scene, options.threads);
+  const auto engine = make_engine(options.backend, world.built, scene, options.threads);
   protocol::check_step_counts(scene, engine->time_step());
   protocol::DirectShearOptions shear_options = protocol::prepare_engine(*engine, world, scene);
   std::optional<report::RunCheckpoint> resumed;

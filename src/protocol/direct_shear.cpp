@@ -37,7 +37,7 @@ constexpr std::int64_t kCheckEvery = 100;
 // applies the plate's law and takes the measurements after every step.
 class DirectShearRun final : private StepHook {
  public:
-  DirectShearRun(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls, const scene::SceneSpec& scene,
+  DirectShearRun(Engine& engine, const WorldDefinition& built, const ShearBoxWalls& walls, const scene::SceneSpec& scene,
                  const DirectShearOptions& options, RunObserver& observer)
       : engine_(engine),
         built_(built),
@@ -45,26 +45,26 @@ class DirectShearRun final : private StepHook {
         scene_(scene),
         options_(options),
         observer_(observer),
-        plate_(walls.plate, scene.shear_box->plate_mass, built.world.gravity.z()),
+        plate_(walls.plate, scene.shear_box->plate_mass, built.gravity.z()),
         control_(scene.protocol),
-        gravity_(-built.world.gravity.z()),
+        gravity_(-built.gravity.z()),
         record_every_(steps_between_records(scene.output.interval, engine.time_step())) {
     double diameter_sum = 0.0;
     double mass_sum = 0.0;
-    for (std::size_t b = 0; b < built.world.bodies.size(); ++b) {
-      diameter_sum += built.world.bodies[b].scale;
-      mass_sum += built.world.bodies[b].mass;
-      const auto& body = built.world.bodies[b];
+    for (std::size_t b = 0; b < built.bodies.size(); ++b) {
+      diameter_sum += built.bodies[b].scale;
+      mass_sum += built.bodies[b].mass;
+      const auto& body = built.bodies[b];
       double reach = 0.0;
       for (std::size_t s = 0; s < body.sphere_count(); ++s)
         reach = std::max(reach, body.sphere_offset(s).norm() + body.sphere_radius(s));
       body_reach_.push_back(reach);
-      particle_volume_ += body.mass / built.world.materials[static_cast<std::size_t>(body.material)].density;
+      particle_volume_ += body.mass / built.materials[static_cast<std::size_t>(body.material)].density;
     }
-    const double count = static_cast<double>(built.world.bodies.size());
+    const double count = static_cast<double>(built.bodies.size());
     mean_diameter_ = diameter_sum / count;
     mean_mass_ = mass_sum / count;
-    const WallDefinition& upper_side = built.world.walls[static_cast<std::size_t>(walls.upper_x_minus)];
+    const WallDefinition& upper_side = built.walls[static_cast<std::size_t>(walls.upper_x_minus)];
     side_wall_top_ = upper_side.point.z() + upper_side.half_length_v;
   }
 
@@ -202,7 +202,7 @@ class DirectShearRun final : private StepHook {
     const BodyStateView view = engine_.bodies();
     double weight = 0.0;
     for (std::size_t b = 0; b < view.position.size(); ++b)
-      if (view.position[b].z() > 0.0) weight += built_.world.bodies[b].mass;
+      if (view.position[b].z() > 0.0) weight += built_.bodies[b].mass;
     return weight * gravity_;
   }
 
@@ -226,7 +226,7 @@ class DirectShearRun final : private StepHook {
     r.mu_b = r.shear_force / r.normal_force;
     r.contacts = engine_.contact_statistics().contact_count;
     r.max_overlap_ratio = sums.max_overlap_ratio;
-    r.kinetic_energy = mechanical_energy(engine_, built_.world).kinetic();
+    r.kinetic_energy = mechanical_energy(engine_, built_).kinetic();
     p_.last_kinetic_energy = r.kinetic_energy;  // the stage's last record sets the after-stage figures
     for (std::size_t i = 0; i < r.shear_force_parts.size(); ++i) r.shear_force_parts[i] = sums.shear_force_parts[i] / n;
     r.plate_force_z = sums.plate_force_z / n;
@@ -307,7 +307,7 @@ class DirectShearRun final : private StepHook {
       }
       if (p_.stage_step % kCheckEvery == 0) {
         if (p_.stage != ShearStage::growth) stop_if_particles_escaped();
-        p_.last_kinetic_energy = mechanical_energy(engine_, built_.world).kinetic();
+        p_.last_kinetic_energy = mechanical_energy(engine_, built_).kinetic();
         if (at_check(p_.stage_step)) return;
       }
       if (at_record) {
@@ -409,7 +409,7 @@ class DirectShearRun final : private StepHook {
     const double height = plate_z - shear_box_levels(box).bottom;
     p_.result.packing_fraction = particle_volume_ / (box.length * box.width * height);
     p_.result.coordination_number = 2.0 * static_cast<double>(engine_.contact_statistics().particle_contact_count) /
-                                    static_cast<double>(built_.world.bodies.size());
+                                    static_cast<double>(built_.bodies.size());
     p_.result.fabric_after_loading = measure_fabric(engine_);
     p_.result.kinetic_energy_after_loading = p_.last_kinetic_energy;
   }
@@ -482,7 +482,7 @@ class DirectShearRun final : private StepHook {
   }
 
   Engine& engine_;
-  const BuiltWorld& built_;
+  const WorldDefinition& built_;
   const ShearBoxWalls& walls_;
   const scene::SceneSpec& scene_;
   const DirectShearOptions& options_;
@@ -506,7 +506,7 @@ class DirectShearRun final : private StepHook {
 
 }  // namespace
 
-DirectShearResult run_direct_shear(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls,
+DirectShearResult run_direct_shear(Engine& engine, const WorldDefinition& built, const ShearBoxWalls& walls,
                                    const scene::SceneSpec& scene, const DirectShearOptions& options,
                                    RunObserver& observer) {
   DirectShearRun run(engine, built, walls, scene, options, observer);

@@ -155,9 +155,9 @@ struct DirectShearOptions {
 };
 
 // `built` holds the particles and `walls` the box (add_shear_box_walls). The engine was made
-// from built.world; for a fresh run its size scale is the particles' at insertion (the growth
+// from built; for a fresh run its size scale is the particles' at insertion (the growth
 // stage's initial one, or 1 for a pour).
-DirectShearResult run_direct_shear(Engine& engine, const BuiltWorld& built, const ShearBoxWalls& walls,
+DirectShearResult run_direct_shear(Engine& engine, const WorldDefinition& built, const ShearBoxWalls& walls,
                                    const scene::SceneSpec& scene, const DirectShearOptions& options,
                                    RunObserver& observer);
 

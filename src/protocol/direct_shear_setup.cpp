@@ -33,7 +33,7 @@ DirectShearWorld build_direct_shear_world(const scene::SceneSpec& scene, const s
   result.walls = add_shear_box_walls(box, material_index(scene, box.side_wall_material),
                                      material_index(scene, box.cover_material),
                                      scene.protocol.shear_displacement + 2.0 * largest_diameter, top,
-                                     result.built.world);
+                                     result.built);
   if (state) {
     add_bodies(scene, state->bodies, result.built);
     return result;

@@ -13,7 +13,7 @@
 namespace shearbox::protocol {
 
 struct DirectShearWorld {
-  BuiltWorld built;
+  WorldDefinition built;
   ShearBoxWalls walls;
   const scene::PackingState* state = nullptr;  // the packing it starts from, if any
 };
@@ -24,7 +24,7 @@ struct DirectShearWorld {
 // the plate reach (shear_box.h).
 DirectShearWorld build_direct_shear_world(const scene::SceneSpec& scene, const scene::PackingState* state);
 
-// Readies an engine made from world.built.world: the particles' size at insertion; or, from a
+// Readies an engine made from world.built: the particles' size at insertion; or, from a
 // state file, the engine's own state when the same engine wrote it, else the state's plate
 // height. Returns the options for run_direct_shear.
 DirectShearOptions prepare_engine(Engine& engine, const DirectShearWorld& world, const scene::SceneSpec& scene);

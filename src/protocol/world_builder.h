@@ -25,10 +25,6 @@ struct TemplatePose {
 TemplatePose template_pose(const BodyDefinition& body, const Eigen::Vector3d& centre_of_mass,
                            const Eigen::Quaterniond& body_orientation);
 
-struct BuiltWorld {
-  WorldDefinition world;
-};
-
 // Makes the bodies of a scene: one clump (or single sphere, template "sphere") of diameter D.
 // Mass properties are computed once per template at D = 1 and density 1, then scaled.
 class BodyFactory {
@@ -55,13 +51,13 @@ class BodyFactory {
 };
 
 // Materials, interactions, explicit bodies and scene walls. Particles are not inserted.
-BuiltWorld build_world(const scene::SceneSpec& scene);
+WorldDefinition build_world(const scene::SceneSpec& scene);
 
 // Appends bodies given in the scene's schema (the scene's, or a state file's).
-void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, BuiltWorld& built);
+void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, WorldDefinition& built);
 
 // The engine's bodies in the scene's schema (template origin and frame), for state files.
-std::vector<scene::Body> scene_bodies(const Engine& engine, const BuiltWorld& built);
+std::vector<scene::Body> scene_bodies(const Engine& engine, const WorldDefinition& built);
 
 // Inserts the population scene.particles[population] at random without overlap inside
 // `region` = {min, max} (m), avoiding the spheres already in `built`. The bodies are defined at
@@ -71,7 +67,7 @@ std::vector<scene::Body> scene_bodies(const Engine& engine, const BuiltWorld& bu
 // /particles/N when the particles do not fit.
 void insert_population(const scene::SceneSpec& scene, std::size_t population,
                        const std::array<Eigen::Vector3d, 2>& region, double size_factor, clump::Random& random,
-                       BuiltWorld& built);
+                       WorldDefinition& built);
 
 // Index of a material in world.materials (scene order), or throws.
 int material_index(const scene::SceneSpec& scene, const std::string& name);

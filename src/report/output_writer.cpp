@@ -11,7 +11,7 @@
 namespace shearbox::report {
 
 OutputWriter::OutputWriter(const std::string& directory, const scene::SceneSpec& scene,
-                           const protocol::BuiltWorld& built, const OutputMark* resume)
+                           const protocol::WorldDefinition& built, const OutputMark* resume)
     : directory_(directory), built_(built), terminal_(isatty(STDERR_FILENO) != 0) {
   // A new file, or the resumed run's file cut back to its mark.
   auto open = [&](const std::string& name, std::vector<std::string> columns) {
@@ -70,7 +70,7 @@ void OutputWriter::record(const protocol::Engine& engine) {
     // Positions and orientations in the scene's terms: the template origin and frame.
     const protocol::BodyStateView view = engine.bodies();
     for (std::size_t b = 0; b < view.position.size(); ++b) {
-      const auto pose = protocol::template_pose(built_.world.bodies[b], view.position[b], view.orientation[b]);
+      const auto pose = protocol::template_pose(built_.bodies[b], view.position[b], view.orientation[b]);
       bodies_->cell(t).cell(static_cast<std::int64_t>(b));
       for (int i = 0; i < 3; ++i) bodies_->cell(pose.position[i]);
       bodies_->cell(pose.orientation.w()).cell(pose.orientation.x()).cell(pose.orientation.y()).cell(pose.orientation.z());
@@ -80,9 +80,9 @@ void OutputWriter::record(const protocol::Engine& engine) {
     }
   }
   if (walls_) {
-    for (std::size_t w = 0; w < built_.world.walls.size(); ++w) {
+    for (std::size_t w = 0; w < built_.walls.size(); ++w) {
       const Eigen::Vector3d force = engine.wall_force(static_cast<int>(w));
-      walls_->cell(t).cell(built_.world.walls[w].name).cell(force.x()).cell(force.y()).cell(force.z());
+      walls_->cell(t).cell(built_.walls[w].name).cell(force.x()).cell(force.y()).cell(force.z());
       walls_->end_row();
     }
   }

@@ -35,7 +35,7 @@ const std::vector<std::string>& series_columns();
 class OutputWriter final : public protocol::RunObserver {
  public:
   // With `resume`, continues the files of an earlier run of the same scene from that mark.
-  OutputWriter(const std::string& directory, const scene::SceneSpec& scene, const protocol::BuiltWorld& built,
+  OutputWriter(const std::string& directory, const scene::SceneSpec& scene, const protocol::WorldDefinition& built,
                const OutputMark* resume = nullptr);
 
   // The files' lengths and hashes now, synced to disk first (every row is flushed as it is
@@ -55,7 +55,7 @@ class OutputWriter final : public protocol::RunObserver {
 
  private:
   std::string directory_;
-  const protocol::BuiltWorld& built_;
+  const protocol::WorldDefinition& built_;
   std::vector<std::pair<std::string, CsvWriter*>> files_;  // the CSV files this run writes, by name
   std::unique_ptr<CsvWriter> series_;
   std::unique_ptr<CsvWriter> bodies_;

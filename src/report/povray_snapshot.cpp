@@ -101,13 +101,13 @@ void write_packing_snapshot(const std::filesystem::path& png_path, const scene::
                             const scene::PackingState& state, const SnapshotView& view) {
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, &state);
   std::vector<SnapshotSphere> spheres;
-  const auto& bodies = world.built.world.bodies;
+  const auto& bodies = world.built.bodies;
   for (std::size_t b = 0; b < bodies.size(); ++b)
     for (std::size_t s = 0; s < bodies[b].sphere_count(); ++s)
       spheres.push_back({bodies[b].position + bodies[b].orientation * bodies[b].sphere_offset(s),
                          bodies[b].sphere_radius(s), static_cast<int>(b)});
   std::vector<SnapshotPanel> panels;
-  const std::vector<protocol::WallDefinition>& walls = world.built.world.walls;
+  const std::vector<protocol::WallDefinition>& walls = world.built.walls;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const protocol::WallDefinition& wall = walls[w];
     if (wall.shape != protocol::WallShape::panel) continue;

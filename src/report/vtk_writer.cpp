@@ -17,7 +17,7 @@ std::string header(const std::string& title, double time) {
 
 }  // namespace
 
-VtkWriter::VtkWriter(const std::string& directory, const protocol::BuiltWorld& built, bool contacts)
+VtkWriter::VtkWriter(const std::string& directory, const protocol::WorldDefinition& built, bool contacts)
     : directory_(directory + "/vtk"), built_(built), contacts_(contacts) {
   std::filesystem::create_directories(directory_);
 }
@@ -47,12 +47,12 @@ void VtkWriter::write(const protocol::Engine& engine) {
   write_file_atomically(fmt::format("{}/particles_{:05}.vtk", directory_, index), text);
 
   std::vector<std::size_t> panels;
-  for (std::size_t w = 0; w < built_.world.walls.size(); ++w)
-    if (built_.world.walls[w].shape == protocol::WallShape::panel) panels.push_back(w);
+  for (std::size_t w = 0; w < built_.walls.size(); ++w)
+    if (built_.walls[w].shape == protocol::WallShape::panel) panels.push_back(w);
   text = header("walls", time);
   text += fmt::format("POINTS {} double\n", 4 * panels.size());
   for (const std::size_t w : panels) {
-    const auto& wall = built_.world.walls[w];
+    const auto& wall = built_.walls[w];
     const Eigen::Vector3d centre = engine.wall_point(static_cast<int>(w));
     const Eigen::Vector3d u = wall.half_length_u * wall.axis_u;
     const Eigen::Vector3d v = wall.half_length_v * wall.normal.cross(wall.axis_u);

@@ -17,12 +17,12 @@ namespace shearbox::report {
 
 class VtkWriter {
  public:
-  VtkWriter(const std::string& directory, const protocol::BuiltWorld& built, bool contacts);
+  VtkWriter(const std::string& directory, const protocol::WorldDefinition& built, bool contacts);
   void write(const protocol::Engine& engine);
 
  private:
   std::string directory_;
-  const protocol::BuiltWorld& built_;
+  const protocol::WorldDefinition& built_;
   bool contacts_;
   std::vector<double> times_;
   std::vector<protocol::SphereView> spheres_;

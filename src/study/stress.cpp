@@ -31,7 +31,7 @@ struct StressCase {
 // the start of growth (core/time_step.h: the limit does not depend on where the grains are).
 double dem_time_step_limit(const scene::SceneSpec& scene) {
   const protocol::DirectShearWorld world = protocol::build_direct_shear_world(scene, nullptr);
-  const protocol::WorldDefinition& definition = world.built.world;
+  const protocol::WorldDefinition& definition = world.built;
   const core::ContactTable contacts(definition.materials, definition.interactions, scene.numerics.dem.contact_law);
   return core::critical_time_step(definition, contacts, scene.numerics.dem.reference_overlap).limit;
 }
