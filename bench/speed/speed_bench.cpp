@@ -152,7 +152,8 @@ void print_memory_breakdown(const DemEngine& engine) {
        held_bytes(d.body_id) + held_bytes(d.body_slot) + held_bytes(d.sphere_id) + held_bytes(d.sphere_slot)},
       {"pair slots", held_bytes(d.pairs) + held_bytes(d.pair_spring) + held_bytes(d.pair_touching)},
       {"pair outputs", held_bytes(d.pair_force) + held_bytes(d.pair_point)},
-      {"pair CSR", held_bytes(d.sphere_pair_start) + held_bytes(d.sphere_pair_entries)},
+      {"pair CSR", held_bytes(d.sphere_pair_start) + held_bytes(d.sphere_pair_entries) +
+                       held_bytes(d.sphere_pair_touching)},
       {"wall contacts", held_bytes(d.wall_contacts) + held_bytes(d.wall_contact_force) +
                             held_bytes(d.wall_contact_point) + held_bytes(d.wall_contact_spring) +
                             held_bytes(d.wall_contact_touching) + held_bytes(d.sphere_wall_start) +

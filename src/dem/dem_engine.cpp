@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "dem/rigid_body_integrator.h"
 #include "dem/spatial_order.h"
 #include "dem/sphere_placement.h"
+#include "dem/touching_rows.h"
 
 namespace shearbox::dem {
 namespace {
@@ -79,7 +81,7 @@ void pair_forces(const DemModel& model, DemData& data) {
     ContactGeometry geometry;
     if (!pair_contact_geometry(data, data.sphere_position, slot.a, slot.b, geometry)) {
       if (data.pair_touching[p]) {
-        data.pair_touching[p] = 0;
+        set_pair_touching(data, static_cast<std::int32_t>(p), false);
         if constexpr (kFriction) data.pair_spring[p].setZero();
         data.pair_force[p].setZero();
         data.pair_point[p].setZero();
@@ -103,7 +105,7 @@ void pair_forces(const DemModel& model, DemData& data) {
     data.pair_force[p] =
         contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, data.pair_spring[p]);
     data.pair_point[p] = geometry.point;
-    data.pair_touching[p] = 1;
+    if (!data.pair_touching[p]) set_pair_touching(data, static_cast<std::int32_t>(p), true);
     ++contacts;
     max_ratio = std::max(max_ratio, geometry.overlap_ratio());
   }
@@ -151,27 +153,37 @@ void wall_forces(const DemModel& model, DemData& data) {
   add_statistics(data, contacts, 0, max_ratio);
 }
 
+// One CSR entry's force and torque about `centre` added to a body's sums (p: side b, ~p: side a).
+[[gnu::always_inline]] inline void add_pair_entry(const DemData& data, std::int32_t entry, const Eigen::Vector3d& centre,
+                                                  Eigen::Vector3d& force, Eigen::Vector3d& torque) {
+  if (entry >= 0) {
+    const Eigen::Vector3d& pair_force = data.pair_force[entry];
+    force += pair_force;
+    torque += (data.pair_point[entry] - centre).cross(pair_force);
+  } else {
+    const Eigen::Vector3d& pair_force = data.pair_force[~entry];
+    force -= pair_force;
+    torque += pair_force.cross(data.pair_point[~entry] - centre);  // arm x (-force)
+  }
+}
+
 // Body b's force and torque: gravity, its external force and the slots of its spheres in CSR
 // order (fixed whatever the threads and the layout). A slot's torque on the body is
-// (point - centre) x force, the force on this body's side.
+// (point - centre) x force, the force on this body's side. A row's entries out of contact are
+// skipped by its mask (touching_rows.h); a row too long for one has its zeros added.
 inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t b) {
   Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
-  // A slot out of contact holds zeros: it adds exact zeros, with no branch.
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
   const Eigen::Vector3d& centre = data.position[b];
   const std::int32_t first = model.body_first_sphere[b];
   for (std::int32_t s = first; s < first + model.body_sphere_count[b]; ++s) {
-    for (std::int32_t e = data.sphere_pair_start[s]; e < data.sphere_pair_start[s + 1]; ++e) {
-      const std::int32_t entry = data.sphere_pair_entries[e];
-      if (entry >= 0) {
-        const Eigen::Vector3d& pair_force = data.pair_force[entry];
-        force += pair_force;
-        torque += (data.pair_point[entry] - centre).cross(pair_force);
-      } else {
-        const Eigen::Vector3d& pair_force = data.pair_force[~entry];
-        force -= pair_force;
-        torque += pair_force.cross(data.pair_point[~entry] - centre);  // arm x (-force)
-      }
+    const std::int32_t start = data.sphere_pair_start[s];
+    if (row_is_masked(data, s)) {
+      for (std::uint64_t mask = data.sphere_pair_touching[s]; mask != 0; mask &= mask - 1)
+        add_pair_entry(data, data.sphere_pair_entries[start + std::countr_zero(mask)], centre, force, torque);
+    } else {
+      for (std::int32_t e = start; e < data.sphere_pair_start[s + 1]; ++e)
+        add_pair_entry(data, data.sphere_pair_entries[e], centre, force, torque);
     }
     for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
       force += data.wall_contact_force[c];

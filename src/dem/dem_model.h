@@ -155,6 +155,8 @@ struct DemData {
   // sphere as b; ~p is pairs[p] with the sphere as a.
   std::vector<std::int32_t> sphere_pair_start;
   std::vector<std::int32_t> sphere_pair_entries;
+  // [sphere_count]: bit k set when entry k of the sphere's row is in contact (touching_rows.h)
+  std::vector<std::uint64_t> sphere_pair_touching;
   std::vector<std::int32_t> sphere_wall_start;  // CSR into wall_contacts (contiguous per sphere)
   std::int64_t neighbour_builds = 0;
 

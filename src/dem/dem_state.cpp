@@ -23,6 +23,7 @@
 #include "dem/dem_engine.h"
 #include "dem/neighbour_list.h"
 #include "dem/spatial_order.h"
+#include "dem/touching_rows.h"
 #include "dem/sphere_placement.h"
 
 namespace shearbox::dem {
@@ -234,6 +235,7 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
     if (pair_contact_geometry(data, data.sphere_position, slot_a, slot_b, geometry))
       data.pair_point[p] = geometry.point;
   }
+  mark_touching_rows(data);
   for (std::size_t i = 0; i < c.wall_contact_spring.size(); ++i) {
     const std::pair named{c.wall_contact_ends[2 * i], c.wall_contact_ends[2 * i + 1]};
     const std::size_t w = slot_index(data.wall_contacts, {sphere_slot_of(data, named.first), named.second},

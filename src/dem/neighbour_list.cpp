@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <utility>
 
+#include "dem/touching_rows.h"
+
 namespace shearbox::dem {
 
 std::int64_t CellGrid::coordinate(const Eigen::Vector3d& x, int axis) const {
@@ -109,6 +111,7 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   release(data.pair_force);
   release(data.pair_point);
   release(data.sphere_pair_entries);
+  release(data.sphere_pair_touching);
   build.grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
   build.row_count.assign(sphere_count + 1, 0);
   build.thread_rows.assign(static_cast<std::size_t>(team), {});
@@ -204,6 +207,7 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
     std::sort(data.sphere_pair_entries.begin() + data.sphere_pair_start[s],
               data.sphere_pair_entries.begin() + data.sphere_pair_start[s + 1],
               [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
+  mark_touching_rows(data);
 
   std::vector<ContactInForce> touching_walls =
       contacts_in_force(data.wall_contacts, data.wall_contact_spring, data.wall_contact_touching);
