@@ -71,6 +71,30 @@ TEST(DemState, ARestoredEngineContinuesBitForBitMidGrowth) {
   EXPECT_EQ(second.data().neighbour_builds, first.data().neighbour_builds);
 }
 
+// An external force is state: saved, it is restored and pushes the body on bit for bit; without
+// one the engine holds none (24 bytes a body) and its blob still has the zeros of version 1.
+TEST(DemState, AnExternalForceIsSavedAndRestored) {
+  const protocol::WorldDefinition world = clump_box();
+  DemEngine pushed(world, numerics());
+  EXPECT_TRUE(pushed.data().external_force.empty());
+  const scene::EngineState unpushed_blob = pushed.save_state();
+  DemEngine unpushed(world, numerics());
+  unpushed.restore_state(unpushed_blob);
+  EXPECT_TRUE(unpushed.data().external_force.empty()) << "a blob of zeros restores to none held";
+  const double push = 50.0 * world.bodies[3].mass * 9.81;  // N, fifty times its weight, sideways
+  pushed.set_external_force(3, {push, 0.0, 0.0});
+  pushed.step(200);
+  const scene::EngineState saved = pushed.save_state();
+  DemEngine restored(world, numerics());
+  restored.restore_state(saved);
+  ASSERT_FALSE(restored.data().external_force.empty());
+  pushed.step(300);
+  restored.step(300);
+  unpushed.step(500);
+  EXPECT_EQ(testing::state_hash(restored), testing::state_hash(pushed));
+  EXPECT_NE(testing::state_hash(unpushed), testing::state_hash(pushed)) << "the push must have changed the run";
+}
+
 // The growth scale is data: the model keeps the defined sizes, the data holds the scaled ones.
 TEST(DemState, TheSizeScaleIsDataAndLeavesTheModelAlone) {
   const protocol::WorldDefinition world = clump_box();

@@ -172,7 +172,9 @@ void wall_forces(const DemModel& model, DemData& data) {
 // (point - centre) x force, the force on this body's side. A row's entries out of contact are
 // skipped by its mask (touching_rows.h); a row too long for one has its zeros added.
 inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t b) {
-  Eigen::Vector3d force = model.body_mass[b] * model.gravity + data.external_force[b];
+  // Without external forces, + 0 all the same: the sum it has always been (it turns a -0 of m g into +0).
+  Eigen::Vector3d force =
+      model.body_mass[b] * model.gravity + (data.external_force.empty() ? Eigen::Vector3d::Zero() : data.external_force[b]);
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
   const Eigen::Vector3d& centre = data.position[b];
   const std::int32_t first = model.body_first_sphere[b];
@@ -295,7 +297,6 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   if (laid_out_.features.clumps) set_body_frames();
   data_.force.assign(body_count, Eigen::Vector3d::Zero());
   data_.torque.assign(body_count, Eigen::Vector3d::Zero());
-  data_.external_force.assign(body_count, Eigen::Vector3d::Zero());
   data_.sphere_position.resize(laid_out_.sphere_radius.size());
   data_.wall_force.assign(world.walls.size(), Eigen::Vector3d::Zero());
   update_sphere_positions();

@@ -49,7 +49,10 @@ class DemEngine final : public protocol::Engine {
   void set_wall_velocity(int wall, const Eigen::Vector3d& velocity) override { data_.wall_velocity[wall] = velocity; }
   void move_wall(int wall, const Eigen::Vector3d& point) override { data_.wall_point[wall] = point; }
   // A force added to a body every step until changed (besides gravity and contacts), N (tests).
-  void set_external_force(int body, const Eigen::Vector3d& force) { data_.external_force[data_.body_slot[body]] = force; }
+  void set_external_force(int body, const Eigen::Vector3d& force) {
+    if (data_.external_force.empty()) data_.external_force.assign(data_.position.size(), Eigen::Vector3d::Zero());
+    data_.external_force[data_.body_slot[body]] = force;
+  }
   void set_size_scale(double factor) override;
 
   // dem_state.cpp: the blob's fields (kStateVersion of the "dem" format) and their list.

@@ -116,7 +116,8 @@ struct DemData {
   std::vector<Eigen::Matrix3d> rotation;               // body -> space, R(orientation)
   std::vector<Eigen::Vector3d> force;             // N, total, space frame
   std::vector<Eigen::Vector3d> torque;            // N m, about the centre of mass, space frame
-  std::vector<Eigen::Vector3d> external_force;    // N
+  // N; empty while no body has one (the scenes: only tests push bodies), 24 bytes a body saved
+  std::vector<Eigen::Vector3d> external_force;
 
   // spheres [sphere_count]
   std::vector<Eigen::Vector3d> sphere_position;           // m, space frame

@@ -13,6 +13,8 @@
 // the identity layout and lays itself out again at the rebuild (a function of the positions at
 // the last build, so the same layout as the run that saved it).
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -109,7 +111,9 @@ DemData in_input_order(const DemData& data) {
   input.body_angular_velocity = gather(data.body_angular_velocity, data.body_slot);
   input.force = gather(data.force, data.body_slot);
   input.torque = gather(data.torque, data.body_slot);
-  input.external_force = gather(data.external_force, data.body_slot);
+  // None set: the zeros a blob has always held (version 1).
+  input.external_force = data.external_force.empty() ? std::vector<Eigen::Vector3d>(data.body_slot.size(), Eigen::Vector3d::Zero())
+                                                     : gather(data.external_force, data.body_slot);
   input.wall_point = data.wall_point;
   input.wall_velocity = data.wall_velocity;
   input.wall_force = data.wall_force;
@@ -263,11 +267,18 @@ scene::EngineState DemEngine::save_state() const {
 void DemEngine::restore_state(const scene::EngineState& state) {
   // Read into a copy: a blob refused for its name, version or fields leaves the engine as it was.
   DemData restored = data_;
+  restored.external_force.resize(data_.position.size(), Eigen::Vector3d::Zero());  // a blob holds one a body
   ContactHistory contacts;
   core::StateReader reader(state, backend_name(), kStateVersion);
   visit_state(restored, contacts, reader);
   reader.finish();
   check_contact_lengths(contacts);
+  // All +0 (bit for bit: a -0 is kept, as it would sum): none set, none held.
+  if (std::all_of(restored.external_force.begin(), restored.external_force.end(), [](const Eigen::Vector3d& f) {
+        return std::bit_cast<std::uint64_t>(f.x()) == 0 && std::bit_cast<std::uint64_t>(f.y()) == 0 &&
+               std::bit_cast<std::uint64_t>(f.z()) == 0;
+      }))
+    restored.external_force = {};
   data_ = std::move(restored);
   // The blob is in input order: the identity layout, until the rebuild below lays it out.
   laid_out_ = input_order_model(laid_out_, data_);  // the maps are still those of the old layout
