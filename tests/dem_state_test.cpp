@@ -95,6 +95,27 @@ TEST(DemState, AnExternalForceIsSavedAndRestored) {
   EXPECT_NE(testing::state_hash(unpushed), testing::state_hash(pushed)) << "the push must have changed the run";
 }
 
+// Without friction there is no tangential history: the engine holds no springs (24 bytes a
+// candidate contact), its blob has the zero springs of version 1, and a restored run goes on bit
+// for bit.
+TEST(DemState, AFrictionlessSceneHoldsNoSpringsAndResumesBitForBit) {
+  protocol::WorldDefinition world = clump_box();
+  for (auto& interaction : world.interactions) interaction.friction = 0.0;
+  DemEngine first(world, numerics());
+  first.step(600);
+  ASSERT_GT(first.contact_statistics().contact_count, 10) << "no contacts: the test would test nothing";
+  EXPECT_TRUE(first.data().pair_spring.empty());
+  EXPECT_TRUE(first.data().wall_contact_spring.empty());
+  const scene::EngineState saved = first.save_state();
+  DemEngine second(world, numerics());
+  second.restore_state(saved);
+  EXPECT_EQ(second.save_state(), saved);
+  first.step(300);
+  second.step(300);
+  EXPECT_EQ(testing::state_hash(second), testing::state_hash(first));
+  EXPECT_TRUE(second.data().pair_spring.empty());
+}
+
 // The growth scale is data: the model keeps the defined sizes, the data holds the scaled ones.
 TEST(DemState, TheSizeScaleIsDataAndLeavesTheModelAlone) {
   const protocol::WorldDefinition world = clump_box();

@@ -102,8 +102,9 @@ void pair_forces(const DemModel& model, DemData& data) {
                           data.angular_velocity[body_a].cross(arm_a);
     const ContactParameters& parameters =
         model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
-    data.pair_force[p] =
-        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, data.pair_spring[p]);
+    Eigen::Vector3d no_spring;  // unread without friction (the scene then holds no springs)
+    data.pair_force[p] = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap,
+                                                        kFriction ? data.pair_spring[p] : no_spring);
     data.pair_point[p] = geometry.point;
     if (!data.pair_touching[p]) set_pair_touching(data, static_cast<std::int32_t>(p), true);
     ++contacts;
@@ -143,8 +144,9 @@ void wall_forces(const DemModel& model, DemData& data) {
     const Eigen::Vector3d arm = geometry.point - data.position[body];
     k.relative_velocity = data.velocity[body] + data.angular_velocity[body].cross(arm) - data.wall_velocity[wall];
     const ContactParameters& parameters = model.contacts(model.wall_material[wall], model.sphere_material[sphere]);
-    data.wall_contact_force[c] =
-        contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap, data.wall_contact_spring[c]);
+    Eigen::Vector3d no_spring;  // unread without friction
+    data.wall_contact_force[c] = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap,
+                                                                kFriction ? data.wall_contact_spring[c] : no_spring);
     data.wall_contact_point[c] = geometry.point;
     data.wall_contact_touching[c] = 1;
     ++contacts;

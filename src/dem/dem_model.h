@@ -142,12 +142,13 @@ struct DemData {
   // reads only the compact outputs. A body's torque is not stored but made by the gather from the
   // force and the contact point, (point - centre of mass) x force: the arithmetic the force loop
   // did when it stored torques, 24 bytes a slot less to hold and to stream. [pairs]:
-  std::vector<Eigen::Vector3d> pair_spring;  // m, xi, in the tangent plane; zero out of contact
+  // m, xi, in the tangent plane; zero out of contact; empty without friction (no tangential history)
+  std::vector<Eigen::Vector3d> pair_spring;
   std::vector<std::uint8_t> pair_touching;   // 1 in contact (bytes, not vector<bool>: threads write them)
   std::vector<Eigen::Vector3d> pair_force;   // N, on sphere b (sphere a gets minus this)
   std::vector<Eigen::Vector3d> pair_point;   // m, the contact point, space frame
   // [wall_contacts]:
-  std::vector<Eigen::Vector3d> wall_contact_spring;  // m
+  std::vector<Eigen::Vector3d> wall_contact_spring;  // m; empty without friction
   std::vector<std::uint8_t> wall_contact_touching;
   std::vector<Eigen::Vector3d> wall_contact_force;  // N, on the sphere (the wall gets minus this)
   std::vector<Eigen::Vector3d> wall_contact_point;  // m, space frame

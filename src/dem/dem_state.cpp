@@ -141,7 +141,7 @@ ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
     const ContactSlot& slot = data.pairs[pair];
     c.pair_spheres.insert(c.pair_spheres.end(), {data.sphere_id[static_cast<std::size_t>(slot.a)],
                                                  data.sphere_id[static_cast<std::size_t>(slot.b)]});
-    c.pair_spring.push_back(data.pair_spring[pair]);
+    c.pair_spring.push_back(data.pair_spring.empty() ? Eigen::Vector3d::Zero() : data.pair_spring[pair]);
     c.pair_force.push_back(data.pair_force[pair]);
     // Derived from the positions and sizes now (a restored engine derives them alike): zeros for a
     // contact the sizes set after its step's forces (the growth stage's hook) have parted.
@@ -161,7 +161,8 @@ ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
     if (!data.wall_contact_touching[contact]) continue;
     const ContactSlot& slot = data.wall_contacts[contact];
     c.wall_contact_ends.insert(c.wall_contact_ends.end(), {data.sphere_id[static_cast<std::size_t>(slot.b)], slot.a});
-    c.wall_contact_spring.push_back(data.wall_contact_spring[contact]);
+    c.wall_contact_spring.push_back(data.wall_contact_spring.empty() ? Eigen::Vector3d::Zero()
+                                                                     : data.wall_contact_spring[contact]);
     c.wall_contact_force.push_back(data.wall_contact_force[contact]);
     const Eigen::Vector3d& force = c.wall_contact_force.back();
     if (wall_contact_geometry(model, data, placed, slot.a, slot.b, geometry)) {
@@ -234,7 +235,7 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
       throw std::invalid_argument("engine state ('dem'): the contact in force (" + std::to_string(named.first) + ", " +
                                   std::to_string(named.second) + ") is not named by the smaller input index first");
     data.pair_touching[p] = 1;
-    data.pair_spring[p] = c.pair_spring[i];
+    if (!data.pair_spring.empty()) data.pair_spring[p] = c.pair_spring[i];  // none held without friction
     data.pair_force[p] = c.pair_force[i];
     if (pair_contact_geometry(data, data.sphere_position, slot_a, slot_b, geometry))
       data.pair_point[p] = geometry.point;
@@ -246,7 +247,7 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
                                      [](const ContactSlot& s) { return std::pair{s.b, s.a}; }, named);
     const ContactSlot& slot = data.wall_contacts[w];
     data.wall_contact_touching[w] = 1;
-    data.wall_contact_spring[w] = c.wall_contact_spring[i];
+    if (!data.wall_contact_spring.empty()) data.wall_contact_spring[w] = c.wall_contact_spring[i];
     data.wall_contact_force[w] = c.wall_contact_force[i];
     if (wall_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry))
       data.wall_contact_point[w] = geometry.point;

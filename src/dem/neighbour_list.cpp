@@ -59,13 +59,14 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_si
   return grid;
 }
 
-// The slots of `slots` in contact, with their springs.
+// The slots of `slots` in contact, with their springs (zero for a frictionless scene, which
+// holds none).
 std::vector<ContactInForce> contacts_in_force(const std::vector<ContactSlot>& slots,
                                               const std::vector<Eigen::Vector3d>& springs,
                                               const std::vector<std::uint8_t>& touching) {
   std::vector<ContactInForce> in_contact;
   for (std::size_t i = 0; i < slots.size(); ++i)
-    if (touching[i]) in_contact.push_back({slots[i], springs[i]});
+    if (touching[i]) in_contact.push_back({slots[i], springs.empty() ? Eigen::Vector3d::Zero() : springs[i]});
   return in_contact;
 }
 
@@ -77,19 +78,23 @@ void release(std::vector<T>& values) {
 
 // Carries the springs of `in_contact` (slots of the last build in contact, their spheres already
 // renumbered to the current layout) to the slots of `current`, which is sorted by `key`: sets
-// `springs` and `touching` (one each per slot of `current`).
+// `touching` and, with friction, `springs` (one each per slot of `current`; without friction
+// there is no tangential history and `springs` is left empty).
 template <class Key>
-void carry_springs(std::vector<ContactInForce> in_contact, const std::vector<ContactSlot>& current,
+void carry_springs(std::vector<ContactInForce> in_contact, const std::vector<ContactSlot>& current, bool friction,
                    std::vector<Eigen::Vector3d>& springs, std::vector<std::uint8_t>& touching, Key key) {
   std::sort(in_contact.begin(), in_contact.end(),
             [&](const ContactInForce& l, const ContactInForce& r) { return key(l.slot) < key(r.slot); });
-  springs.assign(current.size(), Eigen::Vector3d::Zero());
+  if (friction)
+    springs.assign(current.size(), Eigen::Vector3d::Zero());
+  else
+    release(springs);
   touching.assign(current.size(), 0);
   std::size_t p = 0;
   for (std::size_t i = 0; i < current.size(); ++i) {
     while (p < in_contact.size() && key(in_contact[p].slot) < key(current[i])) ++p;
     if (p < in_contact.size() && key(in_contact[p].slot) == key(current[i])) {
-      springs[i] = in_contact[p].spring;
+      if (friction) springs[i] = in_contact[p].spring;
       touching[i] = 1;
     }
   }
@@ -179,7 +184,8 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   release(others);
   release(row_start);
   auto pair_key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
-  carry_springs(std::move(touching_pairs), pairs, data.pair_spring, data.pair_touching, pair_key);
+  carry_springs(std::move(touching_pairs), pairs, model.features.friction, data.pair_spring, data.pair_touching,
+                pair_key);
   data.pairs = std::move(pairs);
   data.pair_force.assign(data.pairs.size(), Eigen::Vector3d::Zero());
   data.pair_point.assign(data.pairs.size(), Eigen::Vector3d::Zero());
@@ -225,7 +231,8 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
       data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());
     }
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
-    carry_springs(std::move(touching_walls), wall_contacts, data.wall_contact_spring, data.wall_contact_touching,
+    carry_springs(std::move(touching_walls), wall_contacts, model.features.friction, data.wall_contact_spring,
+                  data.wall_contact_touching,
                   wall_key);
   } else {
     data.wall_contact_spring.clear();
