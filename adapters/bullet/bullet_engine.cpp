@@ -478,6 +478,7 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
                              "-bit btScalar that the linked Bullet library does not use (a body of mass 2 reports an "
                              "inverse mass of " + std::to_string(abi.inverse_mass_of_mass_2) + ", not 0.5)");
   if (world.bodies.empty()) throw std::invalid_argument("the Bullet engine needs at least one body");
+  protocol::check_bodies(world);
   if (!(numerics.time_step > 0.0)) throw std::invalid_argument("/numerics/bullet/time_step: must be > 0");
   if (numerics.friction_directions != 1 && numerics.friction_directions != 2)
     throw std::invalid_argument("/numerics/bullet/friction_directions: must be 1 or 2");
@@ -558,9 +559,6 @@ BulletEngine::BulletEngine(const protocol::WorldDefinition& world, const scene::
   m.external_force.assign(body_count, Eigen::Vector3d::Zero());
   for (std::size_t b = 0; b < body_count; ++b) {
     const protocol::BodyDefinition& def = world.bodies[b];
-    if (!def.shape || def.shape->sphere_radii.empty() || def.sphere_count() != def.shape->sphere_offsets.size())
-      throw std::invalid_argument("body " + std::to_string(b) + ": needs as many sphere offsets as radii (at least one)");
-    if (!(def.mass > 0.0)) throw std::invalid_argument("body " + std::to_string(b) + ": mass must be > 0");
     std::vector<btSphereShape*> children;
     std::vector<double> radii;
     std::vector<btVector3> offsets;

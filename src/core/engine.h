@@ -103,6 +103,21 @@ struct WorldDefinition {
   std::vector<WallDefinition> walls;
 };
 
+// What every engine needs of a world's bodies before it builds them: spheres (as many offsets as
+// radii, at least one), a positive scale and a positive mass. Throws std::invalid_argument
+// naming the first body that has not.
+inline void check_bodies(const WorldDefinition& world) {
+  for (std::size_t b = 0; b < world.bodies.size(); ++b) {
+    const BodyDefinition& body = world.bodies[b];
+    const std::string name = "body " + std::to_string(b) + ": ";
+    if (!body.shape || body.shape->sphere_radii.empty() ||
+        body.shape->sphere_offsets.size() != body.shape->sphere_radii.size())
+      throw std::invalid_argument(name + "needs as many sphere offsets as radii (at least one)");
+    if (!(body.scale > 0.0)) throw std::invalid_argument(name + "its scale must be > 0");
+    if (!(body.mass > 0.0)) throw std::invalid_argument(name + "mass must be > 0");
+  }
+}
+
 // Read-only view of the bodies' state, valid until the next step.
 struct BodyStateView {
   std::span<const Eigen::Vector3d> position;          // m, centre of mass

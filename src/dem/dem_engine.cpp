@@ -229,6 +229,7 @@ std::string failure_message(std::int64_t step, const std::string& what) {
 
 DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNumerics& numerics) {
   if (world.bodies.empty()) throw std::invalid_argument("the DEM engine needs at least one body");
+  protocol::check_bodies(world);
   // The model is built in input order: the identity layout, until the first neighbour build.
   laid_out_.contact_law = numerics.contact_law;
   laid_out_.rotation_scheme = numerics.rotation_scheme;
