@@ -141,8 +141,9 @@ LiggghtsDeck write_liggghts_deck(const scene::SceneSpec& scene, const protocol::
     deck.spheres_per_body = static_cast<std::int64_t>(body.sphere_count());
     std::string spheres;
     for (std::size_t s = 0; s < body.sphere_count(); ++s) {
-      spheres += fmt::format(" {:.17g} {:.17g} {:.17g} {:.17g}", body.sphere_offset(s).x(), body.sphere_offset(s).y(),
-                             body.sphere_offset(s).z(), body.sphere_radius(s));
+      const Eigen::Vector3d offset = body.sphere_offset(s);
+      spheres += fmt::format(" {:.17g} {:.17g} {:.17g} {:.17g}", offset.x(), offset.y(), offset.z(),
+                             body.sphere_radius(s));
       smallest_radius = std::min(smallest_radius, body.sphere_radius(s));
     }
     const Eigen::Vector3d& I = body.principal_moments;

@@ -84,7 +84,7 @@ CriticalTimeStep critical_time_step(const protocol::WorldDefinition& world, cons
     double tangential_compliance = 0.0;  // 1/kg
     double smallest_radius = std::numeric_limits<double>::infinity();
     for (std::size_t s = 0; s < body.sphere_count(); ++s) {
-      const Eigen::Vector3d& centre = body.sphere_offset(s);
+      const Eigen::Vector3d centre = body.sphere_offset(s);  // the shape times the scale: a value
       const double radius = body.sphere_radius(s);
       smallest_radius = std::min(smallest_radius, radius);
       // A normal force passes through the sphere centre: its arm is the centre's offset.

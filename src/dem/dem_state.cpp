@@ -25,8 +25,8 @@
 #include "dem/dem_engine.h"
 #include "dem/neighbour_list.h"
 #include "dem/spatial_order.h"
-#include "dem/touching_rows.h"
 #include "dem/sphere_placement.h"
+#include "dem/touching_rows.h"
 
 namespace shearbox::dem {
 namespace {
