@@ -124,11 +124,12 @@ TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) 
   EXPECT_GT(most_touching, 50u) << "the packing must be dense enough to have contacts";
 }
 
-// A step's team shares a rebuild's candidate search (neighbour_list.h); each thread keeps its rows
-// apart and the finish joins them in sphere order, so the lists must be those of one thread: the
-// moving packing at 7 x 7 x 7 bodies (over 512 spheres, so that two threads are used), stepped
-// side by side on one thread and on two, the same slots, spheres, springs and outputs after every
-// step through the collapse and 300 steps more, and the same rebuilds.
+// A step's team shares a rebuild's candidate search, pairs and walls (neighbour_list.h); each
+// thread keeps its rows apart and the finish joins them in sphere order, so the lists must be
+// those of one thread: the moving packing at 7 x 7 x 7 bodies (over 512 spheres, so that two
+// threads are used), stepped side by side on one thread and on two, the same pair and wall
+// slots, spheres, springs and outputs after every step through the collapse and 300 steps more,
+// and the same rebuilds.
 TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
   DemEngine alone(moving_packing(7), packing_numerics(0.5));
   DemEngine team(moving_packing(7), packing_numerics(0.5));
@@ -151,6 +152,14 @@ TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
       ASSERT_EQ(one.pair_force[p], two.pair_force[p]) << "step " << step << ", slot " << p;
     }
     ASSERT_EQ(one.sphere_pair_entries, two.sphere_pair_entries) << "step " << step;
+    // The wall candidates are searched by the team too.
+    ASSERT_EQ(one.sphere_wall_start, two.sphere_wall_start) << "step " << step;
+    ASSERT_EQ(one.wall_contacts.size(), two.wall_contacts.size()) << "step " << step;
+    for (std::size_t c = 0; c < one.wall_contacts.size(); ++c) {
+      ASSERT_EQ(one.wall_contacts[c].a, two.wall_contacts[c].a) << "step " << step << ", wall slot " << c;
+      ASSERT_EQ(one.wall_contacts[c].b, two.wall_contacts[c].b) << "step " << step << ", wall slot " << c;
+      ASSERT_EQ(one.wall_contact_touching[c], two.wall_contact_touching[c]) << "step " << step << ", wall slot " << c;
+    }
     ASSERT_EQ(one.position, two.position) << "step " << step;
   }
   std::printf("[neighbours] %lld spheres on 1 and 2 threads: %lld builds, %zu candidate pairs at the end\n",

@@ -22,7 +22,7 @@ std::int64_t CellGrid::cell_of(const Eigen::Vector3d& x) const {
 
 namespace {
 
-CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_size) {
+CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, const std::vector<double>& radii, double cell_size) {
   CellGrid grid;
   Eigen::Vector3d low = positions[0];
   Eigen::Vector3d high = positions[0];
@@ -53,9 +53,12 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, double cell_si
     grid.cell_start[static_cast<std::size_t>(c + 1)] += grid.cell_start[static_cast<std::size_t>(c)];
   std::vector<std::int32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
   grid.sorted_spheres.resize(positions.size());
-  for (std::size_t s = 0; s < positions.size(); ++s)
-    grid.sorted_spheres[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_sphere[s])]++)] =
-        static_cast<std::int32_t>(s);
+  grid.sorted_geometry.resize(positions.size());
+  for (std::size_t s = 0; s < positions.size(); ++s) {
+    const auto k = static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_sphere[s])]++);
+    grid.sorted_spheres[k] = static_cast<std::int32_t>(s);
+    grid.sorted_geometry[k] = {positions[s], radii[s]};
+  }
   return grid;
 }
 
@@ -117,43 +120,62 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   release(data.pair_point);
   release(data.sphere_pair_entries);
   release(data.sphere_pair_touching);
-  build.grid = make_grid(data.sphere_position, 2.0 * largest_radius + model.skin);
+  build.last_wall_count = data.wall_contacts.size();
+  build.touching_walls = contacts_in_force(data.wall_contacts, data.wall_contact_spring, data.wall_contact_touching);
+  release(data.wall_contacts);
+  build.grid = make_grid(data.sphere_position, data.sphere_radius, 2.0 * largest_radius + model.skin);
   build.row_count.assign(sphere_count + 1, 0);
+  build.wall_row_count.assign(sphere_count + 1, 0);
   build.thread_rows.assign(static_cast<std::size_t>(team), {});
+  build.thread_wall_rows.assign(static_cast<std::size_t>(team), {});
   build.thread_first.assign(static_cast<std::size_t>(team), -1);
 }
 
 // The candidates of each sphere a (the spheres b > a in reach, ascending) as rows of 4-byte
-// indices, each thread's share of the spheres in its own vector, so that the 48-byte slots are
-// then allocated at their exact count.
+// indices, each thread's share of the spheres in its own vector, so that the 8-byte slots are
+// then allocated at their exact count; and its wall candidates (ascending walls) as slots.
 void search_neighbour_candidates(const DemModel& model, const DemData& data, NeighbourBuild& build) {
   const auto sphere_count = static_cast<std::int64_t>(model.sphere_count());
+  const auto wall_count = static_cast<std::size_t>(model.wall_count());
   const CellGrid& grid = build.grid;
   const auto thread = static_cast<std::size_t>(omp_get_thread_num());
   std::vector<std::int32_t>& others = build.thread_rows[thread];
   others.reserve(build.last_pair_count / build.thread_rows.size() + build.last_pair_count / 8 + 64);
+  std::vector<ContactSlot>& wall_slots = build.thread_wall_rows[thread];
+  wall_slots.reserve(build.last_wall_count / build.thread_wall_rows.size() + build.last_wall_count / 8 + 16);
 #pragma omp for schedule(static)
   for (std::int64_t sphere = 0; sphere < sphere_count; ++sphere) {
     const auto a = static_cast<std::size_t>(sphere);
     if (build.thread_first[thread] < 0) build.thread_first[thread] = sphere;
     const Eigen::Vector3d& xa = data.sphere_position[a];
+    const double radius_a = data.sphere_radius[a];
+    const std::int32_t body_a = model.sphere_body[a];
     const std::int64_t cx = grid.coordinate(xa, 0), cy = grid.coordinate(xa, 1), cz = grid.coordinate(xa, 2);
     const auto row = static_cast<std::ptrdiff_t>(others.size());
+    // The three cells of a row along x are adjacent in the grid's order, so each of the nine rows
+    // around the sphere is one run of the cell-ordered spheres. The distance first, from the
+    // cell-ordered copy; the body test only for a sphere in reach.
+    const std::int64_t x_low = std::max<std::int64_t>(cx - 1, 0), x_high = std::min(cx + 1, grid.dims[0] - 1);
     for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, grid.dims[2] - 1); ++z)
-      for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, grid.dims[1] - 1); ++y)
-        for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, grid.dims[0] - 1); ++x) {
-          const auto cell = static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0] + x);
-          for (std::int32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
-            const std::int32_t b = grid.sorted_spheres[static_cast<std::size_t>(k)];
-            if (static_cast<std::size_t>(b) <= a || model.sphere_body[a] == model.sphere_body[static_cast<std::size_t>(b)])
-              continue;
-            const double reach = data.sphere_radius[a] + data.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
-            if ((data.sphere_position[static_cast<std::size_t>(b)] - xa).squaredNorm() < reach * reach)
-              others.push_back(b);
-          }
+      for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, grid.dims[1] - 1); ++y) {
+        const auto row_cells = static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0]);
+        const std::int32_t end = grid.cell_start[row_cells + static_cast<std::size_t>(x_high) + 1];
+        for (std::int32_t k = grid.cell_start[row_cells + static_cast<std::size_t>(x_low)]; k < end; ++k) {
+          const auto b = static_cast<std::size_t>(grid.sorted_spheres[static_cast<std::size_t>(k)]);
+          if (b <= a) continue;
+          const CellSphere& other = grid.sorted_geometry[static_cast<std::size_t>(k)];
+          const double reach = radius_a + other.radius + model.skin;
+          if ((other.position - xa).squaredNorm() < reach * reach && model.sphere_body[b] != body_a)
+            others.push_back(static_cast<std::int32_t>(b));
         }
+      }
     std::sort(others.begin() + row, others.end());
     build.row_count[a + 1] = static_cast<std::int32_t>(others.size() - static_cast<std::size_t>(row));
+    const std::size_t wall_row = wall_slots.size();
+    for (std::size_t w = 0; w < wall_count; ++w)
+      if (wall_candidate(model.wall_geometry[w], xa - data.wall_point[w], radius_a + model.skin))
+        wall_slots.push_back({static_cast<std::int32_t>(w), static_cast<std::int32_t>(sphere)});
+    build.wall_row_count[a + 1] = static_cast<std::int32_t>(wall_slots.size() - wall_row);
   }
 }
 
@@ -169,7 +191,16 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
       std::copy(build.thread_rows[t].begin(), build.thread_rows[t].end(),
                 others.begin() + row_start[static_cast<std::size_t>(build.thread_first[t])]);
   release(build.thread_rows);
+  // The same for the wall slots: sphere_wall_start is the CSR of the rows.
+  data.sphere_wall_start = std::move(build.wall_row_count);
+  for (std::size_t s = 0; s < sphere_count; ++s) data.sphere_wall_start[s + 1] += data.sphere_wall_start[s];
+  std::vector<ContactSlot> wall_contacts(static_cast<std::size_t>(data.sphere_wall_start[sphere_count]));
+  for (std::size_t t = 0; t < build.thread_wall_rows.size(); ++t)
+    if (build.thread_first[t] >= 0)
+      std::copy(build.thread_wall_rows[t].begin(), build.thread_wall_rows[t].end(),
+                wall_contacts.begin() + data.sphere_wall_start[static_cast<std::size_t>(build.thread_first[t])]);
   std::vector<ContactInForce> touching_pairs = std::move(build.touching_pairs);
+  std::vector<ContactInForce> touching_walls = std::move(build.touching_walls);
   build = NeighbourBuild{};
   std::vector<ContactSlot> pairs;
   pairs.reserve(others.size());
@@ -215,21 +246,7 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
               [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
   mark_touching_rows(data);
 
-  std::vector<ContactInForce> touching_walls =
-      contacts_in_force(data.wall_contacts, data.wall_contact_spring, data.wall_contact_touching);
-  std::vector<ContactSlot> wall_contacts;
-  wall_contacts.reserve(data.wall_contacts.size() + data.wall_contacts.size() / 8 + 16);
-  release(data.wall_contacts);
-  data.sphere_wall_start.assign(sphere_count + 1, 0);
   if (model.features.walls) {
-    for (std::size_t s = 0; s < sphere_count; ++s) {
-      for (std::size_t w = 0; w < static_cast<std::size_t>(model.wall_count()); ++w) {
-        if (wall_candidate(model.wall_geometry[w], data.sphere_position[s] - data.wall_point[w],
-                           data.sphere_radius[s] + model.skin))
-          wall_contacts.push_back({static_cast<std::int32_t>(w), static_cast<std::int32_t>(s)});
-      }
-      data.sphere_wall_start[s + 1] = static_cast<std::int32_t>(wall_contacts.size());
-    }
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
     carry_springs(std::move(touching_walls), wall_contacts, model.features.friction, data.wall_contact_spring,
                   data.wall_contact_touching,

@@ -15,15 +15,23 @@
 
 namespace shearbox::dem {
 
+// A sphere as the search reads it, stored in cell order: a cell's neighbours are read from
+// contiguous memory, not from wherever the layout put their spheres.
+struct CellSphere {
+  Eigen::Vector3d position;  // m
+  double radius;             // m
+};
+
 // A uniform grid over the spheres' bounding box with cells no smaller than the largest
 // interaction distance, so that every neighbour of a sphere lies in its cell or the 26 around.
-// Spheres are counting-sorted by cell (cell_start is CSR over cells).
+// Spheres are counting-sorted by cell (cell_start is CSR over cells), ascending within a cell.
 struct CellGrid {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   double cell_size = 0.0;
   std::int64_t dims[3] = {1, 1, 1};
   std::vector<std::int32_t> cell_start;
   std::vector<std::int32_t> sorted_spheres;
+  std::vector<CellSphere> sorted_geometry;  // [sphere_count], of sorted_spheres[k] at k
 
   std::int64_t coordinate(const Eigen::Vector3d& x, int axis) const;
   std::int64_t cell_of(const Eigen::Vector3d& x) const;
@@ -39,17 +47,22 @@ struct ContactInForce {
 struct NeighbourBuild {
   CellGrid grid;
   std::vector<ContactInForce> touching_pairs;  // the last build's slots in contact
+  std::vector<ContactInForce> touching_walls;  // the last build's wall slots in contact
   std::size_t last_pair_count = 0;
+  std::size_t last_wall_count = 0;
   std::vector<std::int32_t> row_count;                 // [sphere_count + 1]: candidates of sphere a at a + 1
   std::vector<std::vector<std::int32_t>> thread_rows;  // [team]: each thread's rows, in sphere order
+  std::vector<std::int32_t> wall_row_count;            // [sphere_count + 1]: wall candidates of sphere s at s + 1
+  std::vector<std::vector<ContactSlot>> thread_wall_rows;  // [team]: each thread's wall slots, in sphere order
   std::vector<std::int64_t> thread_first;              // [team]: the first sphere of each thread's rows, or -1
 };
 
 // Rebuilds data.pairs, data.wall_contacts and the per-sphere CSR from data.sphere_position,
 // carrying the tangential springs of the contacts that stay in the list. In three parts, so that
-// a step's team shares the search, the build's dearest part (80 % of it on a falling column of
-// 2e5 spheres): begin and finish by one thread (an `omp single`), search by every thread of the
-// team (an `omp for`); the lists are the same for any team (DemEngine::rebuild_neighbour_lists).
+// a step's team shares the search of pair and wall candidates, the build's dearest part (90 % of
+// it on a falling column of 2e5 spheres): begin and finish by one thread (an `omp single`),
+// search by every thread of the team (an `omp for`); the lists are the same for any team
+// (DemEngine::rebuild_neighbour_lists).
 void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build, int team);
 void search_neighbour_candidates(const DemModel& model, const DemData& data, NeighbourBuild& build);
 void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build);

@@ -54,6 +54,7 @@ class DirectShearRun final : private StepHook {
     for (std::size_t b = 0; b < built.bodies.size(); ++b) {
       diameter_sum += built.bodies[b].scale;
       mass_sum += built.bodies[b].mass;
+      body_mass_.push_back(built.bodies[b].mass);
       const auto& body = built.bodies[b];
       double reach = 0.0;
       for (std::size_t s = 0; s < body.sphere_count(); ++s)
@@ -202,7 +203,7 @@ class DirectShearRun final : private StepHook {
     const BodyStateView view = engine_.bodies();
     double weight = 0.0;
     for (std::size_t b = 0; b < view.position.size(); ++b)
-      if (view.position[b].z() > 0.0) weight += built_.bodies[b].mass;
+      if (view.position[b].z() > 0.0) weight += body_mass_[b];
     return weight * gravity_;
   }
 
@@ -492,6 +493,8 @@ class DirectShearRun final : private StepHook {
   double gravity_;  // m/s^2, |g|
   std::int64_t record_every_;
   std::vector<double> body_reach_;
+  // kg [bodies]: read every step (W_M), so flat rather than strided through the body definitions
+  std::vector<double> body_mass_;
   double particle_volume_ = 0.0;
   double mean_diameter_ = 0.0;
   double mean_mass_ = 0.0;
