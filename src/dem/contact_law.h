@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "core/contact_parameters.h"
+#include "dem/contact_geometry.h"
 #include "scene/scene_spec.h"
 
 namespace shearbox::dem {
@@ -30,11 +31,22 @@ struct ContactKinematics {
   Eigen::Vector3d relative_velocity;  // m/s, of b relative to a at the contact point
 };
 
+// What the law reads of a contact: its geometry (normal from side a to side b), the effective
+// mass, and the velocity of side b relative to side a at the contact point.
+[[gnu::always_inline]] inline ContactKinematics contact_kinematics(const ContactGeometry& geometry,
+                                                                   double effective_mass,
+                                                                   const Eigen::Vector3d& relative_velocity) {
+  return {geometry.normal,         geometry.overlap, geometry.effective_radius,
+          geometry.smaller_radius, effective_mass,   relative_velocity};
+}
+
+// The force on side b. `spring` is the contact's xi, updated in place: with friction; without,
+// the scene holds no springs and it is null.
 template <scene::ContactLaw kLaw, bool kFriction>
 [[gnu::always_inline]] inline Eigen::Vector3d contact_force(const ContactParameters& parameters,
                                                             const ContactKinematics& k, double time_step,
                                                             double reference_overlap,
-                                                            Eigen::Vector3d& tangential_spring) {
+                                                            Eigen::Vector3d* spring) {
   double elastic_force;
   double normal_stiffness;  // S_n, tangent stiffness, N/m
   if constexpr (kLaw == scene::ContactLaw::hertz_mindlin) {
@@ -54,6 +66,7 @@ template <scene::ContactLaw kLaw, bool kFriction>
     const double tangential_stiffness = normal_stiffness * parameters.tangential_ratio;
     const double tangential_damping = normal_damping * parameters.sqrt_tangential_ratio;
     const Eigen::Vector3d tangential_velocity = k.relative_velocity - normal_speed * k.normal;
+    Eigen::Vector3d& tangential_spring = *spring;
     // Rotate the spring into the current tangent plane, keeping its length.
     const double length_before_squared = tangential_spring.squaredNorm();
     if (length_before_squared > 0.0) {

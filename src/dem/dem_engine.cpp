@@ -88,23 +88,18 @@ void pair_forces(const DemModel& model, DemData& data) {
       }
       continue;
     }
-    ContactKinematics k;
-    k.normal = geometry.normal;
-    k.overlap = geometry.overlap;
-    k.effective_radius = geometry.effective_radius;
-    k.smaller_radius = geometry.smaller_radius;
     const std::int32_t body_a = model.sphere_body[slot.a];
     const std::int32_t body_b = model.sphere_body[slot.b];
-    k.effective_mass = 1.0 / (model.body_inverse_mass[body_a] + model.body_inverse_mass[body_b]);
     const Eigen::Vector3d arm_a = geometry.point - data.position[body_a];
     const Eigen::Vector3d arm_b = geometry.point - data.position[body_b];
-    k.relative_velocity = data.velocity[body_b] - data.velocity[body_a] + data.angular_velocity[body_b].cross(arm_b) -
-                          data.angular_velocity[body_a].cross(arm_a);
+    const ContactKinematics k = contact_kinematics(
+        geometry, 1.0 / (model.body_inverse_mass[body_a] + model.body_inverse_mass[body_b]),
+        data.velocity[body_b] - data.velocity[body_a] + data.angular_velocity[body_b].cross(arm_b) -
+            data.angular_velocity[body_a].cross(arm_a));
     const ContactParameters& parameters =
         model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
-    Eigen::Vector3d no_spring;  // unread without friction (the scene then holds no springs)
     data.pair_force[p] = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap,
-                                                        kFriction ? data.pair_spring[p] : no_spring);
+                                                        kFriction ? &data.pair_spring[p] : nullptr);
     data.pair_point[p] = geometry.point;
     if (!data.pair_touching[p]) set_pair_touching(data, static_cast<std::int32_t>(p), true);
     ++contacts;
@@ -134,19 +129,14 @@ void wall_forces(const DemModel& model, DemData& data) {
       }
       continue;
     }
-    ContactKinematics k;
-    k.normal = geometry.normal;
-    k.overlap = geometry.overlap;
-    k.effective_radius = geometry.effective_radius;
-    k.smaller_radius = geometry.smaller_radius;
     const std::int32_t body = model.sphere_body[sphere];
-    k.effective_mass = model.body_mass[body];
     const Eigen::Vector3d arm = geometry.point - data.position[body];
-    k.relative_velocity = data.velocity[body] + data.angular_velocity[body].cross(arm) - data.wall_velocity[wall];
+    const ContactKinematics k =
+        contact_kinematics(geometry, model.body_mass[body],
+                           data.velocity[body] + data.angular_velocity[body].cross(arm) - data.wall_velocity[wall]);
     const ContactParameters& parameters = model.contacts(model.wall_material[wall], model.sphere_material[sphere]);
-    Eigen::Vector3d no_spring;  // unread without friction
     data.wall_contact_force[c] = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap,
-                                                                kFriction ? data.wall_contact_spring[c] : no_spring);
+                                                                kFriction ? &data.wall_contact_spring[c] : nullptr);
     data.wall_contact_point[c] = geometry.point;
     data.wall_contact_touching[c] = 1;
     ++contacts;
