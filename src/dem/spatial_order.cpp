@@ -103,21 +103,29 @@ void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& lai
   const std::size_t body_count = body_order.size();
   const std::vector<std::int32_t> sphere_order = permute_model(body_order, laid_out);
 
-  permute(data.position, body_order);
-  permute(data.orientation, body_order);
-  permute(data.velocity, body_order);
-  permute(data.angular_velocity, body_order);
-  permute(data.body_angular_velocity, body_order);
-  permute(data.rotation, body_order);
-  permute(data.force, body_order);
-  permute(data.torque, body_order);
-  permute(data.external_force, body_order);
+  // The arrays are independent: each is a task, so that the team waiting at the end of the
+  // rebuild's `omp single` moves them with this thread (outside a parallel region, this one
+  // thread runs them all).
+  auto permute_task = [](auto& values, const std::vector<std::int32_t>& order) {
+#pragma omp task default(none) shared(values, order)
+    permute(values, order);
+  };
+  permute_task(data.position, body_order);
+  permute_task(data.orientation, body_order);
+  permute_task(data.velocity, body_order);
+  permute_task(data.angular_velocity, body_order);
+  permute_task(data.body_angular_velocity, body_order);
+  permute_task(data.rotation, body_order);
+  permute_task(data.force, body_order);
+  permute_task(data.torque, body_order);
+  permute_task(data.external_force, body_order);
+  permute_task(data.sphere_radius, sphere_order);
+  permute_task(data.sphere_offset, sphere_order);
+  permute_task(data.sphere_position, sphere_order);
+  permute_task(data.sphere_position_at_build, sphere_order);
   permute(data.body_id, body_order);
-  permute(data.sphere_radius, sphere_order);
-  permute(data.sphere_offset, sphere_order);
-  permute(data.sphere_position, sphere_order);
-  permute(data.sphere_position_at_build, sphere_order);
   permute(data.sphere_id, sphere_order);
+#pragma omp taskwait
   for (std::size_t b = 0; b < body_count; ++b) data.body_slot[static_cast<std::size_t>(data.body_id[b])] = static_cast<std::int32_t>(b);
   std::vector<std::int32_t> new_sphere_of(sphere_order.size());
   for (std::size_t s = 0; s < sphere_order.size(); ++s) {
