@@ -116,7 +116,8 @@ TEST(DemState, AFrictionlessSceneHoldsNoSpringsAndResumesBitForBit) {
   EXPECT_TRUE(second.data().pair_spring.empty());
 }
 
-// The growth scale is data: the model keeps the defined sizes, the data holds the scaled ones.
+// The growth scale is data: the model keeps the defined sizes, and the spheres the engine shows
+// (and collides) are the defined ones times the scale.
 TEST(DemState, TheSizeScaleIsDataAndLeavesTheModelAlone) {
   const protocol::WorldDefinition world = clump_box();
   DemEngine engine(world, numerics());
@@ -130,7 +131,10 @@ TEST(DemState, TheSizeScaleIsDataAndLeavesTheModelAlone) {
   engine.step(10);
   EXPECT_EQ(engine.model().sphere_radius, defined);
   EXPECT_EQ(engine.data().size_scale, 0.5);
-  for (std::size_t s = 0; s < defined.size(); ++s) EXPECT_EQ(engine.data().sphere_radius[s], 0.5 * defined[s]);
+  std::vector<protocol::SphereView> spheres;
+  engine.collect_spheres(spheres);
+  ASSERT_EQ(spheres.size(), defined.size());
+  for (std::size_t s = 0; s < defined.size(); ++s) EXPECT_EQ(spheres[s].radius, 0.5 * defined[s]);
 }
 
 void expect_refused(DemEngine& engine, const scene::EngineState& state, const std::string& words) {

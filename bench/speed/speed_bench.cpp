@@ -146,8 +146,7 @@ void print_memory_breakdown(const DemEngine& engine) {
       {"body state", held_bytes(d.position) + held_bytes(d.orientation) + held_bytes(d.velocity) +
                          held_bytes(d.angular_velocity) + held_bytes(d.body_angular_velocity) + held_bytes(d.rotation) +
                          held_bytes(d.force) + held_bytes(d.torque) + held_bytes(d.external_force)},
-      {"sphere state", held_bytes(d.sphere_radius) + held_bytes(d.sphere_offset) + held_bytes(d.sphere_position) +
-                           held_bytes(d.sphere_position_at_build)},
+      {"sphere state", held_bytes(d.sphere_position) + held_bytes(d.sphere_position_at_build)},
       {"layout maps",
        held_bytes(d.body_id) + held_bytes(d.body_slot) + held_bytes(d.sphere_id) + held_bytes(d.sphere_slot)},
       {"pair slots", held_bytes(d.pairs) + held_bytes(d.pair_spring) + held_bytes(d.pair_touching)},

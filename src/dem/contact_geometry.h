@@ -27,12 +27,12 @@ struct ContactGeometry {
 // False, and `geometry` untouched, when spheres a and b, at `sphere_position` (the data's, or as
 // place_spheres puts them), do not overlap. Hot (the pair loop): the test for a candidate out of
 // contact is one squared distance.
-[[gnu::always_inline]] inline bool pair_contact_geometry(const DemData& data,
+[[gnu::always_inline]] inline bool pair_contact_geometry(const DemModel& model, const DemData& data,
                                                          const std::vector<Eigen::Vector3d>& sphere_position,
                                                          std::int32_t a, std::int32_t b, ContactGeometry& geometry) {
   const Eigen::Vector3d between = sphere_position[b] - sphere_position[a];
-  const double radius_a = data.sphere_radius[a];
-  const double radius_b = data.sphere_radius[b];
+  const double radius_a = sphere_radius_now(model, data, a);
+  const double radius_b = sphere_radius_now(model, data, b);
   const double reach = radius_a + radius_b;
   const double distance_squared = between.squaredNorm();
   if (distance_squared >= reach * reach) return false;
@@ -50,7 +50,7 @@ struct ContactGeometry {
                                                          const std::vector<Eigen::Vector3d>& sphere_position,
                                                          std::int32_t wall, std::int32_t sphere,
                                                          ContactGeometry& geometry) {
-  const double radius = data.sphere_radius[sphere];
+  const double radius = sphere_radius_now(model, data, sphere);
   WallProximity proximity;
   if (!wall_proximity(model.wall_geometry[wall], sphere_position[sphere] - data.wall_point[wall], radius, proximity))
     return false;

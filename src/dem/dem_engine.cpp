@@ -79,7 +79,7 @@ void pair_forces(const DemModel& model, DemData& data) {
   for (std::int64_t p = 0; p < pair_count; ++p) {
     const ContactSlot slot = data.pairs[p];
     ContactGeometry geometry;
-    if (!pair_contact_geometry(data, data.sphere_position, slot.a, slot.b, geometry)) {
+    if (!pair_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry)) {
       if (data.pair_touching[p]) {
         set_pair_touching(data, static_cast<std::int32_t>(p), false);
         if constexpr (kFriction) data.pair_spring[p].setZero();
@@ -280,8 +280,6 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   laid_out_.largest_sphere_radius = *std::max_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
 
   force_stage_ = force_stage(laid_out_);
-  data_.sphere_radius = laid_out_.sphere_radius;  // at size scale 1
-  data_.sphere_offset = laid_out_.sphere_offset;
   critical_step_ = core::critical_time_step(world, laid_out_.contacts, laid_out_.reference_overlap);
   laid_out_.time_step = core::chosen_time_step(numerics, critical_step_.limit);
   threads_ = numerics.threads > 0 ? numerics.threads : omp_get_max_threads();
@@ -324,16 +322,8 @@ void DemEngine::set_body_frames() {
   }
 }
 
-void DemEngine::scale_spheres(double factor) {
-  data_.size_scale = factor;
-  for (std::int64_t s = 0; s < laid_out_.sphere_count(); ++s) {
-    data_.sphere_radius[s] = laid_out_.sphere_radius[s] * factor;
-    data_.sphere_offset[s] = laid_out_.sphere_offset[s] * factor;
-  }
-}
-
 void DemEngine::set_size_scale(double factor) {
-  scale_spheres(factor);
+  data_.size_scale = factor;
   if (in_step_) return;  // the next drift places the spheres
   // Between steps the forces of the last step must be those of the new sizes, as the first half
   // kick of the next step uses them.
@@ -409,7 +399,7 @@ void DemEngine::kick_drift() {
       }
       const std::int32_t first_sphere = laid_out_.body_first_sphere[b];
       for (std::int32_t s = first_sphere; s < first_sphere + laid_out_.body_sphere_count[b]; ++s) {
-        data_.sphere_position[s] = placed_sphere<kClumps>(data_, b, s);
+        data_.sphere_position[s] = placed_sphere<kClumps>(laid_out_, data_, b, s);
         const double move_squared = (data_.sphere_position[s] - data_.sphere_position_at_build[s]).squaredNorm();
         if (move_squared > largest[1]) {
           largest[1] = std::min(move_squared, largest[0]);
@@ -456,7 +446,7 @@ void DemEngine::gather_and_kick() {
     }
     // A body that crosses its smallest sphere's radius in one step has run away.
     const double travel = data_.velocity[b].norm() * dt;
-    if (!(travel < data_.sphere_radius[laid_out_.body_smallest_sphere[b]]) ||
+    if (!(travel < sphere_radius_now(laid_out_, data_, laid_out_.body_smallest_sphere[b])) ||
         !std::isfinite(data_.angular_velocity[b].squaredNorm()))
       failed_body = std::min<std::int64_t>(failed_body, data_.body_id[b]);  // the first in input order
     if (show_bodies_) show_body(static_cast<std::size_t>(b));
@@ -491,7 +481,7 @@ protocol::StepFaults DemEngine::faults() const {
     for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
       const ContactSlot& slot = data_.pairs[p];
       ContactGeometry geometry;
-      if (!pair_contact_geometry(data_, data_.sphere_position, slot.a, slot.b, geometry) ||
+      if (!pair_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry) ||
           geometry.overlap_ratio() < 1.0)
         continue;
       std::ostringstream what;
@@ -618,7 +608,7 @@ void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
   ContactGeometry geometry;
   for (std::size_t p = 0; p < data_.pairs.size(); ++p)
     if (data_.pair_touching[p] &&
-        pair_contact_geometry(data_, data_.sphere_position, data_.pairs[p].a, data_.pairs[p].b, geometry))
+        pair_contact_geometry(laid_out_, data_, data_.sphere_position, data_.pairs[p].a, data_.pairs[p].b, geometry))
       ratios.push_back(geometry.overlap_ratio());
   for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c)
     if (data_.wall_contact_touching[c] &&
@@ -629,7 +619,8 @@ void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
 
 void DemEngine::collect_spheres(std::vector<protocol::SphereView>& spheres) const {
   for (const std::int32_t s : data_.sphere_slot)
-    spheres.push_back({data_.sphere_position[s], data_.sphere_radius[s], data_.body_id[laid_out_.sphere_body[s]]});
+    spheres.push_back(
+        {data_.sphere_position[s], sphere_radius_now(laid_out_, data_, s), data_.body_id[laid_out_.sphere_body[s]]});
 }
 
 void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) const {
@@ -644,7 +635,7 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
     if (!data_.wall_contact_touching[c]) continue;
     const ContactSlot& slot = data_.wall_contacts[c];
     const Eigen::Vector3d& force = data_.wall_contact_force[c];
-    const double radius = data_.sphere_radius[slot.b];
+    const double radius = sphere_radius_now(laid_out_, data_, slot.b);
     const Eigen::Vector3d& centre = data_.sphere_position[slot.b];
     // The wall's normal at the contact: along the force's normal part, from the geometry.
     WallProximity proximity;
@@ -671,7 +662,7 @@ double DemEngine::elastic_energy() const {
   ContactGeometry geometry;
   for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
     const ContactSlot& slot = data_.pairs[p];
-    if (!pair_contact_geometry(data_, data_.sphere_position, slot.a, slot.b, geometry)) continue;
+    if (!pair_contact_geometry(laid_out_, data_, data_.sphere_position, slot.a, slot.b, geometry)) continue;
     add(laid_out_.contacts(laid_out_.sphere_material[slot.a], laid_out_.sphere_material[slot.b]), geometry);
   }
   for (const std::int32_t c : data_.wall_sum_order) {

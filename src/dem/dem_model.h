@@ -90,11 +90,9 @@ static_assert(sizeof(ThreadPartials) == 64, "ThreadPartials must fill one cache 
 struct DemData {
   double time = 0.0;        // s
   std::int64_t steps = 0;
-  double size_scale = 1.0;  // of the spheres now, relative to the model's (the growth stage)
-
-  // spheres [sphere_count], at the size scale: the model's sizes x size_scale
-  std::vector<double> sphere_radius;           // m
-  std::vector<Eigen::Vector3d> sphere_offset;  // m, body frame
+  // of the spheres now, relative to the model's (the growth stage): a sphere's size is the model's
+  // times this, made where it is read (sphere_radius_now, sphere_offset_now), not held per sphere
+  double size_scale = 1.0;
 
   // The layout (spatial_order.h): bodies and spheres are stored in an order along a space-filling
   // curve, laid out afresh at every neighbour rebuild; everything the engine shows (and its state
@@ -172,5 +170,16 @@ struct DemData {
   // the totals do not depend on the team.
   std::vector<ThreadPartials> thread_partials;
 };
+
+// Sphere s's radius (m) and body-frame offset (m) now: the model's, at full size, times the size
+// scale. Made where read rather than held per sphere (32 bytes a sphere): the same product, so
+// the same bits.
+[[gnu::always_inline]] inline double sphere_radius_now(const DemModel& model, const DemData& data, std::int64_t s) {
+  return model.sphere_radius[static_cast<std::size_t>(s)] * data.size_scale;
+}
+[[gnu::always_inline]] inline Eigen::Vector3d sphere_offset_now(const DemModel& model, const DemData& data,
+                                                                std::int64_t s) {
+  return model.sphere_offset[static_cast<std::size_t>(s)] * data.size_scale;
+}
 
 }  // namespace shearbox::dem

@@ -146,7 +146,7 @@ ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
     // Derived from the positions and sizes now (a restored engine derives them alike): zeros for a
     // contact the sizes set after its step's forces (the growth stage's hook) have parted.
     const Eigen::Vector3d& force = c.pair_force.back();
-    if (pair_contact_geometry(data, placed, slot.a, slot.b, geometry)) {
+    if (pair_contact_geometry(model, data, placed, slot.a, slot.b, geometry)) {
       c.pair_overlap_ratio.push_back(geometry.overlap_ratio());
       c.pair_torque_a.push_back(force.cross(geometry.point - data.position[model.sphere_body[slot.a]]));
       c.pair_torque_b.push_back((geometry.point - data.position[model.sphere_body[slot.b]]).cross(force));
@@ -237,7 +237,7 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
     data.pair_touching[p] = 1;
     if (!data.pair_spring.empty()) data.pair_spring[p] = c.pair_spring[i];  // none held without friction
     data.pair_force[p] = c.pair_force[i];
-    if (pair_contact_geometry(data, data.sphere_position, slot_a, slot_b, geometry))
+    if (pair_contact_geometry(model, data, data.sphere_position, slot_a, slot_b, geometry))
       data.pair_point[p] = geometry.point;
   }
   mark_touching_rows(data);
@@ -293,13 +293,13 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   const double size_scale = data_.size_scale;
   const std::vector<Eigen::Vector3d> wall_point = data_.wall_point;
   const std::int64_t builds = data_.neighbour_builds;
-  scale_spheres(data_.size_scale_at_build);
+  data_.size_scale = data_.size_scale_at_build;
   data_.sphere_position = data_.sphere_position_at_build;
   data_.wall_point = data_.wall_point_at_build;
   rebuild_neighbour_lists();
   data_.neighbour_builds = builds;
   data_.wall_point = wall_point;
-  scale_spheres(size_scale);
+  data_.size_scale = size_scale;
   update_sphere_positions();
   scatter_contacts(contacts, laid_out_, data_);
   shown_step_ = -1;

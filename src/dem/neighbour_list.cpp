@@ -22,7 +22,8 @@ std::int64_t CellGrid::cell_of(const Eigen::Vector3d& x) const {
 
 namespace {
 
-CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, const std::vector<double>& radii, double cell_size) {
+CellGrid make_grid(const DemModel& model, const DemData& data, const std::vector<Eigen::Vector3d>& positions,
+                   double cell_size) {
   CellGrid grid;
   Eigen::Vector3d low = positions[0];
   Eigen::Vector3d high = positions[0];
@@ -57,7 +58,7 @@ CellGrid make_grid(const std::vector<Eigen::Vector3d>& positions, const std::vec
   for (std::size_t s = 0; s < positions.size(); ++s) {
     const auto k = static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_sphere[s])]++);
     grid.sorted_spheres[k] = static_cast<std::int32_t>(s);
-    grid.sorted_geometry[k] = {positions[s], radii[s]};
+    grid.sorted_geometry[k] = {positions[s], sphere_radius_now(model, data, static_cast<std::int64_t>(s))};
   }
   return grid;
 }
@@ -123,7 +124,7 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   build.last_wall_count = data.wall_contacts.size();
   build.touching_walls = contacts_in_force(data.wall_contacts, data.wall_contact_spring, data.wall_contact_touching);
   release(data.wall_contacts);
-  build.grid = make_grid(data.sphere_position, data.sphere_radius, 2.0 * largest_radius + model.skin);
+  build.grid = make_grid(model, data, data.sphere_position, 2.0 * largest_radius + model.skin);
   build.row_count.assign(sphere_count + 1, 0);
   build.wall_row_count.assign(sphere_count + 1, 0);
   build.thread_rows.assign(static_cast<std::size_t>(team), {});
@@ -148,7 +149,7 @@ void search_neighbour_candidates(const DemModel& model, const DemData& data, Nei
     const auto a = static_cast<std::size_t>(sphere);
     if (build.thread_first[thread] < 0) build.thread_first[thread] = sphere;
     const Eigen::Vector3d& xa = data.sphere_position[a];
-    const double radius_a = data.sphere_radius[a];
+    const double radius_a = sphere_radius_now(model, data, sphere);
     const std::int32_t body_a = model.sphere_body[a];
     const std::int64_t cx = grid.coordinate(xa, 0), cy = grid.coordinate(xa, 1), cz = grid.coordinate(xa, 2);
     const auto row = static_cast<std::ptrdiff_t>(others.size());
@@ -289,8 +290,7 @@ std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const 
   for (int a = 0; a < static_cast<int>(model.sphere_count()); ++a)
     for (int b = a + 1; b < static_cast<int>(model.sphere_count()); ++b) {
       if (model.sphere_body[static_cast<std::size_t>(a)] == model.sphere_body[static_cast<std::size_t>(b)]) continue;
-      const double reach = data.sphere_radius[static_cast<std::size_t>(a)] +
-                           data.sphere_radius[static_cast<std::size_t>(b)] + model.skin;
+      const double reach = sphere_radius_now(model, data, a) + sphere_radius_now(model, data, b) + model.skin;
       if ((data.sphere_position[static_cast<std::size_t>(a)] - data.sphere_position[static_cast<std::size_t>(b)])
               .squaredNorm() < reach * reach)
         pairs.emplace_back(a, b);

@@ -119,8 +119,6 @@ void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& lai
   permute_task(data.force, body_order);
   permute_task(data.torque, body_order);
   permute_task(data.external_force, body_order);
-  permute_task(data.sphere_radius, sphere_order);
-  permute_task(data.sphere_offset, sphere_order);
   permute_task(data.sphere_position, sphere_order);
   permute_task(data.sphere_position_at_build, sphere_order);
   permute(data.body_id, body_order);

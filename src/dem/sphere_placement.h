@@ -13,11 +13,15 @@ namespace shearbox::dem {
 // Sphere s of body b: x_b + R(q_b) o_s for a clump's sphere, x_b for a single sphere. The drift
 // places its bodies' spheres with it (DemEngine::kick_drift), and place_spheres below.
 template <bool kClumps>
-[[gnu::always_inline]] inline Eigen::Vector3d placed_sphere(const DemData& data, std::int64_t b, std::int64_t s) {
-  if constexpr (kClumps)
-    return data.position[b] + data.rotation[b] * data.sphere_offset[s];
-  else
+[[gnu::always_inline]] inline Eigen::Vector3d placed_sphere(const DemModel& model, const DemData& data, std::int64_t b,
+                                                            std::int64_t s) {
+  if constexpr (kClumps) {
+    // Formed first, as a stored offset was, so that R times it sums in the same order.
+    const Eigen::Vector3d offset = sphere_offset_now(model, data, s);
+    return data.position[b] + data.rotation[b] * offset;
+  } else {
     return data.position[b];
+  }
 }
 
 // Every sphere's position from its body's position and R(q) in `data` into `positions`, which the
