@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <set>
 #include <utility>
 
@@ -122,6 +123,36 @@ TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) 
               static_cast<long long>(rebuild_checks), most_touching, most_wall_touching);
   EXPECT_GE(rebuild_checks, 5) << "the packing must move enough for several rebuilds";
   EXPECT_GT(most_touching, 50u) << "the packing must be dense enough to have contacts";
+}
+
+// 600 spheres of radii 0.15-0.75 D at random in a cube of 9 D, and one sphere 40 D away along the
+// diagonal. The grid keeps to 8 cells a sphere (4835 here), so its cells of 1.58 D double once, to
+// 3.15 D: the cloud spans three cells a side, and each row of three cells holds dozens of spheres
+// of many sizes. The lists built at construction are brute force's, slot for slot.
+TEST(DemNeighbourList, ACloudOfManySizesWithAFarSphereListsWhatBruteForceDoes) {
+  protocol::WorldDefinition world;
+  world.gravity = Eigen::Vector3d::Zero();
+  world.materials = {testing::elastic_material(1.0e7)};
+  world.interactions = {testing::interaction(0, 0, 0.3, 0.8)};
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> place(0.0, 9.0 * kSize);
+  std::uniform_real_distribution<double> radius(0.15 * kSize, 0.75 * kSize);
+  for (int i = 0; i < 600; ++i) {
+    const double r = radius(random);
+    world.bodies.push_back(testing::sphere(r, 2500.0, 0, {place(random), place(random), place(random)}));
+  }
+  world.bodies.push_back(testing::sphere(0.5 * kSize, 2500.0, 0, Eigen::Vector3d::Constant(40.0 * kSize)));
+  const DemEngine engine(world, packing_numerics(0.5));
+  const DemData& data = engine.data();
+  const auto brute = brute_force_pairs(engine.laid_out_model(), data);
+  ASSERT_GT(brute.size(), 600u) << "the cloud must hold many candidates, or the test tests little";
+  ASSERT_EQ(brute.size(), data.pairs.size());
+  for (std::size_t p = 0; p < brute.size(); ++p) {
+    const ContactSlot& slot = data.pairs[p];
+    ASSERT_EQ(brute[p], std::make_pair(std::min(slot.a, slot.b), std::max(slot.a, slot.b))) << "slot " << p;
+  }
+  std::printf("[neighbours] a cloud of 601 spheres of many sizes: %zu candidate pairs, all brute force's\n",
+              brute.size());
 }
 
 // A step's team shares a rebuild's candidate search, pairs and walls (neighbour_list.h); each
