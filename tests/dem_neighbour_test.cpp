@@ -155,6 +155,19 @@ TEST(DemNeighbourList, ACloudOfManySizesWithAFarSphereListsWhatBruteForceDoes) {
               brute.size());
 }
 
+// The same slots in the same order, each touching alike; else the first that differs.
+::testing::AssertionResult same_slots(const std::vector<ContactSlot>& one, const std::vector<std::uint8_t>& one_touching,
+                                      const std::vector<ContactSlot>& two, const std::vector<std::uint8_t>& two_touching) {
+  if (one.size() != two.size())
+    return ::testing::AssertionFailure() << one.size() << " slots against " << two.size();
+  for (std::size_t k = 0; k < one.size(); ++k)
+    if (one[k].a != two[k].a || one[k].b != two[k].b || one_touching[k] != two_touching[k])
+      return ::testing::AssertionFailure() << "slot " << k << ": (" << one[k].a << ", " << one[k].b << ", touching "
+                                           << int{one_touching[k]} << ") against (" << two[k].a << ", " << two[k].b
+                                           << ", touching " << int{two_touching[k]} << ")";
+  return ::testing::AssertionSuccess();
+}
+
 // A step's team shares a rebuild's candidate search, pairs and walls (neighbour_list.h); each
 // thread keeps its rows apart and the finish joins them in sphere order, so the lists must be
 // those of one thread: the moving packing at 7 x 7 x 7 bodies (over 512 spheres, so that two
@@ -174,23 +187,14 @@ TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
     team.step(1);
     ASSERT_EQ(team.team_size(), 2) << "the runtime gave fewer threads: the test would test nothing";
     ASSERT_EQ(one.neighbour_builds, two.neighbour_builds) << "step " << step;
-    ASSERT_EQ(one.pairs.size(), two.pairs.size()) << "step " << step;
-    for (std::size_t p = 0; p < one.pairs.size(); ++p) {
-      ASSERT_EQ(one.pairs[p].a, two.pairs[p].a) << "step " << step << ", slot " << p;
-      ASSERT_EQ(one.pairs[p].b, two.pairs[p].b) << "step " << step << ", slot " << p;
-      ASSERT_EQ(one.pair_touching[p], two.pair_touching[p]) << "step " << step << ", slot " << p;
-      ASSERT_EQ(one.pair_spring[p], two.pair_spring[p]) << "step " << step << ", slot " << p;
-      ASSERT_EQ(one.pair_force[p], two.pair_force[p]) << "step " << step << ", slot " << p;
-    }
+    ASSERT_TRUE(same_slots(one.pairs, one.pair_touching, two.pairs, two.pair_touching)) << "pairs, step " << step;
+    ASSERT_EQ(one.pair_spring, two.pair_spring) << "step " << step;
+    ASSERT_EQ(one.pair_force, two.pair_force) << "step " << step;
     ASSERT_EQ(one.sphere_pair_entries, two.sphere_pair_entries) << "step " << step;
     // The wall candidates are searched by the team too.
     ASSERT_EQ(one.sphere_wall_start, two.sphere_wall_start) << "step " << step;
-    ASSERT_EQ(one.wall_contacts.size(), two.wall_contacts.size()) << "step " << step;
-    for (std::size_t c = 0; c < one.wall_contacts.size(); ++c) {
-      ASSERT_EQ(one.wall_contacts[c].a, two.wall_contacts[c].a) << "step " << step << ", wall slot " << c;
-      ASSERT_EQ(one.wall_contacts[c].b, two.wall_contacts[c].b) << "step " << step << ", wall slot " << c;
-      ASSERT_EQ(one.wall_contact_touching[c], two.wall_contact_touching[c]) << "step " << step << ", wall slot " << c;
-    }
+    ASSERT_TRUE(same_slots(one.wall_contacts, one.wall_contact_touching, two.wall_contacts, two.wall_contact_touching))
+        << "walls, step " << step;
     ASSERT_EQ(one.position, two.position) << "step " << step;
   }
   std::printf("[neighbours] %lld spheres on 1 and 2 threads: %lld builds, %zu candidate pairs at the end\n",

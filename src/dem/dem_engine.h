@@ -88,7 +88,6 @@ class DemEngine final : public protocol::Engine {
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity
   void rebuild_neighbour_lists();  // laid out afresh; notes the size scale they were built at
 
-
   // The model (immutable after construction but for its order), its per-body and per-sphere arrays
   // in the layout's slot order (spatial_order.h), permuted with the data at every neighbour
   // rebuild; model() shows it in input order, a copy made on demand. Held in slot order rather

@@ -124,6 +124,10 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   build.last_wall_count = data.wall_contacts.size();
   build.touching_walls = contacts_in_force(data.wall_contacts, data.wall_contact_spring, data.wall_contact_touching);
   release(data.wall_contacts);
+  release(data.wall_contact_spring);
+  release(data.wall_contact_touching);
+  release(data.wall_contact_force);
+  release(data.wall_contact_point);
   build.grid = make_grid(model, data, data.sphere_position, 2.0 * largest_radius + model.skin);
   build.row_count.assign(sphere_count + 1, 0);
   build.wall_row_count.assign(sphere_count + 1, 0);
@@ -247,14 +251,10 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
               [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
   mark_touching_rows(data);
 
-  if (model.features.walls) {
+  if (model.features.walls) {  // else no wall slot, and their arrays stay released
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
     carry_springs(std::move(touching_walls), wall_contacts, model.features.friction, data.wall_contact_spring,
-                  data.wall_contact_touching,
-                  wall_key);
-  } else {
-    data.wall_contact_spring.clear();
-    data.wall_contact_touching.clear();
+                  data.wall_contact_touching, wall_key);
   }
   data.wall_contacts = std::move(wall_contacts);
   data.wall_sum_order.clear();

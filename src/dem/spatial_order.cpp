@@ -66,6 +66,18 @@ std::vector<std::int32_t> spatial_body_order(const DemModel& model, const DemDat
 
 namespace {
 
+// permute(array, order) for each array, each an OpenMP task (the caller waits for them).
+template <class... Arrays>
+void permute_as_tasks(const std::vector<std::int32_t>& order, Arrays&... arrays) {
+  // The order is passed to the task's function, not captured: with `shared` on a lambda's
+  // captured reference, the first rebuild never finished here (GCC 12.2).
+  auto task = [](auto& values, const std::vector<std::int32_t>& permutation) {
+#pragma omp task default(none) shared(values, permutation)
+    permute(values, permutation);
+  };
+  (task(arrays, order), ...);
+}
+
 // The model's per-body and per-sphere arrays moved to `body_order` (new slot -> old slot), the
 // spheres following their bodies, each body's in their own order. Returns that sphere order.
 std::vector<std::int32_t> permute_model(const std::vector<std::int32_t>& body_order, DemModel& model) {
@@ -106,21 +118,9 @@ void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& lai
   // The arrays are independent: each is a task, so that the team waiting at the end of the
   // rebuild's `omp single` moves them with this thread (outside a parallel region, this one
   // thread runs them all).
-  auto permute_task = [](auto& values, const std::vector<std::int32_t>& order) {
-#pragma omp task default(none) shared(values, order)
-    permute(values, order);
-  };
-  permute_task(data.position, body_order);
-  permute_task(data.orientation, body_order);
-  permute_task(data.velocity, body_order);
-  permute_task(data.angular_velocity, body_order);
-  permute_task(data.body_angular_velocity, body_order);
-  permute_task(data.rotation, body_order);
-  permute_task(data.force, body_order);
-  permute_task(data.torque, body_order);
-  permute_task(data.external_force, body_order);
-  permute_task(data.sphere_position, sphere_order);
-  permute_task(data.sphere_position_at_build, sphere_order);
+  permute_as_tasks(body_order, data.position, data.orientation, data.velocity, data.angular_velocity,
+                   data.body_angular_velocity, data.rotation, data.force, data.torque, data.external_force);
+  permute_as_tasks(sphere_order, data.sphere_position, data.sphere_position_at_build);
   permute(data.body_id, body_order);
   permute(data.sphere_id, sphere_order);
 #pragma omp taskwait

@@ -140,8 +140,7 @@ BodyDefinition BodyFactory::make(const std::string& template_name, double diamet
   return body;
 }
 
-void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, WorldDefinition& built) {
-  WorldDefinition& world = built;
+void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, WorldDefinition& world) {
   const BodyFactory factory(scene);
   for (const auto& b : bodies) {
     const int material = material_index(scene, b.material);
@@ -156,11 +155,11 @@ void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& b
   }
 }
 
-std::vector<scene::Body> scene_bodies(const Engine& engine, const WorldDefinition& built) {
+std::vector<scene::Body> scene_bodies(const Engine& engine, const WorldDefinition& world) {
   const BodyStateView view = engine.bodies();
   std::vector<scene::Body> bodies;
   for (std::size_t b = 0; b < view.position.size(); ++b) {
-    const BodyDefinition& definition = built.bodies[b];
+    const BodyDefinition& definition = world.bodies[b];
     const TemplatePose pose = template_pose(definition, view.position[b], view.orientation[b]);
     scene::Body body;
     const std::string& template_name = definition.shape->template_name;
@@ -169,7 +168,7 @@ std::vector<scene::Body> scene_bodies(const Engine& engine, const WorldDefinitio
     body.template_name = sphere ? "" : template_name;
     body.radius = sphere ? 0.5 * definition.scale : 0.0;
     body.diameter = sphere ? 0.0 : definition.scale;
-    body.material = built.materials[static_cast<std::size_t>(built.bodies[b].material)].name;
+    body.material = world.materials[static_cast<std::size_t>(world.bodies[b].material)].name;
     body.position = {pose.position.x(), pose.position.y(), pose.position.z()};
     body.orientation = sphere ? scene::Quat{1.0, 0.0, 0.0, 0.0}
                               : scene::Quat{pose.orientation.w(), pose.orientation.x(), pose.orientation.y(),
@@ -182,8 +181,7 @@ std::vector<scene::Body> scene_bodies(const Engine& engine, const WorldDefinitio
 }
 
 WorldDefinition build_world(const scene::SceneSpec& scene) {
-  WorldDefinition built;
-  WorldDefinition& world = built;
+  WorldDefinition world;
   world.gravity = to_eigen(scene.gravity);
   for (const auto& m : scene.materials)
     world.materials.push_back({m.name, m.rigid, m.density, m.youngs_modulus, m.poisson_ratio});
@@ -191,7 +189,7 @@ WorldDefinition build_world(const scene::SceneSpec& scene) {
     world.interactions.push_back(
         {material_index(scene, i.material_a), material_index(scene, i.material_b), i.friction, i.restitution});
 
-  add_bodies(scene, scene.bodies, built);
+  add_bodies(scene, scene.bodies, world);
   for (const auto& w : scene.walls) {
     WallDefinition wall;
     wall.name = w.name;
@@ -202,12 +200,12 @@ WorldDefinition build_world(const scene::SceneSpec& scene) {
     wall.velocity = to_eigen(w.velocity);
     world.walls.push_back(wall);
   }
-  return built;
+  return world;
 }
 
 void insert_population(const scene::SceneSpec& scene, std::size_t population_index,
                        const std::array<Eigen::Vector3d, 2>& region, double size_factor, clump::Random& random,
-                       WorldDefinition& built) {
+                       WorldDefinition& world) {
   const BodyFactory factory(scene);
   const auto& population = scene.particles[population_index];
   const int material = material_index(scene, population.material);
@@ -226,7 +224,7 @@ void insert_population(const scene::SceneSpec& scene, std::size_t population_ind
   const double largest_diameter = *std::max_element(diameters.begin(), diameters.end());
 
   PlacedSpheres placed(region, 2.0 * unit_reach * largest_diameter * size_factor);
-  for (const auto& body : built.bodies)
+  for (const auto& body : world.bodies)
     for (std::size_t s = 0; s < body.sphere_count(); ++s)
       placed.add(body.position + body.orientation * body.sphere_offset(s), body.sphere_radius(s));
 
@@ -253,7 +251,7 @@ void insert_population(const scene::SceneSpec& scene, std::size_t population_ind
       }
       if (!free) continue;
       for (std::size_t s = 0; s < body.sphere_count(); ++s) placed.add(centres[s], size_factor * body.sphere_radius(s));
-      built.bodies.push_back(std::move(body));
+      world.bodies.push_back(std::move(body));
       inserted = true;
     }
     if (!inserted)

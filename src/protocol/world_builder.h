@@ -54,20 +54,20 @@ class BodyFactory {
 WorldDefinition build_world(const scene::SceneSpec& scene);
 
 // Appends bodies given in the scene's schema (the scene's, or a state file's).
-void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, WorldDefinition& built);
+void add_bodies(const scene::SceneSpec& scene, const std::vector<scene::Body>& bodies, WorldDefinition& world);
 
 // The engine's bodies in the scene's schema (template origin and frame), for state files.
-std::vector<scene::Body> scene_bodies(const Engine& engine, const WorldDefinition& built);
+std::vector<scene::Body> scene_bodies(const Engine& engine, const WorldDefinition& world);
 
 // Inserts the population scene.particles[population] at random without overlap inside
-// `region` = {min, max} (m), avoiding the spheres already in `built`. The bodies are defined at
+// `region` = {min, max} (m), avoiding the spheres already in `world`. The bodies are defined at
 // full size but placed as they are at size_factor (the growth stage inserts at half size; the
 // engine's set_size_scale(size_factor) shrinks them alike). Deterministic in `random`: all sizes
 // are drawn first, then orientations and positions. Throws std::invalid_argument naming
 // /particles/N when the particles do not fit.
 void insert_population(const scene::SceneSpec& scene, std::size_t population,
                        const std::array<Eigen::Vector3d, 2>& region, double size_factor, clump::Random& random,
-                       WorldDefinition& built);
+                       WorldDefinition& world);
 
 // Index of a material in world.materials (scene order), or throws.
 int material_index(const scene::SceneSpec& scene, const std::string& name);
