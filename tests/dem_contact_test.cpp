@@ -116,7 +116,7 @@ ImpactRecord run_impact(const ImpactSetup& setup) {
   auto normal_force = [&] {
     if (!setup.pair) return -engine.wall_force(0).z();  // the wall's force on the sphere is +z
     double f = 0.0;  // on sphere b (the right one), along +x
-    for (const Eigen::Vector3d& force : engine.data().pair_force) f += force.x();
+    for (const Eigen::Vector3d& force : testing::pair_slot_states(engine.data()).force) f += force.x();
     return f;
   };
 

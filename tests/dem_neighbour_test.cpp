@@ -187,9 +187,11 @@ TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
     team.step(1);
     ASSERT_EQ(team.team_size(), 2) << "the runtime gave fewer threads: the test would test nothing";
     ASSERT_EQ(one.neighbour_builds, two.neighbour_builds) << "step " << step;
-    ASSERT_TRUE(same_slots(one.pairs, one.pair_touching, two.pairs, two.pair_touching)) << "pairs, step " << step;
-    ASSERT_EQ(one.pair_spring, two.pair_spring) << "step " << step;
-    ASSERT_EQ(one.pair_force, two.pair_force) << "step " << step;
+    const testing::PairSlotStates one_states = testing::pair_slot_states(one);
+    const testing::PairSlotStates two_states = testing::pair_slot_states(two);
+    ASSERT_TRUE(same_slots(one.pairs, one_states.touching, two.pairs, two_states.touching)) << "pairs, step " << step;
+    ASSERT_EQ(one_states.spring, two_states.spring) << "step " << step;
+    ASSERT_EQ(one_states.force, two_states.force) << "step " << step;
     ASSERT_EQ(one.sphere_pair_entries, two.sphere_pair_entries) << "step " << step;
     // The wall candidates are searched by the team too.
     ASSERT_EQ(one.sphere_wall_start, two.sphere_wall_start) << "step " << step;
@@ -318,7 +320,7 @@ TEST(DemNeighbourList, RebuildsWhenTheTwoLargestMovesReachTheSkinNotTwiceTheLarg
     if (distance >= 2.0 * kRadius) continue;
     touched = true;
     ASSERT_EQ(engine.data().pairs.size(), 1u) << "step " << step << ": the spheres touch unlisted";
-    EXPECT_TRUE(engine.data().pair_touching[0]) << "step " << step;
+    EXPECT_TRUE(pair_in_contact(engine.data(), 0)) << "step " << step;
   }
   ASSERT_TRUE(touched) << "the spheres must meet within 20000 steps";
   engine.step(2000);

@@ -104,7 +104,11 @@ TEST(DemState, AFrictionlessSceneHoldsNoSpringsAndResumesBitForBit) {
   DemEngine first(world, numerics());
   first.step(600);
   ASSERT_GT(first.contact_statistics().contact_count, 10) << "no contacts: the test would test nothing";
-  EXPECT_TRUE(first.data().pair_spring.empty());
+  auto holds_no_pair_spring = [](const DemData& data) {
+    return std::all_of(data.pair_blocks.begin(), data.pair_blocks.end(),
+                       [](const ContactRecordBlock& block) { return block.spring.capacity() == 0; });
+  };
+  EXPECT_TRUE(holds_no_pair_spring(first.data()));
   EXPECT_TRUE(first.data().wall_contact_spring.empty());
   const scene::EngineState saved = first.save_state();
   DemEngine second(world, numerics());
@@ -113,7 +117,7 @@ TEST(DemState, AFrictionlessSceneHoldsNoSpringsAndResumesBitForBit) {
   first.step(300);
   second.step(300);
   EXPECT_EQ(testing::state_hash(second), testing::state_hash(first));
-  EXPECT_TRUE(second.data().pair_spring.empty());
+  EXPECT_TRUE(holds_no_pair_spring(second.data()));
 }
 
 // The growth scale is data: the model keeps the defined sizes, and the spheres the engine shows

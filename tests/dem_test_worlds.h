@@ -244,6 +244,25 @@ inline std::uint64_t state_hash(const protocol::Engine& engine) {
   return hash;
 }
 
+// The pair slots' contact state a slot, in slot order (the engine holds a record only for a
+// contact in force, contact_records.h): in contact (1, else 0), spring and force, zeros out of
+// contact.
+struct PairSlotStates {
+  std::vector<std::uint8_t> touching;
+  std::vector<Eigen::Vector3d> spring;  // m
+  std::vector<Eigen::Vector3d> force;   // N, on sphere b
+};
+inline PairSlotStates pair_slot_states(const DemData& data) {
+  PairSlotStates states;
+  for (std::size_t p = 0; p < data.pairs.size(); ++p) {
+    const bool touching = pair_in_contact(data, static_cast<std::int64_t>(p));
+    states.touching.push_back(touching ? 1 : 0);
+    states.spring.push_back(touching ? pair_spring(data, static_cast<std::int64_t>(p)) : Eigen::Vector3d::Zero());
+    states.force.push_back(touching ? pair_output(data, static_cast<std::int64_t>(p)).force : Eigen::Vector3d::Zero());
+  }
+  return states;
+}
+
 inline double kinetic_energy(const DemEngine& engine) {
   const DemModel& model = engine.model();
   const protocol::BodyStateView s = engine.bodies();

@@ -36,7 +36,7 @@ TEST(TouchingRows, EveryMaskNamesTheRowsEntriesInContact) {
       const std::int32_t length = d.sphere_pair_start[s + 1] - start;
       for (std::int32_t k = 0; k < length; ++k) {
         const std::int32_t entry = d.sphere_pair_entries[static_cast<std::size_t>(start + k)];
-        const bool touching = d.pair_touching[static_cast<std::size_t>(entry >= 0 ? entry : ~entry)] != 0;
+        const bool touching = pair_in_contact(d, entry >= 0 ? entry : ~entry);
         ASSERT_EQ(((d.sphere_pair_touching[s] >> k) & 1u) != 0, touching)
             << "step " << step << ", sphere slot " << s << ", entry " << k;
         ++checked_bits;
@@ -46,15 +46,16 @@ TEST(TouchingRows, EveryMaskNamesTheRowsEntriesInContact) {
       }
     }
     // Changes of state between steps, on the same lists (a rebuild renumbers the slots).
+    const std::vector<std::uint8_t> touching = testing::pair_slot_states(d).touching;
     if (last_pairs.size() == d.pairs.size() &&
         std::equal(last_pairs.begin(), last_pairs.end(), d.pairs.begin(),
                    [](const ContactSlot& l, const ContactSlot& r) { return l.a == r.a && l.b == r.b; })) {
       for (std::size_t p = 0; p < d.pairs.size(); ++p) {
-        entered += !was_touching[p] && d.pair_touching[p];
-        left += was_touching[p] && !d.pair_touching[p];
+        entered += !was_touching[p] && touching[p];
+        left += was_touching[p] && !touching[p];
       }
     }
-    was_touching = d.pair_touching;
+    was_touching = touching;
     last_pairs = d.pairs;
   }
   std::printf("[touching rows] %lld bits checked; %lld contacts made and %lld broken within a list\n",

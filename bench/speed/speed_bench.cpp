@@ -133,6 +133,13 @@ std::size_t model_bytes(const shearbox::dem::DemModel& m) {
          held_bytes(m.body_sphere_count) + held_bytes(m.body_smallest_sphere);
 }
 
+// The pair records' blocks: their own size and what their arrays hold.
+std::size_t record_bytes(const std::vector<shearbox::dem::ContactRecordBlock>& blocks) {
+  std::size_t bytes = held_bytes(blocks);
+  for (const auto& block : blocks) bytes += held_bytes(block.output) + held_bytes(block.spring) + held_bytes(block.closed);
+  return bytes;
+}
+
 // `--memory`: what the engine holds after the run, array group by array group, in bytes per
 // sphere (capacities, so a vector's slack counts); the peak resident set adds the rebuild's
 // transients, the world definition and the program.
@@ -149,8 +156,8 @@ void print_memory_breakdown(const DemEngine& engine) {
       {"sphere state", held_bytes(d.sphere_position) + held_bytes(d.sphere_position_at_build)},
       {"layout maps",
        held_bytes(d.body_id) + held_bytes(d.body_slot) + held_bytes(d.sphere_id) + held_bytes(d.sphere_slot)},
-      {"pair slots", held_bytes(d.pairs) + held_bytes(d.pair_spring) + held_bytes(d.pair_touching)},
-      {"pair outputs", held_bytes(d.pair_force) + held_bytes(d.pair_point)},
+      {"pair slots", held_bytes(d.pairs) + held_bytes(d.pair_record)},
+      {"pair records", record_bytes(d.pair_blocks)},
       {"pair CSR", held_bytes(d.sphere_pair_start) + held_bytes(d.sphere_pair_entries) +
                        held_bytes(d.sphere_pair_touching)},
       {"wall contacts", held_bytes(d.wall_contacts) + held_bytes(d.wall_contact_force) +

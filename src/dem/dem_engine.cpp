@@ -66,44 +66,48 @@ void sum_wall_forces(DemData& data) {
 
 // The stages below are called by every thread of the step's team (or outside any parallel
 // region, by one): their loops are `omp for` work-sharing loops with static schedules.
-// A slot out of contact holds zeros (outputs and spring); it is written only when it leaves
-// contact, so the untouched candidates of a Verlet list cost a distance test and no stores.
+// A wall slot out of contact holds zeros (outputs and spring), a pair slot no record; either is
+// written only when it leaves contact, so the untouched candidates of a Verlet list cost a
+// distance test and no stores.
 template <scene::ContactLaw kLaw, bool kFriction>
 void pair_forces(const DemModel& model, DemData& data) {
   const double dt = model.time_step;
   const auto pair_count = static_cast<std::int64_t>(data.pairs.size());
+  const auto block_count = static_cast<std::int64_t>(data.pair_blocks.size());
   std::int64_t contacts = 0;
   double max_ratio = 0.0;
+  // Whole blocks to each thread: a block's records are opened and closed by one (contact_records.h).
   // nowait: the wall loop writes other arrays; the gather waits for both at the wall loop's barrier.
 #pragma omp for schedule(static) nowait
-  for (std::int64_t p = 0; p < pair_count; ++p) {
-    const ContactSlot slot = data.pairs[p];
-    ContactGeometry geometry;
-    if (!pair_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry)) {
-      if (data.pair_touching[p]) {
-        set_pair_touching(data, static_cast<std::int32_t>(p), false);
-        if constexpr (kFriction) data.pair_spring[p].setZero();
-        data.pair_force[p].setZero();
-        data.pair_point[p].setZero();
+  for (std::int64_t block = 0; block < block_count; ++block) {
+    ContactRecordBlock& records = data.pair_blocks[static_cast<std::size_t>(block)];
+    const std::int64_t end = std::min(pair_count, (block + 1) * kRecordBlockSlots);
+    for (std::int64_t p = block * kRecordBlockSlots; p < end; ++p) {
+      const ContactSlot slot = data.pairs[p];
+      ContactGeometry geometry;
+      if (!pair_contact_geometry(model, data, data.sphere_position, slot.a, slot.b, geometry)) {
+        if (pair_in_contact(data, p)) set_pair_touching(data, static_cast<std::int32_t>(p), false, kFriction);
+        continue;
       }
-      continue;
+      const std::int32_t body_a = model.sphere_body[slot.a];
+      const std::int32_t body_b = model.sphere_body[slot.b];
+      const Eigen::Vector3d arm_a = geometry.point - data.position[body_a];
+      const Eigen::Vector3d arm_b = geometry.point - data.position[body_b];
+      const ContactKinematics k = contact_kinematics(
+          geometry, 1.0 / (model.body_inverse_mass[body_a] + model.body_inverse_mass[body_b]),
+          data.velocity[body_b] - data.velocity[body_a] + data.angular_velocity[body_b].cross(arm_b) -
+              data.angular_velocity[body_a].cross(arm_a));
+      const ContactParameters& parameters =
+          model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
+      if (!pair_in_contact(data, p)) set_pair_touching(data, static_cast<std::int32_t>(p), true, kFriction);
+      const auto record = static_cast<std::size_t>(data.pair_record[p]);
+      ContactOutput& output = records.output[record];
+      output.force = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap,
+                                                    kFriction ? &records.spring[record] : nullptr);
+      output.point = geometry.point;
+      ++contacts;
+      max_ratio = std::max(max_ratio, geometry.overlap_ratio());
     }
-    const std::int32_t body_a = model.sphere_body[slot.a];
-    const std::int32_t body_b = model.sphere_body[slot.b];
-    const Eigen::Vector3d arm_a = geometry.point - data.position[body_a];
-    const Eigen::Vector3d arm_b = geometry.point - data.position[body_b];
-    const ContactKinematics k = contact_kinematics(
-        geometry, 1.0 / (model.body_inverse_mass[body_a] + model.body_inverse_mass[body_b]),
-        data.velocity[body_b] - data.velocity[body_a] + data.angular_velocity[body_b].cross(arm_b) -
-            data.angular_velocity[body_a].cross(arm_a));
-    const ContactParameters& parameters =
-        model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
-    data.pair_force[p] = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap,
-                                                        kFriction ? &data.pair_spring[p] : nullptr);
-    data.pair_point[p] = geometry.point;
-    if (!data.pair_touching[p]) set_pair_touching(data, static_cast<std::int32_t>(p), true);
-    ++contacts;
-    max_ratio = std::max(max_ratio, geometry.overlap_ratio());
   }
   add_statistics(data, contacts, contacts, max_ratio);
 }
@@ -145,24 +149,23 @@ void wall_forces(const DemModel& model, DemData& data) {
   add_statistics(data, contacts, 0, max_ratio);
 }
 
-// One CSR entry's force and torque about `centre` added to a body's sums (p: side b, ~p: side a).
+// One CSR entry's force and torque about `centre` added to a body's sums (p: side b, ~p: side a);
+// the entry is in contact (its row's mask, or the test of a row too long for one, says so).
+// Side a gets minus the force: sum - f and sum + (-f) are one operation in IEEE arithmetic, and
+// arm x (-f) is f x arm to the bit (the same products, a subtraction's sign flipped), so one path
+// serves both sides.
 [[gnu::always_inline]] inline void add_pair_entry(const DemData& data, std::int32_t entry, const Eigen::Vector3d& centre,
                                                   Eigen::Vector3d& force, Eigen::Vector3d& torque) {
-  if (entry >= 0) {
-    const Eigen::Vector3d& pair_force = data.pair_force[entry];
-    force += pair_force;
-    torque += (data.pair_point[entry] - centre).cross(pair_force);
-  } else {
-    const Eigen::Vector3d& pair_force = data.pair_force[~entry];
-    force -= pair_force;
-    torque += pair_force.cross(data.pair_point[~entry] - centre);  // arm x (-force)
-  }
+  const ContactOutput& output = pair_output(data, entry >= 0 ? entry : ~entry);
+  const Eigen::Vector3d on_this_side = entry >= 0 ? output.force : Eigen::Vector3d(-output.force);
+  force += on_this_side;
+  torque += (output.point - centre).cross(on_this_side);
 }
 
 // Body b's force and torque: gravity, its external force and the slots of its spheres in CSR
 // order (fixed whatever the threads and the layout). A slot's torque on the body is
 // (point - centre) x force, the force on this body's side. A row's entries out of contact are
-// skipped by its mask (touching_rows.h); a row too long for one has its zeros added.
+// skipped by its mask (touching_rows.h); a row too long for one tests each entry.
 inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t b) {
   // Without external forces, + 0 all the same: the sum it has always been (it turns a -0 of m g into +0).
   Eigen::Vector3d force =
@@ -176,8 +179,10 @@ inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t
       for (std::uint64_t mask = data.sphere_pair_touching[s]; mask != 0; mask &= mask - 1)
         add_pair_entry(data, data.sphere_pair_entries[start + std::countr_zero(mask)], centre, force, torque);
     } else {
-      for (std::int32_t e = start; e < data.sphere_pair_start[s + 1]; ++e)
-        add_pair_entry(data, data.sphere_pair_entries[e], centre, force, torque);
+      for (std::int32_t e = start; e < data.sphere_pair_start[s + 1]; ++e) {
+        const std::int32_t entry = data.sphere_pair_entries[e];
+        if (pair_in_contact(data, entry >= 0 ? entry : ~entry)) add_pair_entry(data, entry, centre, force, torque);
+      }
     }
     for (std::int32_t c = data.sphere_wall_start[s]; c < data.sphere_wall_start[s + 1]; ++c) {
       force += data.wall_contact_force[c];
@@ -607,7 +612,7 @@ protocol::ContactStatistics DemEngine::contact_statistics() const {
 void DemEngine::collect_overlap_ratios(std::vector<double>& ratios) const {
   ContactGeometry geometry;
   for (std::size_t p = 0; p < data_.pairs.size(); ++p)
-    if (data_.pair_touching[p] &&
+    if (pair_in_contact(data_, static_cast<std::int64_t>(p)) &&
         pair_contact_geometry(laid_out_, data_, data_.sphere_position, data_.pairs[p].a, data_.pairs[p].b, geometry))
       ratios.push_back(geometry.overlap_ratio());
   for (std::size_t c = 0; c < data_.wall_contacts.size(); ++c)
@@ -628,7 +633,7 @@ void DemEngine::collect_contacts(std::vector<protocol::ContactView>& contacts) c
   for (const std::int32_t p : touching_pairs_in_input_order(data_)) {
     const ContactSlot& slot = data_.pairs[p];
     const Eigen::Vector3d normal = (data_.sphere_position[slot.b] - data_.sphere_position[slot.a]).normalized();
-    contacts.push_back({data_.sphere_position[slot.a], data_.sphere_position[slot.b], data_.pair_force[p].dot(normal),
+    contacts.push_back({data_.sphere_position[slot.a], data_.sphere_position[slot.b], pair_output(data_, p).force.dot(normal),
                         body(slot.a), body(slot.b)});
   }
   for (const std::int32_t c : data_.wall_sum_order) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/contact_parameters.h"
+#include "dem/contact_records.h"
 #include "dem/wall_geometry.h"
 #include "scene/scene_spec.h"
 
@@ -63,11 +64,11 @@ struct DemModel {
 
 // One candidate contact of the Verlet list: two spheres of different bodies (a the one of the
 // smaller input index, so that the arithmetic does not depend on the layout), or a sphere (b) and
-// a wall (a). Each contact writes only its own slot (and its entries of the output arrays of
-// DemData); bodies gather in a fixed order. Its spring, whether it touches, its outputs and its
-// overlap are not here: the first three are arrays of their own, read only by the contacts in
-// force (a candidate out of contact costs its 8 bytes and a distance test), and the overlap is
-// derived from the positions where it is shown (contact_geometry.h).
+// a wall (a). Each contact writes only its own slot (and its record or its entries of the output
+// arrays of DemData); bodies gather in a fixed order. Its spring, whether it touches, its outputs
+// and its overlap are not here: the first three are held apart, read only by the contacts in
+// force (a pair candidate out of contact costs its 8 bytes, its record index and a distance
+// test), and the overlap is derived from the positions where it is shown (contact_geometry.h).
 struct ContactSlot {
   std::int32_t a;  // sphere index (pairs) or wall index (wall contacts)
   std::int32_t b;  // sphere index, b > a for pairs
@@ -135,17 +136,15 @@ struct DemData {
   // [wall_contacts]: the wall slots in input order of their spheres (then wall), the order of the
   // walls' force sums whatever the layout.
   std::vector<std::int32_t> wall_sum_order;
-  // Each slot's spring, whether it touches, and what it contributes (zero when not touching):
-  // apart from the slots, so that a candidate out of contact reads none of them and the gather
-  // reads only the compact outputs. A body's torque is not stored but made by the gather from the
-  // force and the contact point, (point - centre of mass) x force: the arithmetic the force loop
-  // did when it stored torques, 24 bytes a slot less to hold and to stream. [pairs]:
-  // m, xi, in the tangent plane; zero out of contact; empty without friction (no tangential history)
-  std::vector<Eigen::Vector3d> pair_spring;
-  std::vector<std::uint8_t> pair_touching;   // 1 in contact (bytes, not vector<bool>: threads write them)
-  std::vector<Eigen::Vector3d> pair_force;   // N, on sphere b (sphere a gets minus this)
-  std::vector<Eigen::Vector3d> pair_point;   // m, the contact point, space frame
-  // [wall_contacts]:
+  // What the slots in contact hold (contact_records.h): their force, contact point and spring,
+  // apart from the slots, so that a candidate out of contact reads none of them, and held only
+  // while in contact. A body's torque is not stored but made by the gather from the force and the
+  // contact point, (point - centre of mass) x force: the arithmetic the force loop did when it
+  // stored torques. [pairs]: the slot's record in its block, kNoRecord out of contact;
+  // [ceil(pairs / kRecordBlockSlots)]: the blocks.
+  std::vector<std::int32_t> pair_record;
+  std::vector<ContactRecordBlock> pair_blocks;
+  // [wall_contacts], zeros out of contact (a few wall candidates a sphere of the walls' layers):
   std::vector<Eigen::Vector3d> wall_contact_spring;  // m; empty without friction
   std::vector<std::uint8_t> wall_contact_touching;
   std::vector<Eigen::Vector3d> wall_contact_force;  // N, on the sphere (the wall gets minus this)
@@ -170,6 +169,27 @@ struct DemData {
   // the totals do not depend on the team.
   std::vector<ThreadPartials> thread_partials;
 };
+
+// Pair slot p's record while it touches; in contact or not.
+[[gnu::always_inline]] inline bool pair_in_contact(const DemData& data, std::int64_t p) {
+  return data.pair_record[static_cast<std::size_t>(p)] != kNoRecord;
+}
+[[gnu::always_inline]] inline ContactRecordBlock& pair_block(DemData& data, std::int64_t p) {
+  return data.pair_blocks[static_cast<std::size_t>(p >> kRecordBlockShift)];
+}
+[[gnu::always_inline]] inline const ContactRecordBlock& pair_block(const DemData& data, std::int64_t p) {
+  return data.pair_blocks[static_cast<std::size_t>(p >> kRecordBlockShift)];
+}
+// The force and contact point of pair slot p, which touches.
+[[gnu::always_inline]] inline const ContactOutput& pair_output(const DemData& data, std::int64_t p) {
+  return pair_block(data, p).output[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])];
+}
+// The spring of pair slot p, which touches (zero without friction, which holds none).
+inline Eigen::Vector3d pair_spring(const DemData& data, std::int64_t p) {
+  const ContactRecordBlock& block = pair_block(data, p);
+  return block.spring.empty() ? Eigen::Vector3d::Zero()
+                              : block.spring[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])];
+}
 
 // Sphere s's radius (m) and body-frame offset (m) now: the model's, at full size, times the size
 // scale. Made where read rather than held per sphere (32 bytes a sphere): the same product, so

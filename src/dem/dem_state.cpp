@@ -141,8 +141,8 @@ ContactHistory gather_contacts(const DemModel& model, const DemData& data) {
     const ContactSlot& slot = data.pairs[pair];
     c.pair_spheres.insert(c.pair_spheres.end(), {data.sphere_id[static_cast<std::size_t>(slot.a)],
                                                  data.sphere_id[static_cast<std::size_t>(slot.b)]});
-    c.pair_spring.push_back(data.pair_spring.empty() ? Eigen::Vector3d::Zero() : data.pair_spring[pair]);
-    c.pair_force.push_back(data.pair_force[pair]);
+    c.pair_spring.push_back(pair_spring(data, p));
+    c.pair_force.push_back(pair_output(data, p).force);
     // Derived from the positions and sizes now (a restored engine derives them alike): zeros for a
     // contact the sizes set after its step's forces (the growth stage's hook) have parted.
     const Eigen::Vector3d& force = c.pair_force.back();
@@ -217,10 +217,11 @@ void check_contact_lengths(const ContactHistory& c) {
 // sizes as the force loop derives them (the blob's torques and overlaps are derived fields: not
 // read back).
 void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& data) {
-  for (auto* springs : {&data.pair_spring, &data.wall_contact_spring})
-    std::fill(springs->begin(), springs->end(), Eigen::Vector3d::Zero());
-  for (auto* flags : {&data.pair_touching, &data.wall_contact_touching}) std::fill(flags->begin(), flags->end(), 0);
-  for (auto* outputs : {&data.pair_force, &data.pair_point, &data.wall_contact_force, &data.wall_contact_point})
+  std::fill(data.pair_record.begin(), data.pair_record.end(), kNoRecord);
+  for (ContactRecordBlock& block : data.pair_blocks) block = {};
+  std::fill(data.wall_contact_spring.begin(), data.wall_contact_spring.end(), Eigen::Vector3d::Zero());
+  std::fill(data.wall_contact_touching.begin(), data.wall_contact_touching.end(), 0);
+  for (auto* outputs : {&data.wall_contact_force, &data.wall_contact_point})
     for (Eigen::Vector3d& v : *outputs) v.setZero();
   ContactGeometry geometry;
   for (std::size_t i = 0; i < c.pair_spring.size(); ++i) {
@@ -234,11 +235,13 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
     if (data.pairs[p].a != slot_a)
       throw std::invalid_argument("engine state ('dem'): the contact in force (" + std::to_string(named.first) + ", " +
                                   std::to_string(named.second) + ") is not named by the smaller input index first");
-    data.pair_touching[p] = 1;
-    if (!data.pair_spring.empty()) data.pair_spring[p] = c.pair_spring[i];  // none held without friction
-    data.pair_force[p] = c.pair_force[i];
+    ContactRecordBlock& block = pair_block(data, static_cast<std::int64_t>(p));
+    const auto record = static_cast<std::size_t>(block.open(model.features.friction));
+    data.pair_record[p] = static_cast<std::int32_t>(record);
+    if (model.features.friction) block.spring[record] = c.pair_spring[i];  // none held without friction
+    block.output[record].force = c.pair_force[i];
     if (pair_contact_geometry(model, data, data.sphere_position, slot_a, slot_b, geometry))
-      data.pair_point[p] = geometry.point;
+      block.output[record].point = geometry.point;
   }
   mark_touching_rows(data);
   for (std::size_t i = 0; i < c.wall_contact_spring.size(); ++i) {

@@ -63,15 +63,14 @@ CellGrid make_grid(const DemModel& model, const DemData& data, const std::vector
   return grid;
 }
 
-// The slots of `slots` in contact, with their springs (zero for a frictionless scene, which
-// holds none).
-std::vector<ContactInForce> contacts_in_force(const std::vector<ContactSlot>& slots,
-                                              const std::vector<Eigen::Vector3d>& springs,
-                                              const std::vector<std::uint8_t>& touching) {
-  std::vector<ContactInForce> in_contact;
+// The slots of `slots` for which `in_contact(i)`, with their springs, `spring(i)`.
+template <class InContact, class Spring>
+std::vector<ContactInForce> contacts_in_force(const std::vector<ContactSlot>& slots, InContact in_contact,
+                                              Spring spring) {
+  std::vector<ContactInForce> touching;
   for (std::size_t i = 0; i < slots.size(); ++i)
-    if (touching[i]) in_contact.push_back({slots[i], springs.empty() ? Eigen::Vector3d::Zero() : springs[i]});
-  return in_contact;
+    if (in_contact(i)) touching.push_back({slots[i], spring(i)});
+  return touching;
 }
 
 // Gives a vector's memory back (clear() keeps the capacity).
@@ -80,28 +79,62 @@ void release(std::vector<T>& values) {
   std::vector<T>().swap(values);
 }
 
-// Carries the springs of `in_contact` (slots of the last build in contact, their spheres already
-// renumbered to the current layout) to the slots of `current`, which is sorted by `key`: sets
-// `touching` and, with friction, `springs` (one each per slot of `current`; without friction
-// there is no tangential history and `springs` is left empty).
+// Calls carry(i, contact) for each slot i of `current` (sorted by `key`) that is a slot of
+// `in_contact` (the last build's slots in contact, sorted by `key`, their spheres already
+// renumbered to the current layout), in ascending i.
+template <class Key, class Carry>
+void for_each_carried(const std::vector<ContactInForce>& in_contact, const std::vector<ContactSlot>& current, Key key,
+                      Carry carry) {
+  std::size_t p = 0;
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    while (p < in_contact.size() && key(in_contact[p].slot) < key(current[i])) ++p;
+    if (p < in_contact.size() && key(in_contact[p].slot) == key(current[i])) carry(i, in_contact[p]);
+  }
+}
+
 template <class Key>
-void carry_springs(std::vector<ContactInForce> in_contact, const std::vector<ContactSlot>& current, bool friction,
-                   std::vector<Eigen::Vector3d>& springs, std::vector<std::uint8_t>& touching, Key key) {
-  std::sort(in_contact.begin(), in_contact.end(),
+void sort_by_key(std::vector<ContactInForce>& contacts, Key key) {
+  std::sort(contacts.begin(), contacts.end(),
             [&](const ContactInForce& l, const ContactInForce& r) { return key(l.slot) < key(r.slot); });
+}
+
+// The pair slots of `data.pairs` that were in contact get a record with their spring (the force
+// loop writes its outputs before anything reads them); each block reserves for what it carries.
+void carry_pair_springs(std::vector<ContactInForce> in_contact, bool friction, DemData& data) {
+  auto key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
+  sort_by_key(in_contact, key);
+  const auto pair_count = static_cast<std::int64_t>(data.pairs.size());
+  data.pair_record.assign(data.pairs.size(), kNoRecord);
+  data.pair_blocks.assign(static_cast<std::size_t>((pair_count + kRecordBlockSlots - 1) / kRecordBlockSlots), {});
+  std::vector<std::int64_t> carried(data.pair_blocks.size(), 0);
+  for_each_carried(in_contact, data.pairs, key,
+                   [&](std::size_t p, const ContactInForce&) { ++carried[p >> kRecordBlockShift]; });
+  for (std::size_t block = 0; block < data.pair_blocks.size(); ++block)
+    data.pair_blocks[block].reserve(carried[block], friction);
+  for_each_carried(in_contact, data.pairs, key, [&](std::size_t p, const ContactInForce& contact) {
+    ContactRecordBlock& block = pair_block(data, static_cast<std::int64_t>(p));
+    const std::int32_t record = block.open(friction);
+    data.pair_record[p] = record;
+    if (friction) block.spring[static_cast<std::size_t>(record)] = contact.spring;
+  });
+}
+
+// The same for the wall slots, whose arrays have an element a slot: sets `touching` and, with
+// friction, `springs` (without friction there is no tangential history and `springs` is left
+// empty).
+template <class Key>
+void carry_wall_springs(std::vector<ContactInForce> in_contact, const std::vector<ContactSlot>& current, bool friction,
+                        std::vector<Eigen::Vector3d>& springs, std::vector<std::uint8_t>& touching, Key key) {
+  sort_by_key(in_contact, key);
   if (friction)
     springs.assign(current.size(), Eigen::Vector3d::Zero());
   else
     release(springs);
   touching.assign(current.size(), 0);
-  std::size_t p = 0;
-  for (std::size_t i = 0; i < current.size(); ++i) {
-    while (p < in_contact.size() && key(in_contact[p].slot) < key(current[i])) ++p;
-    if (p < in_contact.size() && key(in_contact[p].slot) == key(current[i])) {
-      if (friction) springs[i] = in_contact[p].spring;
-      touching[i] = 1;
-    }
-  }
+  for_each_carried(in_contact, current, key, [&](std::size_t i, const ContactInForce& contact) {
+    if (friction) springs[i] = contact.spring;
+    touching[i] = 1;
+  });
 }
 
 }  // namespace
@@ -113,16 +146,20 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   // slots and what they output are released before the new ones are made (a run's peak memory is
   // a rebuild's; issue 17's target is bytes per sphere).
   build.last_pair_count = data.pairs.size();
-  build.touching_pairs = contacts_in_force(data.pairs, data.pair_spring, data.pair_touching);
+  build.touching_pairs = contacts_in_force(
+      data.pairs, [&](std::size_t p) { return pair_in_contact(data, static_cast<std::int64_t>(p)); },
+      [&](std::size_t p) { return pair_spring(data, static_cast<std::int64_t>(p)); });
   release(data.pairs);
-  release(data.pair_spring);
-  release(data.pair_touching);
-  release(data.pair_force);
-  release(data.pair_point);
+  release(data.pair_record);
+  release(data.pair_blocks);
   release(data.sphere_pair_entries);
   release(data.sphere_pair_touching);
   build.last_wall_count = data.wall_contacts.size();
-  build.touching_walls = contacts_in_force(data.wall_contacts, data.wall_contact_spring, data.wall_contact_touching);
+  build.touching_walls = contacts_in_force(
+      data.wall_contacts, [&](std::size_t c) { return data.wall_contact_touching[c] != 0; },
+      [&](std::size_t c) {
+        return data.wall_contact_spring.empty() ? Eigen::Vector3d::Zero() : data.wall_contact_spring[c];
+      });
   release(data.wall_contacts);
   release(data.wall_contact_spring);
   release(data.wall_contact_touching);
@@ -219,12 +256,8 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   }
   release(others);
   release(row_start);
-  auto pair_key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
-  carry_springs(std::move(touching_pairs), pairs, model.features.friction, data.pair_spring, data.pair_touching,
-                pair_key);
   data.pairs = std::move(pairs);
-  data.pair_force.assign(data.pairs.size(), Eigen::Vector3d::Zero());
-  data.pair_point.assign(data.pairs.size(), Eigen::Vector3d::Zero());
+  carry_pair_springs(std::move(touching_pairs), model.features.friction, data);
 
   // Per-sphere CSR of the pair slots acting on it, in input order of the other sphere: the order
   // the input layout's slot order gave, so the sums are those of the input order.
@@ -253,8 +286,8 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
 
   if (model.features.walls) {  // else no wall slot, and their arrays stay released
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
-    carry_springs(std::move(touching_walls), wall_contacts, model.features.friction, data.wall_contact_spring,
-                  data.wall_contact_touching, wall_key);
+    carry_wall_springs(std::move(touching_walls), wall_contacts, model.features.friction, data.wall_contact_spring,
+                       data.wall_contact_touching, wall_key);
   }
   data.wall_contacts = std::move(wall_contacts);
   data.wall_sum_order.clear();

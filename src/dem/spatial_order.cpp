@@ -140,7 +140,7 @@ void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& lai
 std::vector<std::int32_t> touching_pairs_in_input_order(const DemData& data) {
   std::vector<std::int32_t> touching;
   for (std::size_t p = 0; p < data.pairs.size(); ++p)
-    if (data.pair_touching[p]) touching.push_back(static_cast<std::int32_t>(p));
+    if (pair_in_contact(data, static_cast<std::int64_t>(p))) touching.push_back(static_cast<std::int32_t>(p));
   auto key = [&](std::int32_t p) {
     return std::pair{data.sphere_id[data.pairs[p].a], data.sphere_id[data.pairs[p].b]};
   };

@@ -11,7 +11,7 @@ void mark_touching_rows(DemData& data) {
     const std::int32_t start = data.sphere_pair_start[s];
     for (std::int32_t k = 0; start + k < data.sphere_pair_start[s + 1]; ++k) {
       const std::int32_t entry = data.sphere_pair_entries[start + k];
-      if (data.pair_touching[entry >= 0 ? entry : ~entry]) data.sphere_pair_touching[s] |= std::uint64_t{1} << k;
+      if (pair_in_contact(data, entry >= 0 ? entry : ~entry)) data.sphere_pair_touching[s] |= std::uint64_t{1} << k;
     }
   }
 }

@@ -1,8 +1,8 @@
 // Which entries of each sphere's CSR row (DemData::sphere_pair_entries) are in contact, as a bit
 // mask a row: the gather visits only those. A settled packing keeps most of its candidates out
 // of contact (62 % of the settled pour's entries, 43 % of the dense lattice's), and a candidate
-// out of contact holds zeros, which add nothing (a sum that starts at +0 never becomes -0, so
-// skipping them changes no bit). The mask is the row's own contiguous word, not a scattered read
+// out of contact holds no record (contact_records.h): its force would be zeros, which add nothing
+// (a sum that starts at +0 never becomes -0, so skipping them changes no bit). The mask is the row's own contiguous word, not a scattered read
 // of each slot's flag (which cost the dense 2e5 lattice 2.4 %, results/bench/contacts_2026-12-23.md).
 #pragma once
 
@@ -35,15 +35,22 @@ inline void mark_row_entry(DemData& data, std::int32_t sphere, std::int32_t entr
     mask.fetch_and(~bit, std::memory_order_relaxed);
 }
 
-// Pair slot p enters or leaves contact: its flag and its two rows' bits (the force loop, only
-// when the state changes, so a step with no change writes no mask).
-inline void set_pair_touching(DemData& data, std::int32_t p, bool touching) {
-  data.pair_touching[p] = touching;
+// Pair slot p enters contact (a zeroed record of its block) or leaves it (its record closed), and
+// its two rows' bits follow (the force loop, only when the state changes, so a step with no
+// change writes no mask). Called by the thread that holds p's block (contact_records.h).
+inline void set_pair_touching(DemData& data, std::int32_t p, bool touching, bool friction) {
+  std::int32_t& record = data.pair_record[static_cast<std::size_t>(p)];
+  if (touching) {
+    record = pair_block(data, p).open(friction);
+  } else {
+    pair_block(data, p).close(record);
+    record = kNoRecord;
+  }
   mark_row_entry(data, data.pairs[p].a, ~p, touching);
   mark_row_entry(data, data.pairs[p].b, p, touching);
 }
 
-// Every row's mask from the slots' flags (after a rebuild or a restore set them in bulk).
+// Every row's mask from the slots' records (after a rebuild or a restore set them in bulk).
 void mark_touching_rows(DemData& data);
 
 }  // namespace shearbox::dem
