@@ -1,8 +1,9 @@
-// The records of the pair candidates in contact (dem/contact_records.h): a record is opened
-// zeroed, a closed one is reopened before the block grows, a block never holds more records than
-// slots, and through a run on a team of two every contact in force holds one record of its own
-// block, with its own contact point, and nothing else holds one.
+// The records of the pair candidates in contact (dem/contact_records.h): a record given back is
+// taken again before a new one, the record arrays take memory only for the pages written, and
+// through a run on a team of two every contact in force holds one record of its own block, with
+// its own contact point, and nothing else holds one.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -17,32 +18,31 @@
 namespace shearbox::dem {
 namespace {
 
-TEST(ContactRecords, AClosedRecordIsReopenedZeroedBeforeTheBlockGrows) {
+TEST(ContactRecords, ARecordGivenBackIsTakenAgainBeforeANewOne) {
   ContactRecordBlock block;
-  const std::int32_t first = block.open(true);
-  const std::int32_t second = block.open(true);
-  EXPECT_NE(first, second);
-  block.output[static_cast<std::size_t>(first)] = {Eigen::Vector3d(1.0, 2.0, 3.0), Eigen::Vector3d(4.0, 5.0, 6.0)};
-  block.spring[static_cast<std::size_t>(first)] = Eigen::Vector3d(7.0, 8.0, 9.0);
-  block.close(first);
-  const std::size_t held = block.output.size();
-  const std::int32_t reopened = block.open(true);
-  EXPECT_EQ(reopened, first) << "a closed record must be reused";
-  EXPECT_EQ(block.output.size(), held) << "reopening must not grow the block";
-  EXPECT_EQ(block.output[static_cast<std::size_t>(reopened)].force, Eigen::Vector3d::Zero());
-  EXPECT_EQ(block.output[static_cast<std::size_t>(reopened)].point, Eigen::Vector3d::Zero());
-  EXPECT_EQ(block.spring[static_cast<std::size_t>(reopened)], Eigen::Vector3d::Zero());
+  EXPECT_EQ(block.take(), 0);
+  EXPECT_EQ(block.take(), 1);
+  block.give_back(0);
+  EXPECT_EQ(block.take(), 0) << "a record given back must be reused";
+  EXPECT_EQ(block.opened, 2) << "reusing must not open a new record";
+  EXPECT_EQ(block.take(), 2);
 }
 
-TEST(ContactRecords, ABlockFullOfContactsHoldsOneRecordASlotAndNoSlack) {
-  ContactRecordBlock block;
-  std::set<std::int32_t> records;
-  for (std::int64_t slot = 0; slot < kRecordBlockSlots; ++slot) records.insert(block.open(false));
-  EXPECT_EQ(records.size(), static_cast<std::size_t>(kRecordBlockSlots));
-  EXPECT_EQ(*records.begin(), 0);
-  EXPECT_EQ(*records.rbegin(), kRecordBlockSlots - 1);
-  EXPECT_EQ(block.output.capacity(), static_cast<std::size_t>(kRecordBlockSlots)) << "growth beyond a record a slot";
-  EXPECT_TRUE(block.spring.empty()) << "a frictionless block holds no springs";
+// The record arrays are as long as the list; only the pages written may take memory, or the
+// records would cost what a slot's outputs did.
+TEST(ContactRecords, APagedArrayTakesMemoryOnlyForThePagesWritten) {
+  const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  PagedArray<ContactOutput> records(1 << 16);  // 3 MB of address space
+  EXPECT_EQ(records.resident_bytes(), 0u);
+  const ContactOutput& first = records.construct(0, {Eigen::Vector3d(1.0, 2.0, 3.0), Eigen::Vector3d::Zero()});
+  EXPECT_EQ(first.force, Eigen::Vector3d(1.0, 2.0, 3.0));
+  EXPECT_EQ(records.resident_bytes(), page);
+  records.construct(1 << 15, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  EXPECT_EQ(records.resident_bytes(), 2 * page);
+  PagedArray<ContactOutput> moved = std::move(records);
+  EXPECT_TRUE(records.empty());
+  EXPECT_EQ(moved.size(), std::size_t{1} << 16);
+  EXPECT_EQ(moved[0].force, Eigen::Vector3d(1.0, 2.0, 3.0));
 }
 
 // Square clumps thrown about in a box on a team of two, over several blocks: after every step,
@@ -70,24 +70,27 @@ TEST(ContactRecords, EachContactInForceHoldsOneRecordOfItsBlockAndNothingElseDoe
     std::int64_t records_in_force = 0;
     for (std::size_t b = 0; b < d.pair_blocks.size(); ++b) {
       const ContactRecordBlock& block = d.pair_blocks[b];
+      const std::size_t first = b * static_cast<std::size_t>(kRecordBlockSlots);
+      const std::size_t end = std::min(d.pairs.size(), first + static_cast<std::size_t>(kRecordBlockSlots));
+      ASSERT_LE(static_cast<std::size_t>(block.opened), end - first) << "more records than slots, block " << b;
       std::set<std::int32_t> used(block.closed.begin(), block.closed.end());
-      ASSERT_EQ(used.size(), block.closed.size()) << "a record closed twice, block " << b;
-      const std::size_t end = std::min(d.pairs.size(), (b + 1) * static_cast<std::size_t>(kRecordBlockSlots));
-      for (std::size_t p = b * static_cast<std::size_t>(kRecordBlockSlots); p < end; ++p) {
+      ASSERT_EQ(used.size(), block.closed.size()) << "a record given back twice, block " << b;
+      for (std::size_t p = first; p < end; ++p) {
         if (!pair_in_contact(d, static_cast<std::int64_t>(p))) continue;
-        const std::int32_t record = d.pair_record[p];
-        ASSERT_GE(record, 0);
-        ASSERT_LT(static_cast<std::size_t>(record), block.output.size()) << "step " << step << ", slot " << p;
-        ASSERT_TRUE(used.insert(record).second) << "record " << record << " held twice or closed, step " << step;
+        const std::int32_t record = d.pair_record[p] - static_cast<std::int32_t>(first);
+        ASSERT_GE(record, 0) << "a record of another block, step " << step << ", slot " << p;
+        ASSERT_LT(record, block.opened) << "step " << step << ", slot " << p;
+        ASSERT_TRUE(used.insert(record).second) << "record " << record << " held twice or given back, step " << step;
         ContactGeometry geometry;
         ASSERT_TRUE(pair_contact_geometry(model, d, d.sphere_position, d.pairs[p].a, d.pairs[p].b, geometry))
             << "a slot holding a record out of contact, step " << step << ", slot " << p;
         ASSERT_EQ(pair_output(d, static_cast<std::int64_t>(p)).point, geometry.point) << "step " << step;
         ++records_in_force;
       }
-      ASSERT_EQ(used.size(), block.output.size()) << "records neither in force nor closed, block " << b;
-      ASSERT_EQ(block.spring.size(), block.output.size()) << "a spring a record with friction";
+      ASSERT_EQ(used.size(), static_cast<std::size_t>(block.opened)) << "records neither in force nor given back";
     }
+    ASSERT_EQ(d.pair_outputs.size(), d.pairs.size());
+    ASSERT_EQ(d.pair_springs.size(), d.pairs.size()) << "a spring a record with friction";
     ASSERT_EQ(records_in_force, engine.contact_statistics().particle_contact_count) << "step " << step;
     const std::vector<std::uint8_t> touching = testing::pair_slot_states(d).touching;
     if (last_pairs.size() == d.pairs.size() &&

@@ -104,10 +104,7 @@ TEST(DemState, AFrictionlessSceneHoldsNoSpringsAndResumesBitForBit) {
   DemEngine first(world, numerics());
   first.step(600);
   ASSERT_GT(first.contact_statistics().contact_count, 10) << "no contacts: the test would test nothing";
-  auto holds_no_pair_spring = [](const DemData& data) {
-    return std::all_of(data.pair_blocks.begin(), data.pair_blocks.end(),
-                       [](const ContactRecordBlock& block) { return block.spring.capacity() == 0; });
-  };
+  auto holds_no_pair_spring = [](const DemData& data) { return data.pair_springs.empty(); };
   EXPECT_TRUE(holds_no_pair_spring(first.data()));
   EXPECT_TRUE(first.data().wall_contact_spring.empty());
   const scene::EngineState saved = first.save_state();

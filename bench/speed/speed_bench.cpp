@@ -133,10 +133,10 @@ std::size_t model_bytes(const shearbox::dem::DemModel& m) {
          held_bytes(m.body_sphere_count) + held_bytes(m.body_smallest_sphere);
 }
 
-// The pair records' blocks: their own size and what their arrays hold.
-std::size_t record_bytes(const std::vector<shearbox::dem::ContactRecordBlock>& blocks) {
-  std::size_t bytes = held_bytes(blocks);
-  for (const auto& block : blocks) bytes += held_bytes(block.output) + held_bytes(block.spring) + held_bytes(block.closed);
+// The pair records: their blocks' books, and the pages of the record arrays written so far.
+std::size_t record_bytes(const shearbox::dem::DemData& d) {
+  std::size_t bytes = held_bytes(d.pair_blocks) + d.pair_outputs.resident_bytes() + d.pair_springs.resident_bytes();
+  for (const auto& block : d.pair_blocks) bytes += held_bytes(block.closed);
   return bytes;
 }
 
@@ -157,7 +157,7 @@ void print_memory_breakdown(const DemEngine& engine) {
       {"layout maps",
        held_bytes(d.body_id) + held_bytes(d.body_slot) + held_bytes(d.sphere_id) + held_bytes(d.sphere_slot)},
       {"pair slots", held_bytes(d.pairs) + held_bytes(d.pair_record)},
-      {"pair records", record_bytes(d.pair_blocks)},
+      {"pair records", record_bytes(d)},
       {"pair CSR", held_bytes(d.sphere_pair_start) + held_bytes(d.sphere_pair_entries) +
                        held_bytes(d.sphere_pair_touching)},
       {"wall contacts", held_bytes(d.wall_contacts) + held_bytes(d.wall_contact_force) +

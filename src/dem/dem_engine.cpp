@@ -80,7 +80,6 @@ void pair_forces(const DemModel& model, DemData& data) {
   // nowait: the wall loop writes other arrays; the gather waits for both at the wall loop's barrier.
 #pragma omp for schedule(static) nowait
   for (std::int64_t block = 0; block < block_count; ++block) {
-    ContactRecordBlock& records = data.pair_blocks[static_cast<std::size_t>(block)];
     const std::int64_t end = std::min(pair_count, (block + 1) * kRecordBlockSlots);
     for (std::int64_t p = block * kRecordBlockSlots; p < end; ++p) {
       const ContactSlot slot = data.pairs[p];
@@ -101,9 +100,9 @@ void pair_forces(const DemModel& model, DemData& data) {
           model.contacts(model.sphere_material[slot.a], model.sphere_material[slot.b]);
       if (!pair_in_contact(data, p)) set_pair_touching(data, static_cast<std::int32_t>(p), true, kFriction);
       const auto record = static_cast<std::size_t>(data.pair_record[p]);
-      ContactOutput& output = records.output[record];
+      ContactOutput& output = data.pair_outputs[record];
       output.force = contact_force<kLaw, kFriction>(parameters, k, dt, model.reference_overlap,
-                                                    kFriction ? &records.spring[record] : nullptr);
+                                                    kFriction ? &data.pair_springs[record] : nullptr);
       output.point = geometry.point;
       ++contacts;
       max_ratio = std::max(max_ratio, geometry.overlap_ratio());

@@ -140,10 +140,13 @@ struct DemData {
   // apart from the slots, so that a candidate out of contact reads none of them, and held only
   // while in contact. A body's torque is not stored but made by the gather from the force and the
   // contact point, (point - centre of mass) x force: the arithmetic the force loop did when it
-  // stored torques. [pairs]: the slot's record in its block, kNoRecord out of contact;
-  // [ceil(pairs / kRecordBlockSlots)]: the blocks.
+  // stored torques. [pairs]: the slot's record (its element of the record arrays), kNoRecord out
+  // of contact; the records in use of each block of slots; the records' arrays, [pairs], of which
+  // only the pages written take memory (the springs' empty without friction).
   std::vector<std::int32_t> pair_record;
-  std::vector<ContactRecordBlock> pair_blocks;
+  std::vector<ContactRecordBlock> pair_blocks;  // [ceil(pairs / kRecordBlockSlots)]
+  PagedArray<ContactOutput> pair_outputs;
+  PagedArray<Eigen::Vector3d> pair_springs;  // m, xi, in the tangent plane
   // [wall_contacts], zeros out of contact (a few wall candidates a sphere of the walls' layers):
   std::vector<Eigen::Vector3d> wall_contact_spring;  // m; empty without friction
   std::vector<std::uint8_t> wall_contact_touching;
@@ -170,25 +173,42 @@ struct DemData {
   std::vector<ThreadPartials> thread_partials;
 };
 
-// Pair slot p's record while it touches; in contact or not.
+// Pair slot p in contact (it holds a record) or not.
 [[gnu::always_inline]] inline bool pair_in_contact(const DemData& data, std::int64_t p) {
   return data.pair_record[static_cast<std::size_t>(p)] != kNoRecord;
 }
-[[gnu::always_inline]] inline ContactRecordBlock& pair_block(DemData& data, std::int64_t p) {
-  return data.pair_blocks[static_cast<std::size_t>(p >> kRecordBlockShift)];
-}
-[[gnu::always_inline]] inline const ContactRecordBlock& pair_block(const DemData& data, std::int64_t p) {
-  return data.pair_blocks[static_cast<std::size_t>(p >> kRecordBlockShift)];
-}
 // The force and contact point of pair slot p, which touches.
 [[gnu::always_inline]] inline const ContactOutput& pair_output(const DemData& data, std::int64_t p) {
-  return pair_block(data, p).output[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])];
+  return data.pair_outputs[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])];
 }
 // The spring of pair slot p, which touches (zero without friction, which holds none).
 inline Eigen::Vector3d pair_spring(const DemData& data, std::int64_t p) {
-  const ContactRecordBlock& block = pair_block(data, p);
-  return block.spring.empty() ? Eigen::Vector3d::Zero()
-                              : block.spring[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])];
+  return data.pair_springs.empty() ? Eigen::Vector3d::Zero()
+                                   : data.pair_springs[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])];
+}
+
+// Pair slot p takes a record of its block, zeroed (outputs, and the spring with friction), or
+// gives its record back. By the thread that holds p's block (contact_records.h).
+inline void open_pair_record(DemData& data, std::int64_t p, bool friction) {
+  const std::int64_t block = p >> kRecordBlockShift;
+  const std::int64_t record = (block << kRecordBlockShift) + data.pair_blocks[static_cast<std::size_t>(block)].take();
+  data.pair_outputs.construct(static_cast<std::size_t>(record), {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  if (friction) data.pair_springs.construct(static_cast<std::size_t>(record), Eigen::Vector3d::Zero());
+  data.pair_record[static_cast<std::size_t>(p)] = static_cast<std::int32_t>(record);
+}
+inline void close_pair_record(DemData& data, std::int64_t p) {
+  std::int32_t& record = data.pair_record[static_cast<std::size_t>(p)];
+  data.pair_blocks[static_cast<std::size_t>(p >> kRecordBlockShift)].give_back(
+      static_cast<std::int32_t>(record & (kRecordBlockSlots - 1)));
+  record = kNoRecord;
+}
+// No slot of data.pairs in contact, and room for a record each (address space, not memory).
+inline void reset_pair_records(DemData& data, bool friction) {
+  const std::size_t pair_count = data.pairs.size();
+  data.pair_record.assign(pair_count, kNoRecord);
+  data.pair_blocks.assign((pair_count + kRecordBlockSlots - 1) / kRecordBlockSlots, {});
+  data.pair_outputs = PagedArray<ContactOutput>(pair_count);
+  data.pair_springs = friction ? PagedArray<Eigen::Vector3d>(pair_count) : PagedArray<Eigen::Vector3d>();
 }
 
 // Sphere s's radius (m) and body-frame offset (m) now: the model's, at full size, times the size

@@ -217,8 +217,7 @@ void check_contact_lengths(const ContactHistory& c) {
 // sizes as the force loop derives them (the blob's torques and overlaps are derived fields: not
 // read back).
 void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& data) {
-  std::fill(data.pair_record.begin(), data.pair_record.end(), kNoRecord);
-  for (ContactRecordBlock& block : data.pair_blocks) block = {};
+  reset_pair_records(data, model.features.friction);
   std::fill(data.wall_contact_spring.begin(), data.wall_contact_spring.end(), Eigen::Vector3d::Zero());
   std::fill(data.wall_contact_touching.begin(), data.wall_contact_touching.end(), 0);
   for (auto* outputs : {&data.wall_contact_force, &data.wall_contact_point})
@@ -235,13 +234,12 @@ void scatter_contacts(const ContactHistory& c, const DemModel& model, DemData& d
     if (data.pairs[p].a != slot_a)
       throw std::invalid_argument("engine state ('dem'): the contact in force (" + std::to_string(named.first) + ", " +
                                   std::to_string(named.second) + ") is not named by the smaller input index first");
-    ContactRecordBlock& block = pair_block(data, static_cast<std::int64_t>(p));
-    const auto record = static_cast<std::size_t>(block.open(model.features.friction));
-    data.pair_record[p] = static_cast<std::int32_t>(record);
-    if (model.features.friction) block.spring[record] = c.pair_spring[i];  // none held without friction
-    block.output[record].force = c.pair_force[i];
+    open_pair_record(data, static_cast<std::int64_t>(p), model.features.friction);
+    const auto record = static_cast<std::size_t>(data.pair_record[p]);
+    if (model.features.friction) data.pair_springs[record] = c.pair_spring[i];  // none held without friction
+    data.pair_outputs[record].force = c.pair_force[i];
     if (pair_contact_geometry(model, data, data.sphere_position, slot_a, slot_b, geometry))
-      block.output[record].point = geometry.point;
+      data.pair_outputs[record].point = geometry.point;
   }
   mark_touching_rows(data);
   for (std::size_t i = 0; i < c.wall_contact_spring.size(); ++i) {

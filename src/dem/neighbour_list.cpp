@@ -99,23 +99,14 @@ void sort_by_key(std::vector<ContactInForce>& contacts, Key key) {
 }
 
 // The pair slots of `data.pairs` that were in contact get a record with their spring (the force
-// loop writes its outputs before anything reads them); each block reserves for what it carries.
+// loop writes its outputs before anything reads them).
 void carry_pair_springs(std::vector<ContactInForce> in_contact, bool friction, DemData& data) {
   auto key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
   sort_by_key(in_contact, key);
-  const auto pair_count = static_cast<std::int64_t>(data.pairs.size());
-  data.pair_record.assign(data.pairs.size(), kNoRecord);
-  data.pair_blocks.assign(static_cast<std::size_t>((pair_count + kRecordBlockSlots - 1) / kRecordBlockSlots), {});
-  std::vector<std::int64_t> carried(data.pair_blocks.size(), 0);
-  for_each_carried(in_contact, data.pairs, key,
-                   [&](std::size_t p, const ContactInForce&) { ++carried[p >> kRecordBlockShift]; });
-  for (std::size_t block = 0; block < data.pair_blocks.size(); ++block)
-    data.pair_blocks[block].reserve(carried[block], friction);
+  reset_pair_records(data, friction);
   for_each_carried(in_contact, data.pairs, key, [&](std::size_t p, const ContactInForce& contact) {
-    ContactRecordBlock& block = pair_block(data, static_cast<std::int64_t>(p));
-    const std::int32_t record = block.open(friction);
-    data.pair_record[p] = record;
-    if (friction) block.spring[static_cast<std::size_t>(record)] = contact.spring;
+    open_pair_record(data, static_cast<std::int64_t>(p), friction);
+    if (friction) data.pair_springs[static_cast<std::size_t>(data.pair_record[p])] = contact.spring;
   });
 }
 
@@ -152,6 +143,8 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   release(data.pairs);
   release(data.pair_record);
   release(data.pair_blocks);
+  data.pair_outputs = {};
+  data.pair_springs = {};
   release(data.sphere_pair_entries);
   release(data.sphere_pair_touching);
   build.last_wall_count = data.wall_contacts.size();

@@ -35,17 +35,14 @@ inline void mark_row_entry(DemData& data, std::int32_t sphere, std::int32_t entr
     mask.fetch_and(~bit, std::memory_order_relaxed);
 }
 
-// Pair slot p enters contact (a zeroed record of its block) or leaves it (its record closed), and
-// its two rows' bits follow (the force loop, only when the state changes, so a step with no
-// change writes no mask). Called by the thread that holds p's block (contact_records.h).
+// Pair slot p enters contact (a zeroed record of its block) or leaves it (its record given
+// back), and its two rows' bits follow (the force loop, only when the state changes, so a step
+// with no change writes no mask). Called by the thread that holds p's block (contact_records.h).
 inline void set_pair_touching(DemData& data, std::int32_t p, bool touching, bool friction) {
-  std::int32_t& record = data.pair_record[static_cast<std::size_t>(p)];
-  if (touching) {
-    record = pair_block(data, p).open(friction);
-  } else {
-    pair_block(data, p).close(record);
-    record = kNoRecord;
-  }
+  if (touching)
+    open_pair_record(data, p, friction);
+  else
+    close_pair_record(data, p);
   mark_row_entry(data, data.pairs[p].a, ~p, touching);
   mark_row_entry(data, data.pairs[p].b, p, touching);
 }
