@@ -8,8 +8,8 @@
 // memory the kernel provides a page at a time as it is first written (PagedArray): a block opens
 // its records from r = 0 up, reopening closed ones first, so only the first pages of each block's
 // stretch are ever resident. A record is one index into one array, as a slot's outputs were
-// (results/bench/contact_records_2026-12-24.md: a record found through its block's own growing
-// vector cost the gather a pointer load and the pour 1.7 %).
+// (results/bench/contact_records_2026-12-24.md: records in each block's own growing vector cost
+// the gather a pointer load more, and the settled pour 1.5-3 % against these arrays' 1 %).
 //
 // A block's records are opened and closed only by the thread whose share of the pair loop holds
 // the block (the loop hands out whole blocks, dem_engine.cpp), so they need no lock whatever the
