@@ -55,11 +55,8 @@ TEST(ContactRecords, EachContactInForceHoldsOneRecordOfItsBlockAndNothingElseDoe
   engine.set_threads(2);
   const DemModel& model = engine.laid_out_model();
   const DemData& d = engine.data();
-  std::int64_t entered = 0;
-  std::int64_t left = 0;
+  testing::ContactChanges changes;
   std::int64_t most_blocks = 0;
-  std::vector<std::uint8_t> was_touching;
-  std::vector<ContactSlot> last_pairs;
   for (int step = 0; step < 1500; ++step) {
     engine.step(1);
     ASSERT_EQ(engine.team_size(), 2) << "the runtime gave fewer threads: the test would test less";
@@ -92,24 +89,14 @@ TEST(ContactRecords, EachContactInForceHoldsOneRecordOfItsBlockAndNothingElseDoe
     ASSERT_EQ(d.pair_outputs.size(), d.pairs.size());
     ASSERT_EQ(d.pair_springs.size(), d.pairs.size()) << "a spring a record with friction";
     ASSERT_EQ(records_in_force, engine.contact_statistics().particle_contact_count) << "step " << step;
-    const std::vector<std::uint8_t> touching = testing::pair_slot_states(d).touching;
-    if (last_pairs.size() == d.pairs.size() &&
-        std::equal(last_pairs.begin(), last_pairs.end(), d.pairs.begin(),
-                   [](const ContactSlot& l, const ContactSlot& r) { return l.a == r.a && l.b == r.b; })) {
-      for (std::size_t p = 0; p < d.pairs.size(); ++p) {
-        entered += !was_touching[p] && touching[p];
-        left += was_touching[p] && !touching[p];
-      }
-    }
-    was_touching = touching;
-    last_pairs = d.pairs;
+    changes.observe(d);
   }
   std::printf("[contact records] %lld spheres, up to %lld blocks; %lld contacts made and %lld broken within a list\n",
               static_cast<long long>(engine.sphere_count()), static_cast<long long>(most_blocks),
-              static_cast<long long>(entered), static_cast<long long>(left));
+              static_cast<long long>(changes.made), static_cast<long long>(changes.broken));
   EXPECT_GE(most_blocks, 2) << "one block: the test would not see blocks shared out";
-  EXPECT_GT(entered, 20) << "contacts must form, or reopening is untested";
-  EXPECT_GT(left, 20) << "contacts must break, or closing is untested";
+  EXPECT_GT(changes.made, 20) << "contacts must form, or reopening is untested";
+  EXPECT_GT(changes.broken, 20) << "contacts must break, or closing is untested";
 }
 
 }  // namespace

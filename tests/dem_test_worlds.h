@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -262,6 +263,28 @@ inline PairSlotStates pair_slot_states(const DemData& data) {
   }
   return states;
 }
+
+// Contacts made and broken between consecutive steps on the same lists (a rebuild renumbers the
+// slots, so a step after one is not compared): call after every step.
+struct ContactChanges {
+  std::int64_t made = 0;
+  std::int64_t broken = 0;
+  std::vector<std::uint8_t> was_touching;
+  std::vector<ContactSlot> last_pairs;
+
+  void observe(const DemData& data) {
+    const std::vector<std::uint8_t> touching = pair_slot_states(data).touching;
+    if (last_pairs.size() == data.pairs.size() &&
+        std::equal(last_pairs.begin(), last_pairs.end(), data.pairs.begin(),
+                   [](const ContactSlot& l, const ContactSlot& r) { return l.a == r.a && l.b == r.b; }))
+      for (std::size_t p = 0; p < data.pairs.size(); ++p) {
+        made += !was_touching[p] && touching[p];
+        broken += was_touching[p] && !touching[p];
+      }
+    was_touching = touching;
+    last_pairs = data.pairs;
+  }
+};
 
 inline double kinetic_energy(const DemEngine& engine) {
   const DemModel& model = engine.model();

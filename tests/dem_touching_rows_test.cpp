@@ -20,11 +20,8 @@ namespace {
 // test proves nothing.
 TEST(TouchingRows, EveryMaskNamesTheRowsEntriesInContact) {
   DemEngine engine(testing::clump_lattice_box(4, 3), testing::numerics());
-  std::int64_t entered = 0;
-  std::int64_t left = 0;
+  testing::ContactChanges changes;
   std::int64_t checked_bits = 0;
-  std::vector<std::uint8_t> was_touching;
-  std::vector<ContactSlot> last_pairs;
   for (int step = 0; step < 1500; ++step) {
     engine.step(1);
     const DemData& d = engine.data();
@@ -45,23 +42,13 @@ TEST(TouchingRows, EveryMaskNamesTheRowsEntriesInContact) {
         ASSERT_EQ(d.sphere_pair_touching[s] >> length, 0u) << "bits beyond the row, sphere slot " << s;
       }
     }
-    // Changes of state between steps, on the same lists (a rebuild renumbers the slots).
-    const std::vector<std::uint8_t> touching = testing::pair_slot_states(d).touching;
-    if (last_pairs.size() == d.pairs.size() &&
-        std::equal(last_pairs.begin(), last_pairs.end(), d.pairs.begin(),
-                   [](const ContactSlot& l, const ContactSlot& r) { return l.a == r.a && l.b == r.b; })) {
-      for (std::size_t p = 0; p < d.pairs.size(); ++p) {
-        entered += !was_touching[p] && touching[p];
-        left += was_touching[p] && !touching[p];
-      }
-    }
-    was_touching = touching;
-    last_pairs = d.pairs;
+    changes.observe(d);
   }
   std::printf("[touching rows] %lld bits checked; %lld contacts made and %lld broken within a list\n",
-              static_cast<long long>(checked_bits), static_cast<long long>(entered), static_cast<long long>(left));
-  EXPECT_GT(entered, 0);
-  EXPECT_GT(left, 0);
+              static_cast<long long>(checked_bits), static_cast<long long>(changes.made),
+              static_cast<long long>(changes.broken));
+  EXPECT_GT(changes.made, 0);
+  EXPECT_GT(changes.broken, 0);
   EXPECT_GE(engine.info().neighbour_rebuilds, 2);
 }
 
