@@ -238,6 +238,60 @@ TEST(DemNeighbourList, ForcesDoNotDependOnTheSkin) {
   EXPECT_LE(worst, 1e-12 * largest);
 }
 
+// The adaptive skin (neighbour_list.h, adapt_skin) on the collapsing packing and then its bed: it
+// grows while the bodies fall (the lists expire often), shrinks once the bed is still (the extra
+// candidates cost more than the rebuilds), never misses a touching pair, and no force changes.
+TEST(DemNeighbourList, AnAdaptiveSkinGrowsInTheFallShrinksOnTheBedAndChangesNoForce) {
+  scene::DemNumerics adaptive_numerics = packing_numerics(0.5);
+  adaptive_numerics.adaptive_skin = true;
+  DemEngine fixed(moving_packing(), packing_numerics(0.5));
+  DemEngine adaptive(moving_packing(), adaptive_numerics);
+  const double first_skin = adaptive.laid_out_model().skin;
+  double largest_skin = first_skin;
+  double worst = 0.0;
+  double largest = 0.0;
+  std::int64_t missed = 0;
+  std::int64_t fall_rebuilds[2] = {0, 0};  // fixed, adaptive: over the collapse
+  constexpr int kSteps = 4000;
+  for (int step = 0; step < kSteps; ++step) {
+    fixed.step(1);
+    adaptive.step(1);
+    largest_skin = std::max(largest_skin, adaptive.data().skin);
+    if (step + 1 == kCollapseSteps)
+      fall_rebuilds[0] = fixed.info().neighbour_rebuilds, fall_rebuilds[1] = adaptive.info().neighbour_rebuilds;
+    for (std::size_t b = 0; b < fixed.data().force.size(); ++b) {
+      const auto f = static_cast<std::size_t>(fixed.data().body_slot[b]);
+      const auto a = static_cast<std::size_t>(adaptive.data().body_slot[b]);
+      largest = std::max(largest, fixed.data().force[f].norm());
+      worst = std::max(worst, (fixed.data().force[f] - adaptive.data().force[a]).norm());
+      worst = std::max(worst, (fixed.data().torque[f] - adaptive.data().torque[a]).norm() / kSize);
+    }
+    if (step % 10 == 0) {  // brute force on every tenth step (250 thousand pairs a test)
+      const DemData& data = adaptive.data();
+      const std::set<std::pair<int, int>> listed = [&] {
+        std::set<std::pair<int, int>> pairs;
+        for (const ContactSlot& slot : data.pairs) pairs.emplace(std::min(slot.a, slot.b), std::max(slot.a, slot.b));
+        return pairs;
+      }();
+      for (const auto& pair : touching_pairs(adaptive)) missed += listed.count(pair) == 0;
+    }
+  }
+  std::printf("[neighbours] adaptive skin: largest %.2f, last %.2f of the first; rebuilds %lld against %lld "
+              "(collapse %lld against %lld); candidates %zu against %zu; worst difference %.3e of %.3e N\n",
+              largest_skin / first_skin, adaptive.data().skin / first_skin,
+              static_cast<long long>(adaptive.info().neighbour_rebuilds),
+              static_cast<long long>(fixed.info().neighbour_rebuilds), static_cast<long long>(fall_rebuilds[1]),
+              static_cast<long long>(fall_rebuilds[0]), adaptive.data().pairs.size(), fixed.data().pairs.size(), worst,
+              largest);
+  EXPECT_EQ(missed, 0) << "every touching pair is a candidate";
+  EXPECT_EQ(worst, 0.0) << "the same forces and torques, bit for bit";
+  EXPECT_GE(largest_skin, 2.0 * first_skin) << "the falling bodies expire the lists of skin 0.5 every few steps";
+  EXPECT_LT(2 * fall_rebuilds[1], fall_rebuilds[0]);
+  EXPECT_LT(adaptive.data().skin, first_skin) << "a bed at rest sheds candidates";
+  EXPECT_LT(adaptive.data().pairs.size(), fixed.data().pairs.size());
+  EXPECT_GE(adaptive.data().skin, 0.1 / 0.5 * first_skin) << "no lower than 0.1 of the smallest radius";
+}
+
 // A sphere beside a panel's rim and just behind its plane touches nothing (a panel is one-sided),
 // but rising 0.1 r (less than half the skin, so no rebuild is due) brings it in front of the
 // plane, where it touches the rim. The candidate test must list it at the build before, or the

@@ -47,28 +47,37 @@ scene::DemNumerics numerics() {
 
 // Saved mid-growth (sizes changing inside the step, springs stretched, walls moving) and
 // restored into an engine built from the world alone, the run goes on bit for bit: the same
-// hash and the same blob after 300 more steps as the engine never stopped.
+// hash and the same blob after 300 more steps as the engine never stopped. With the adaptive
+// skin too, whose skin and build step the blob holds (version 2): the same rebuilds follow.
 TEST(DemState, ARestoredEngineContinuesBitForBitMidGrowth) {
   const protocol::WorldDefinition world = clump_box();
-  DemEngine first(world, numerics());
-  first.set_size_scale(0.98);  // the spheres touch from the start and press harder as they grow
-  first.set_wall_velocity(0, Eigen::Vector3d(0.01, 0.0, 0.0));
-  Grow grow(1e-5);
-  first.step(1000, &grow);
-  std::printf("[dem state] %lld contacts at the save, size scale %.3f\n",
-              static_cast<long long>(first.contact_statistics().contact_count), first.data().size_scale);
-  ASSERT_GT(first.contact_statistics().contact_count, 10) << "no contacts: the test would test nothing";
-  const scene::EngineState saved = first.save_state();
+  for (const bool adaptive_skin : {false, true}) {
+    SCOPED_TRACE(adaptive_skin ? "adaptive skin" : "fixed skin");
+    scene::DemNumerics dem = numerics();
+    dem.adaptive_skin = adaptive_skin;
+    DemEngine first(world, dem);
+    first.set_size_scale(0.98);  // the spheres touch from the start and press harder as they grow
+    first.set_wall_velocity(0, Eigen::Vector3d(0.01, 0.0, 0.0));
+    Grow grow(1e-5);
+    first.step(1000, &grow);
+    std::printf("[dem state] %lld contacts at the save, size scale %.3f, skin %.3f of the first's\n",
+                static_cast<long long>(first.contact_statistics().contact_count), first.data().size_scale,
+                first.data().skin / first.laid_out_model().skin);
+    ASSERT_GT(first.contact_statistics().contact_count, 10) << "no contacts: the test would test nothing";
+    if (adaptive_skin) ASSERT_NE(first.data().skin, first.laid_out_model().skin) << "the skin must have moved";
+    const scene::EngineState saved = first.save_state();
 
-  DemEngine second(world, numerics());
-  second.restore_state(saved);
-  EXPECT_EQ(second.save_state(), saved) << "save after restore must give the blob restored";
-  Grow grow_second = grow;
-  first.step(300, &grow);
-  second.step(300, &grow_second);
-  EXPECT_EQ(testing::state_hash(second), testing::state_hash(first));
-  EXPECT_EQ(second.save_state(), first.save_state());
-  EXPECT_EQ(second.data().neighbour_builds, first.data().neighbour_builds);
+    DemEngine second(world, dem);
+    second.restore_state(saved);
+    EXPECT_EQ(second.save_state(), saved) << "save after restore must give the blob restored";
+    Grow grow_second = grow;
+    first.step(300, &grow);
+    second.step(300, &grow_second);
+    EXPECT_EQ(testing::state_hash(second), testing::state_hash(first));
+    EXPECT_EQ(second.save_state(), first.save_state());
+    EXPECT_EQ(second.data().neighbour_builds, first.data().neighbour_builds);
+    EXPECT_EQ(second.data().skin, first.data().skin);
+  }
 }
 
 // An external force is state: saved, it is restored and pushes the body on bit for bit; without
@@ -161,8 +170,8 @@ TEST(DemState, ABlobOfAnotherEngineVersionOrWorldIsRefused) {
   expect_refused(other, bullet, "written by the 'bullet' engine");
 
   scene::EngineState newer = good;
-  newer.version = 2;
-  expect_refused(other, newer, "version 2");
+  newer.version = 3;
+  expect_refused(other, newer, "version 3");
 
   scene::EngineState missing = good;
   std::erase_if(missing.reals, [](const auto& field) { return field.name == "position"; });
@@ -210,7 +219,21 @@ TEST(DemState, ACommittedPackingSavesBackItsOwnBlob) {
   DemEngine engine(world.built, scene.numerics.dem);
   engine.restore_state(*packing.engine);
   ASSERT_GT(engine.contact_statistics().contact_count, 100) << "a loaded packing has contacts";
-  EXPECT_EQ(engine.save_state(), *packing.engine);
+  ASSERT_EQ(packing.engine->version, 1) << "the committed packing is a version 1 blob";
+  // Version 2 adds the lists' skin (the scene's, for a version 1 blob) and build step (unknown in
+  // version 1: the step the blob was made at); without them, the committed blob bit for bit.
+  scene::EngineState saved = engine.save_state();
+  EXPECT_EQ(saved.version, 2);
+  const auto skin = std::find_if(saved.reals.begin(), saved.reals.end(), [](const auto& f) { return f.name == "skin"; });
+  const auto built_at =
+      std::find_if(saved.integers.begin(), saved.integers.end(), [](const auto& f) { return f.name == "steps_at_build"; });
+  ASSERT_TRUE(skin != saved.reals.end() && built_at != saved.integers.end());
+  EXPECT_EQ(skin->values, std::vector<double>{engine.laid_out_model().skin});
+  EXPECT_EQ(built_at->values, std::vector<std::int64_t>{engine.steps_taken()});
+  saved.reals.erase(skin);
+  saved.integers.erase(built_at);
+  saved.version = 1;
+  EXPECT_EQ(saved, *packing.engine);
 }
 
 // A state file of the previous format (version 1: the DEM's fixed layout) is refused naming the

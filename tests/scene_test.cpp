@@ -168,6 +168,7 @@ TEST(SceneDefaults, FilledIn) {
   EXPECT_EQ(dem.time_step_fraction, 0.2);
   EXPECT_EQ(dem.reference_overlap, 0.1);
   EXPECT_EQ(dem.neighbour_skin, 0.5);
+  EXPECT_FALSE(dem.adaptive_skin);
   EXPECT_EQ(dem.voxel_resolution, 20.0);
   EXPECT_EQ(dem.contact_law, ContactLaw::hertz_mindlin);
   EXPECT_EQ(dem.rotation_scheme, RotationScheme::splitting);
@@ -272,6 +273,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"AlphaUnderflowingEveryLength", {{"/scale/alpha", "5e-324"}}, "/scale/alpha",
                  "makes the smallest sphere"},
         BadInput{"AlphaOverflowingTheBox", {{"/scale/alpha", "1e300"}}, "/scale/alpha", "makes the box"},
+        BadInput{"AdaptiveSkinNotABoolean", {{"/numerics/dem/adaptive_skin", "1"}}, "/numerics/dem/adaptive_skin",
+                 "must be true or false (got 1)"},
         BadInput{"VoxelsBeyondAGigavoxel", {{"/numerics/dem/voxel_resolution", "1e6"}},
                  "/numerics/dem/voxel_resolution", "must be in [4, 1000]"},
         BadInput{"BulletUnknownKey", {{"/numerics/bullet/iterations", "10"}}, "/numerics/bullet/iterations",

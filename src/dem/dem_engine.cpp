@@ -279,8 +279,14 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
   }
   laid_out_.features.friction = laid_out_.contacts.any_friction();
   laid_out_.features.walls = !world.walls.empty();
-  laid_out_.skin =
-      numerics.neighbour_skin * *std::min_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
+  const double smallest_radius = *std::min_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
+  laid_out_.skin = numerics.neighbour_skin * smallest_radius;
+  laid_out_.adaptive_skin = numerics.adaptive_skin;
+  // The adaptive skin's bounds, in smallest radii: below 0.1 a list lasts a few steps of any
+  // motion; above 2 a sphere's candidates are a shell thicker than its diameter.
+  laid_out_.skin_min = std::min(laid_out_.skin, 0.1 * smallest_radius);
+  laid_out_.skin_max = std::max(laid_out_.skin, 2.0 * smallest_radius);
+  data_.skin = laid_out_.skin;
   laid_out_.largest_sphere_radius = *std::max_element(laid_out_.sphere_radius.begin(), laid_out_.sphere_radius.end());
 
   force_stage_ = force_stage(laid_out_);
@@ -554,7 +560,8 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
               largest[1] = std::min(move_squared, largest[0]);
               largest[0] = std::max(move_squared, largest[0]);
             }
-        rebuild_now = neighbour_lists_expired(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
+        const double closing = neighbour_closing(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
+        rebuild_now = laid_out_.adaptive_skin ? adapt_skin(laid_out_, data_, closing) : closing >= data_.skin;
       }
       if (rebuild_now) rebuild_neighbour_lists();  // the same for every thread: set before the barrier
       force_stage_(laid_out_, data_);

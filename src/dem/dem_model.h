@@ -31,7 +31,12 @@ struct DemModel {
   scene::RotationScheme rotation_scheme = scene::RotationScheme::splitting;
   double time_step = 0.0;          // s
   double reference_overlap = 0.1;  // of the smaller radius (linear law's stiffness)
-  double skin = 0.0;               // m, Verlet skin = neighbour_skin * smallest radius
+  // m, the Verlet skin of the first build = neighbour_skin * smallest radius; the lists' skin now
+  // is DemData::skin, which adaptive_skin lets the rebuilds move within [skin_min, skin_max]
+  double skin = 0.0;
+  bool adaptive_skin = false;
+  double skin_min = 0.0;  // m
+  double skin_max = 0.0;  // m
   // m, full size; times DemData::size_scale it is exactly the largest radius now (rounding is
   // monotonic), found without a scan of the spheres
   double largest_sphere_radius = 0.0;
@@ -71,7 +76,7 @@ struct DemModel {
 // test), and the overlap is derived from the positions where it is shown (contact_geometry.h).
 struct ContactSlot {
   std::int32_t a;  // sphere index (pairs) or wall index (wall contacts)
-  std::int32_t b;  // sphere index, b > a for pairs
+  std::int32_t b;  // sphere index; for pairs, the sphere of the larger input index
 };
 // Hot: every candidate contact reads its slot each step. A change of layout is deliberate
 // (measure it with bench/speed: bytes per sphere and the cost per sphere-step).
@@ -129,6 +134,8 @@ struct DemData {
   std::vector<Eigen::Vector3d> wall_point_at_build;
   double largest_radius_at_build = 0.0;  // m, radii grow during the growth stage
   double size_scale_at_build = 1.0;      // the size scale at the last neighbour rebuild
+  double skin = 0.0;                     // m, the skin the lists were built with (neighbour_list.h)
+  std::int64_t steps_at_build = 0;       // `steps` when the lists were built
 
   // contacts
   std::vector<ContactSlot> pairs;          // sorted by (min(a, b), max(a, b)), slots

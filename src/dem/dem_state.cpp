@@ -9,9 +9,9 @@
 //
 // The blob is in input order whatever the engine's layout (spatial_order.h): bodies and spheres
 // by their input index, the contacts in the order of the input layout's slots. So its content is
-// that of the engine before the layout, and the version stays 1. A restored engine starts from
+// that of the engine before the layout (no version for the layout). A restored engine starts from
 // the identity layout and lays itself out again at the rebuild (a function of the positions at
-// the last build, so the same layout as the run that saved it).
+// the last build, so the same layout as the run that saved it), with the skin of that build.
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -33,9 +33,12 @@ namespace {
 
 using core::FieldLength;
 
-// Version 1 of the "dem" state. A change of the field list is a new version: blobs of another
-// are refused by StateReader.
-constexpr std::int64_t kStateVersion = 1;
+// Version 2 of the "dem" state: version 1's fields and the lists' skin and build step (the
+// adaptive skin's, neighbour_list.h). A change of the field list is a new version. Version 1
+// blobs (the committed packings of results/compare) are read too: their lists had the scene's
+// skin, which the engine was built with. Blobs of other versions are refused by StateReader.
+constexpr std::int64_t kStateVersion = 2;
+constexpr std::int64_t kFirstReadVersion = 1;
 
 // The contacts in force, gathered from the slots in slot order (pairs by (a, b), wall contacts
 // by (sphere, wall)); one element per contact.
@@ -57,7 +60,7 @@ struct ContactHistory {
 // saving. The per-body, per-sphere and per-wall fields have the lengths of this engine's world
 // (body_angular_velocity: clumps only); the contacts any count.
 template <class Data, class Contacts, class Visit>
-void visit_state(Data& d, Contacts& c, Visit&& visit) {
+void visit_state(std::int64_t version, Data& d, Contacts& c, Visit&& visit) {
   visit("steps", d.steps);
   visit("size_scale", d.size_scale);
   visit("position", d.position);
@@ -75,6 +78,10 @@ void visit_state(Data& d, Contacts& c, Visit&& visit) {
   visit("size_scale_at_build", d.size_scale_at_build);
   visit("sphere_position_at_build", d.sphere_position_at_build);
   visit("wall_point_at_build", d.wall_point_at_build);
+  if (version >= 2) {
+    visit("skin", d.skin);
+    visit("steps_at_build", d.steps_at_build);
+  }
   visit("contact_count", d.contact_count);
   visit("particle_contact_count", d.particle_contact_count);
   visit("max_overlap_ratio", d.max_overlap_ratio);
@@ -121,6 +128,8 @@ DemData in_input_order(const DemData& data) {
   input.size_scale_at_build = data.size_scale_at_build;
   input.sphere_position_at_build = gather(data.sphere_position_at_build, data.sphere_slot);
   input.wall_point_at_build = data.wall_point_at_build;
+  input.skin = data.skin;
+  input.steps_at_build = data.steps_at_build;
   input.contact_count = data.contact_count;
   input.particle_contact_count = data.particle_contact_count;
   input.max_overlap_ratio = data.max_overlap_ratio;
@@ -262,7 +271,7 @@ scene::EngineState DemEngine::save_state() const {
   scene::EngineState state;
   core::StateWriter writer(state, backend_name(), kStateVersion);
   const DemData input = in_input_order(data_);
-  visit_state(input, contacts, writer);
+  visit_state(kStateVersion, input, contacts, writer);
   return state;
 }
 
@@ -271,8 +280,12 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   DemData restored = data_;
   restored.external_force.resize(data_.position.size(), Eigen::Vector3d::Zero());  // a blob holds one a body
   ContactHistory contacts;
-  core::StateReader reader(state, backend_name(), kStateVersion);
-  visit_state(restored, contacts, reader);
+  const std::int64_t version =
+      state.version >= kFirstReadVersion && state.version <= kStateVersion ? state.version : kStateVersion;
+  core::StateReader reader(state, backend_name(), version);  // refuses any other version
+  restored.skin = laid_out_.skin;  // version 1: the scene's
+  restored.steps_at_build = -1;    // version 1: unknown, set to the step the blob was made at below
+  visit_state(version, restored, contacts, reader);
   reader.finish();
   check_contact_lengths(contacts);
   // All +0 (bit for bit: a -0 is kept, as it would sum): none set, none held.
@@ -294,11 +307,13 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   const double size_scale = data_.size_scale;
   const std::vector<Eigen::Vector3d> wall_point = data_.wall_point;
   const std::int64_t builds = data_.neighbour_builds;
+  const std::int64_t steps_at_build = data_.steps_at_build >= 0 ? data_.steps_at_build : data_.steps;
   data_.size_scale = data_.size_scale_at_build;
   data_.sphere_position = data_.sphere_position_at_build;
   data_.wall_point = data_.wall_point_at_build;
   rebuild_neighbour_lists();
   data_.neighbour_builds = builds;
+  data_.steps_at_build = steps_at_build;
   data_.wall_point = wall_point;
   data_.size_scale = size_scale;
   update_sphere_positions();

@@ -158,7 +158,7 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   release(data.wall_contact_touching);
   release(data.wall_contact_force);
   release(data.wall_contact_point);
-  build.grid = make_grid(model, data, data.sphere_position, 2.0 * largest_radius + model.skin);
+  build.grid = make_grid(model, data, data.sphere_position, 2.0 * largest_radius + data.skin);
   build.row_count.assign(sphere_count + 1, 0);
   build.wall_row_count.assign(sphere_count + 1, 0);
   build.thread_rows.assign(static_cast<std::size_t>(team), {});
@@ -199,7 +199,7 @@ void search_neighbour_candidates(const DemModel& model, const DemData& data, Nei
           const auto b = static_cast<std::size_t>(grid.sorted_spheres[static_cast<std::size_t>(k)]);
           if (b <= a) continue;
           const CellSphere& other = grid.sorted_geometry[static_cast<std::size_t>(k)];
-          const double reach = radius_a + other.radius + model.skin;
+          const double reach = radius_a + other.radius + data.skin;
           if ((other.position - xa).squaredNorm() < reach * reach && model.sphere_body[b] != body_a)
             others.push_back(static_cast<std::int32_t>(b));
         }
@@ -208,7 +208,7 @@ void search_neighbour_candidates(const DemModel& model, const DemData& data, Nei
     build.row_count[a + 1] = static_cast<std::int32_t>(others.size() - static_cast<std::size_t>(row));
     const std::size_t wall_row = wall_slots.size();
     for (std::size_t w = 0; w < wall_count; ++w)
-      if (wall_candidate(model.wall_geometry[w], xa - data.wall_point[w], radius_a + model.skin))
+      if (wall_candidate(model.wall_geometry[w], xa - data.wall_point[w], radius_a + data.skin))
         wall_slots.push_back({static_cast<std::int32_t>(w), static_cast<std::int32_t>(sphere)});
     build.wall_row_count[a + 1] = static_cast<std::int32_t>(wall_slots.size() - wall_row);
   }
@@ -293,11 +293,11 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   data.sphere_position_at_build = data.sphere_position;
   data.wall_point_at_build = data.wall_point;
   data.largest_radius_at_build = largest_radius;
+  data.steps_at_build = data.steps;
   ++data.neighbour_builds;
 }
 
-bool neighbour_lists_expired(const DemModel& model, const DemData& data, double largest_move,
-                             double second_largest_move) {
+double neighbour_closing(const DemModel& model, const DemData& data, double largest_move, double second_largest_move) {
   double wall_move = 0.0;
   for (std::size_t w = 0; w < data.wall_point.size(); ++w)
     wall_move = std::max(wall_move, (data.wall_point[w] - data.wall_point_at_build[w]).norm());
@@ -307,8 +307,29 @@ bool neighbour_lists_expired(const DemModel& model, const DemData& data, double 
   // A pair left out at the build was at least r_a + r_b + skin apart: it can touch only once
   // move_a + move_b plus both growths reach the skin, and move_a + move_b is at most the two
   // largest moves. A sphere left out for a wall: its move, its growth and the wall's.
-  return largest_move + second_largest_move + 2.0 * growth >= model.skin ||
-         largest_move + growth + wall_move >= model.skin;
+  return std::max(largest_move + second_largest_move + 2.0 * growth, largest_move + growth + wall_move);
+}
+
+bool neighbour_lists_expired(const DemModel& model, const DemData& data, double largest_move,
+                             double second_largest_move) {
+  return neighbour_closing(model, data, largest_move, second_largest_move) >= data.skin;
+}
+
+bool adapt_skin(const DemModel& model, DemData& data, double closing) {
+  const bool expired = closing >= data.skin;
+  const auto steps = static_cast<double>(std::max<std::int64_t>(1, data.steps - data.steps_at_build));
+  const double spheres = static_cast<double>(model.sphere_count());
+  // e: the list's pair candidates out of contact a sphere (the last step's count of contacts).
+  const double extra = static_cast<double>(static_cast<std::int64_t>(data.pairs.size()) - data.particle_contact_count) / spheres;
+  // Not expired: rebuild only once the extra tests have cost a rebuild (e T >= kappa), and only
+  // for a skin of at most half the present one.
+  if (!expired && extra * steps < kRebuildCostInDistanceTests) return false;
+  const double closing_speed = closing / steps;  // u, m a step
+  const double balanced = std::sqrt(kRebuildCostInDistanceTests * closing_speed * data.skin / std::max(extra, 1e-3));
+  const double skin = std::clamp(std::clamp(balanced, 0.5 * data.skin, 2.0 * data.skin), model.skin_min, model.skin_max);
+  if (!expired && skin > 0.5 * data.skin) return false;
+  data.skin = skin;
+  return true;
 }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const DemData& data) {
@@ -316,7 +337,7 @@ std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const 
   for (int a = 0; a < static_cast<int>(model.sphere_count()); ++a)
     for (int b = a + 1; b < static_cast<int>(model.sphere_count()); ++b) {
       if (model.sphere_body[static_cast<std::size_t>(a)] == model.sphere_body[static_cast<std::size_t>(b)]) continue;
-      const double reach = sphere_radius_now(model, data, a) + sphere_radius_now(model, data, b) + model.skin;
+      const double reach = sphere_radius_now(model, data, a) + sphere_radius_now(model, data, b) + data.skin;
       if ((data.sphere_position[static_cast<std::size_t>(a)] - data.sphere_position[static_cast<std::size_t>(b)])
               .squaredNorm() < reach * reach)
         pairs.emplace_back(a, b);

@@ -38,7 +38,7 @@ std::vector<std::int32_t> spatial_body_order(const DemModel& model, const DemDat
   };
   Eigen::Vector3d low = first_sphere(0);
   for (std::size_t b = 1; b < body_count; ++b) low = low.cwiseMin(first_sphere(b));
-  const double cell_size = 2.0 * (model.largest_sphere_radius * data.size_scale) + model.skin;
+  const double cell_size = 2.0 * (model.largest_sphere_radius * data.size_scale) + data.skin;
   struct Keyed {
     std::uint64_t key;  // Morton code of the cell
     std::int32_t id;    // input index: the tie-break that makes the order a function of positions

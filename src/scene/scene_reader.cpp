@@ -353,6 +353,7 @@ DemNumerics read_dem(const ValueReader& value) {
   set_if(reader.optional("contact_law").choice<ContactLaw>(kContactLawNames), dem.contact_law);
   set_if(reader.optional("rotation_scheme").choice<RotationScheme>(kRotationSchemeNames), dem.rotation_scheme);
   set_if(reader.optional("neighbour_skin").number(greater_than(0.0)), dem.neighbour_skin);
+  set_if(reader.optional("adaptive_skin").boolean(), dem.adaptive_skin);
   const ValueReader threads = reader.optional("threads");
   if (const auto count = threads.integer(0)) {
     if (*count <= INT_MAX)

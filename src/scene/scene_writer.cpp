@@ -113,6 +113,7 @@ Json dem_json(const DemNumerics& dem) {
   json["contact_law"] = name_json(kContactLawNames, dem.contact_law);
   json["rotation_scheme"] = name_json(kRotationSchemeNames, dem.rotation_scheme);
   json["neighbour_skin"] = dem.neighbour_skin;
+  json["adaptive_skin"] = dem.adaptive_skin;
   json["threads"] = dem.threads;
   json["mass_properties"] = name_json(kMassPropertiesNames, dem.mass_properties);
   json["voxel_resolution"] = dem.voxel_resolution;
