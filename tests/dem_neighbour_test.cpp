@@ -46,10 +46,12 @@ protocol::WorldDefinition moving_packing(int per_side = 6) {
   return world;
 }
 
+// A fixed skin of `skin` smallest radii (the adaptive one's test turns adaptive_skin on).
 scene::DemNumerics packing_numerics(double skin) {
   scene::DemNumerics n = testing::numerics();
   n.time_step_fraction = 0.3;
   n.neighbour_skin = skin;
+  n.adaptive_skin = false;
   return n;
 }
 

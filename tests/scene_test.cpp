@@ -168,7 +168,7 @@ TEST(SceneDefaults, FilledIn) {
   EXPECT_EQ(dem.time_step_fraction, 0.2);
   EXPECT_EQ(dem.reference_overlap, 0.1);
   EXPECT_EQ(dem.neighbour_skin, 0.5);
-  EXPECT_FALSE(dem.adaptive_skin);
+  EXPECT_TRUE(dem.adaptive_skin);
   EXPECT_EQ(dem.voxel_resolution, 20.0);
   EXPECT_EQ(dem.contact_law, ContactLaw::hertz_mindlin);
   EXPECT_EQ(dem.rotation_scheme, RotationScheme::splitting);

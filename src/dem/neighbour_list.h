@@ -90,11 +90,13 @@ bool neighbour_lists_expired(const DemModel& model, const DemData& data, double 
 // candidates, not the forces nor their order (DemNeighbourList.ForcesDoNotDependOnTheSkin): a
 // run's results do not depend on it; its speed and memory do.
 bool adapt_skin(const DemModel& model, DemData& data, double closing);
-// kappa: a rebuild's cost a sphere, in distance tests of a candidate out of contact. Measured
-// on this project's 2-core machine (results/bench/adaptive_skin_2026-12-24.md): 320 ns a sphere
-// for a rebuild of the 2e5-sphere falling column, 3-9 ns a candidate out of contact on the dense
-// lattices of 2e3 and 2e5 spheres. It sets the speed only, never a result.
-inline constexpr double kRebuildCostInDistanceTests = 50.0;
+// kappa: a rebuild's cost a sphere, in distance tests of a candidate out of contact. It sets the
+// speed only, never a result. Chosen by measuring whole runs on this project's 2-core machine
+// (results/bench/adaptive_skin_2026-12-24.md): Table 1 (1986 spheres) and the falling column of
+// 2e5 spheres at kappa 50, 100, 200 and 400; 200 was the fastest or within noise of it on both
+// (a rebuild lays the bodies out, sorts, searches and carries: far dearer than the 320 ns a
+// sphere of its search alone suggest).
+inline constexpr double kRebuildCostInDistanceTests = 200.0;
 
 // Reference for tests: all (a, b) sphere pairs within r_a + r_b + skin, by testing every pair.
 std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const DemData& data);

@@ -225,7 +225,7 @@ struct DemNumerics {
   double neighbour_skin = 0.5;  // default 0.5
   // The rebuilds move the skin to balance the candidates' cost against the rebuilds'
   // (neighbour_list.h, adapt_skin), from neighbour_skin at the first; no result changes.
-  bool adaptive_skin = false;  // default false
+  bool adaptive_skin = true;  // default true
   int threads = 0;              // OpenMP threads; 0 = the OpenMP default
   MassPropertiesMethod mass_properties = MassPropertiesMethod::voxel;
   double voxel_resolution = 20.0;  // voxels per smallest sphere diameter (h = D_min / N); default 20
