@@ -311,8 +311,9 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 void DemEngine::rebuild_neighbour_lists() {
 #pragma omp single
   {
+    keep_contacts_in_force(data_, neighbour_build_);
     const std::vector<std::int32_t> body_order = spatial_body_order(laid_out_, data_);
-    if (!body_order.empty()) apply_body_order(body_order, laid_out_, data_);
+    if (!body_order.empty()) renumber_contacts_in_force(apply_body_order(body_order, laid_out_, data_), neighbour_build_);
     begin_neighbour_build(laid_out_, data_, neighbour_build_, omp_get_num_threads());
   }
   search_neighbour_candidates(laid_out_, data_, neighbour_build_);

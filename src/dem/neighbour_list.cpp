@@ -63,11 +63,16 @@ CellGrid make_grid(const DemModel& model, const DemData& data, const std::vector
   return grid;
 }
 
-// The slots of `slots` for which `in_contact(i)`, with their springs, `spring(i)`.
+// The slots of `slots` for which `in_contact(i)`, with their springs, `spring(i)`: counted first
+// and held at their exact count (a rebuild's peak memory is when these and the last lists are
+// both held; growing by doubling took up to twice as much).
 template <class InContact, class Spring>
 std::vector<ContactInForce> contacts_in_force(const std::vector<ContactSlot>& slots, InContact in_contact,
                                               Spring spring) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < slots.size(); ++i) count += in_contact(i) ? 1 : 0;
   std::vector<ContactInForce> touching;
+  touching.reserve(count);
   for (std::size_t i = 0; i < slots.size(); ++i)
     if (in_contact(i)) touching.push_back({slots[i], spring(i)});
   return touching;
@@ -130,12 +135,10 @@ void carry_wall_springs(std::vector<ContactInForce> in_contact, const std::vecto
 
 }  // namespace
 
-void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build, int team) {
-  const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
-  const double largest_radius = model.largest_sphere_radius * data.size_scale;
+void keep_contacts_in_force(DemData& data, NeighbourBuild& build) {
   // A rebuild holds one list at a time: the springs in force are kept, then the last build's
-  // slots and what they output are released before the new ones are made (a run's peak memory is
-  // a rebuild's; issue 17's target is bytes per sphere).
+  // slots and what they output are released before the layout and the new lists are made (a
+  // run's peak memory is a rebuild's; issue 17's target is bytes per sphere).
   build.last_pair_count = data.pairs.size();
   build.touching_pairs = contacts_in_force(
       data.pairs, [&](std::size_t p) { return pair_in_contact(data, static_cast<std::int64_t>(p)); },
@@ -158,6 +161,20 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
   release(data.wall_contact_touching);
   release(data.wall_contact_force);
   release(data.wall_contact_point);
+}
+
+void renumber_contacts_in_force(const std::vector<std::int32_t>& new_sphere_of, NeighbourBuild& build) {
+  for (ContactInForce& contact : build.touching_pairs) {
+    contact.slot.a = new_sphere_of[static_cast<std::size_t>(contact.slot.a)];
+    contact.slot.b = new_sphere_of[static_cast<std::size_t>(contact.slot.b)];
+  }
+  for (ContactInForce& contact : build.touching_walls)
+    contact.slot.b = new_sphere_of[static_cast<std::size_t>(contact.slot.b)];
+}
+
+void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build, int team) {
+  const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
+  const double largest_radius = model.largest_sphere_radius * data.size_scale;
   build.grid = make_grid(model, data, data.sphere_position, 2.0 * largest_radius + data.skin);
   build.row_count.assign(sphere_count + 1, 0);
   build.wall_row_count.assign(sphere_count + 1, 0);

@@ -63,6 +63,11 @@ struct NeighbourBuild {
 // it on a falling column of 2e5 spheres): begin and finish by one thread (an `omp single`),
 // search by every thread of the team (an `omp for`); the lists are the same for any team
 // (DemEngine::rebuild_neighbour_lists).
+// First: the last lists' contacts in force (slots and springs) into `build`, the lists released;
+// then, if the bodies are laid out afresh, their spheres renumbered (new_sphere_of: old slot ->
+// new, spatial_order.h); then the build's three parts.
+void keep_contacts_in_force(DemData& data, NeighbourBuild& build);
+void renumber_contacts_in_force(const std::vector<std::int32_t>& new_sphere_of, NeighbourBuild& build);
 void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build, int team);
 void search_neighbour_candidates(const DemModel& model, const DemData& data, NeighbourBuild& build);
 void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build);

@@ -111,7 +111,8 @@ std::vector<std::int32_t> permute_model(const std::vector<std::int32_t>& body_or
 
 }  // namespace
 
-void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& laid_out, DemData& data) {
+std::vector<std::int32_t> apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& laid_out,
+                                           DemData& data) {
   const std::size_t body_count = body_order.size();
   const std::vector<std::int32_t> sphere_order = permute_model(body_order, laid_out);
 
@@ -130,11 +131,7 @@ void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& lai
     data.sphere_slot[static_cast<std::size_t>(data.sphere_id[s])] = static_cast<std::int32_t>(s);
     new_sphere_of[static_cast<std::size_t>(sphere_order[s])] = static_cast<std::int32_t>(s);
   }
-  for (ContactSlot& slot : data.pairs) {
-    slot.a = new_sphere_of[static_cast<std::size_t>(slot.a)];
-    slot.b = new_sphere_of[static_cast<std::size_t>(slot.b)];
-  }
-  for (ContactSlot& slot : data.wall_contacts) slot.b = new_sphere_of[static_cast<std::size_t>(slot.b)];
+  return new_sphere_of;
 }
 
 std::vector<std::int32_t> touching_pairs_in_input_order(const DemData& data) {

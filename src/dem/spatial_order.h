@@ -27,10 +27,11 @@ namespace shearbox::dem {
 std::vector<std::int32_t> spatial_body_order(const DemModel& model, const DemData& data);
 
 // Moves every per-body and per-sphere array of `laid_out` (the engine's working copy of the model,
-// never the immutable one) and of the data to `body_order` (new slot -> old slot), updates the
-// index maps and renumbers the spheres of the contact slots (the lists are rebuilt next: their
-// other arrays are left as they are).
-void apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& laid_out, DemData& data);
+// never the immutable one) and of the data to `body_order` (new slot -> old slot) and updates the
+// index maps; returns each sphere's new slot by its old one, for the contacts kept over the
+// rebuild (neighbour_list.h). The lists, released before, are built next.
+std::vector<std::int32_t> apply_body_order(const std::vector<std::int32_t>& body_order, DemModel& laid_out,
+                                           DemData& data);
 
 // The touching pair slots in input order of their spheres (a, then b): the order of the input
 // layout's slots, for what the engine shows, saves and sums outside the step.
