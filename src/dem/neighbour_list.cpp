@@ -137,8 +137,14 @@ void carry_wall_springs(std::vector<ContactInForce> in_contact, const std::vecto
 
 void keep_contacts_in_force(DemData& data, NeighbourBuild& build) {
   // A rebuild holds one list at a time: the springs in force are kept, then the last build's
-  // slots and what they output are released before the layout and the new lists are made (a
-  // run's peak memory is a rebuild's; issue 17's target is bytes per sphere).
+  // slots are released before the layout and the new lists are made (a run's peak memory is a
+  // rebuild's; issue 17's target is bytes per sphere). What the slots output (force and point,
+  // two thirds of a record) and the CSR are not kept, so they go first, before the copy.
+  data.pair_outputs = {};
+  release(data.sphere_pair_entries);
+  release(data.sphere_pair_touching);
+  release(data.wall_contact_force);
+  release(data.wall_contact_point);
   build.last_pair_count = data.pairs.size();
   build.touching_pairs = contacts_in_force(
       data.pairs, [&](std::size_t p) { return pair_in_contact(data, static_cast<std::int64_t>(p)); },
@@ -146,10 +152,7 @@ void keep_contacts_in_force(DemData& data, NeighbourBuild& build) {
   release(data.pairs);
   release(data.pair_record);
   release(data.pair_blocks);
-  data.pair_outputs = {};
   data.pair_springs = {};
-  release(data.sphere_pair_entries);
-  release(data.sphere_pair_touching);
   build.last_wall_count = data.wall_contacts.size();
   build.touching_walls = contacts_in_force(
       data.wall_contacts, [&](std::size_t c) { return data.wall_contact_touching[c] != 0; },
@@ -159,8 +162,6 @@ void keep_contacts_in_force(DemData& data, NeighbourBuild& build) {
   release(data.wall_contacts);
   release(data.wall_contact_spring);
   release(data.wall_contact_touching);
-  release(data.wall_contact_force);
-  release(data.wall_contact_point);
 }
 
 void renumber_contacts_in_force(const std::vector<std::int32_t>& new_sphere_of, NeighbourBuild& build) {
