@@ -67,6 +67,28 @@ std::vector<std::pair<int, int>> touching_pairs(const DemEngine& engine) {
   return touching;
 }
 
+// The largest difference of two engines' body forces (N) and torques (/ kSize) over the bodies
+// in input order (the two lay their bodies out at different rebuilds); `largest` takes the
+// largest force of `reference`.
+double worst_body_difference(const DemEngine& reference, const DemEngine& other, double& largest) {
+  double worst = 0.0;
+  for (std::size_t b = 0; b < reference.data().force.size(); ++b) {
+    const auto r = static_cast<std::size_t>(reference.data().body_slot[b]);
+    const auto o = static_cast<std::size_t>(other.data().body_slot[b]);
+    largest = std::max(largest, reference.data().force[r].norm());
+    worst = std::max(worst, (reference.data().force[r] - other.data().force[o]).norm());
+    worst = std::max(worst, (reference.data().torque[r] - other.data().torque[o]).norm() / kSize);
+  }
+  return worst;
+}
+
+// The pair slots of the lists as (smaller, larger) slot: the form touching_pairs gives.
+std::set<std::pair<int, int>> listed_pairs(const DemData& data) {
+  std::set<std::pair<int, int>> listed;
+  for (const auto& slot : data.pairs) listed.emplace(std::min(slot.a, slot.b), std::max(slot.a, slot.b));
+  return listed;
+}
+
 constexpr int kCollapseSteps = 1500;
 
 // Every step of 600, after the collapse: the touching pairs are a subset of data().pairs; whenever the lists were
@@ -84,8 +106,7 @@ TEST(DemNeighbourList, ContainsEveryTouchingPairAndEqualsBruteForceWhenRebuilt) 
   std::size_t most_wall_touching = 0;
   for (int step = 0; step < 600; ++step) {
     engine.step(1);
-    std::set<std::pair<int, int>> listed;
-    for (const auto& slot : data.pairs) listed.emplace(std::min(slot.a, slot.b), std::max(slot.a, slot.b));
+    const std::set<std::pair<int, int>> listed = listed_pairs(data);
     const auto touching = touching_pairs(engine);
     most_touching = std::max(most_touching, touching.size());
     for (const auto& pair : touching)
@@ -220,14 +241,7 @@ TEST(DemNeighbourList, ForcesDoNotDependOnTheSkin) {
   for (int step = 0; step < kCollapseSteps + 500; ++step) {
     normal.step(1);
     wide.step(1);
-    // Body by body in input order: the two lay their bodies out at different rebuilds.
-    for (std::size_t b = 0; b < normal.data().force.size(); ++b) {
-      const auto n = static_cast<std::size_t>(normal.data().body_slot[b]);
-      const auto w = static_cast<std::size_t>(wide.data().body_slot[b]);
-      largest = std::max(largest, normal.data().force[n].norm());
-      worst = std::max(worst, (normal.data().force[n] - wide.data().force[w]).norm());
-      worst = std::max(worst, (normal.data().torque[n] - wide.data().torque[w]).norm() / kSize);
-    }
+    worst = std::max(worst, worst_body_difference(normal, wide, largest));
   }
   std::printf("[neighbours] skin 0.5 vs 4.0: %lld vs %lld rebuilds, largest force %.3e N, worst difference %.3e "
               "(%s); state hashes %016llx vs %016llx\n",
@@ -240,7 +254,7 @@ TEST(DemNeighbourList, ForcesDoNotDependOnTheSkin) {
   EXPECT_LE(worst, 1e-12 * largest);
 }
 
-// The adaptive skin (neighbour_list.h, adapt_skin) on the collapsing packing and then its bed: it
+// The adaptive skin (neighbour_list.h, neighbour_rebuild_due) on the collapsing packing and then its bed: it
 // grows while the bodies fall (the lists expire often), shrinks once the bed is still (the extra
 // candidates cost more than the rebuilds), never misses a touching pair, and no force changes.
 TEST(DemNeighbourList, AnAdaptiveSkinGrowsInTheFallShrinksOnTheBedAndChangesNoForce) {
@@ -261,20 +275,9 @@ TEST(DemNeighbourList, AnAdaptiveSkinGrowsInTheFallShrinksOnTheBedAndChangesNoFo
     largest_skin = std::max(largest_skin, adaptive.data().skin);
     if (step + 1 == kCollapseSteps)
       fall_rebuilds[0] = fixed.info().neighbour_rebuilds, fall_rebuilds[1] = adaptive.info().neighbour_rebuilds;
-    for (std::size_t b = 0; b < fixed.data().force.size(); ++b) {
-      const auto f = static_cast<std::size_t>(fixed.data().body_slot[b]);
-      const auto a = static_cast<std::size_t>(adaptive.data().body_slot[b]);
-      largest = std::max(largest, fixed.data().force[f].norm());
-      worst = std::max(worst, (fixed.data().force[f] - adaptive.data().force[a]).norm());
-      worst = std::max(worst, (fixed.data().torque[f] - adaptive.data().torque[a]).norm() / kSize);
-    }
+    worst = std::max(worst, worst_body_difference(fixed, adaptive, largest));
     if (step % 10 == 0) {  // brute force on every tenth step (250 thousand pairs a test)
-      const DemData& data = adaptive.data();
-      const std::set<std::pair<int, int>> listed = [&] {
-        std::set<std::pair<int, int>> pairs;
-        for (const ContactSlot& slot : data.pairs) pairs.emplace(std::min(slot.a, slot.b), std::max(slot.a, slot.b));
-        return pairs;
-      }();
+      const std::set<std::pair<int, int>> listed = listed_pairs(adaptive.data());
       for (const auto& pair : touching_pairs(adaptive)) missed += listed.count(pair) == 0;
     }
   }

@@ -64,7 +64,9 @@ TEST(DemState, ARestoredEngineContinuesBitForBitMidGrowth) {
                 static_cast<long long>(first.contact_statistics().contact_count), first.data().size_scale,
                 first.data().skin / first.laid_out_model().skin);
     ASSERT_GT(first.contact_statistics().contact_count, 10) << "no contacts: the test would test nothing";
-    if (adaptive_skin) ASSERT_NE(first.data().skin, first.laid_out_model().skin) << "the skin must have moved";
+    if (adaptive_skin) {
+      ASSERT_NE(first.data().skin, first.laid_out_model().skin) << "the skin must have moved";
+    }
     const scene::EngineState saved = first.save_state();
 
     DemEngine second(world, dem);

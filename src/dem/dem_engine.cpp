@@ -356,7 +356,7 @@ void DemEngine::update_sphere_positions() { place_spheres(laid_out_, data_, data
 
 // Stage 1: the first half kick and the drift of each body and, in the same pass, its spheres'
 // positions (as update_sphere_positions) and each thread's two largest sphere moves since the last
-// neighbour build (for neighbour_lists_expired). The bodies go in batches of kRotationBatch, whose
+// neighbour build (for neighbour_rebuild_due). The bodies go in batches of kRotationBatch, whose
 // free rotors turn together (rotate_free_bodies): the same arithmetic per body, interleaved.
 template <bool kClumps>
 void DemEngine::kick_drift() {
@@ -561,8 +561,7 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
               largest[1] = std::min(move_squared, largest[0]);
               largest[0] = std::max(move_squared, largest[0]);
             }
-        const double closing = neighbour_closing(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
-        rebuild_now = laid_out_.adaptive_skin ? adapt_skin(laid_out_, data_, closing) : closing >= data_.skin;
+        rebuild_now = neighbour_rebuild_due(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
       }
       if (rebuild_now) rebuild_neighbour_lists();  // the same for every thread: set before the barrier
       force_stage_(laid_out_, data_);

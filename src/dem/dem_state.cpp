@@ -283,9 +283,11 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   const std::int64_t version =
       state.version >= kFirstReadVersion && state.version <= kStateVersion ? state.version : kStateVersion;
   core::StateReader reader(state, backend_name(), version);  // refuses any other version
-  restored.skin = laid_out_.skin;  // version 1: the scene's
-  restored.steps_at_build = -1;    // version 1: unknown, set to the step the blob was made at below
   visit_state(version, restored, contacts, reader);
+  if (version < 2) {  // the lists had the scene's skin; their build step is unknown: the blob's step
+    restored.skin = laid_out_.skin;
+    restored.steps_at_build = restored.steps;
+  }
   reader.finish();
   check_contact_lengths(contacts);
   // All +0 (bit for bit: a -0 is kept, as it would sum): none set, none held.
@@ -307,7 +309,7 @@ void DemEngine::restore_state(const scene::EngineState& state) {
   const double size_scale = data_.size_scale;
   const std::vector<Eigen::Vector3d> wall_point = data_.wall_point;
   const std::int64_t builds = data_.neighbour_builds;
-  const std::int64_t steps_at_build = data_.steps_at_build >= 0 ? data_.steps_at_build : data_.steps;
+  const std::int64_t steps_at_build = data_.steps_at_build;
   data_.size_scale = data_.size_scale_at_build;
   data_.sphere_position = data_.sphere_position_at_build;
   data_.wall_point = data_.wall_point_at_build;

@@ -315,6 +315,9 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   ++data.neighbour_builds;
 }
 
+namespace {
+
+// How far a gap of the last build may have closed since (m): neighbour_rebuild_due.
 double neighbour_closing(const DemModel& model, const DemData& data, double largest_move, double second_largest_move) {
   double wall_move = 0.0;
   for (std::size_t w = 0; w < data.wall_point.size(); ++w)
@@ -328,13 +331,8 @@ double neighbour_closing(const DemModel& model, const DemData& data, double larg
   return std::max(largest_move + second_largest_move + 2.0 * growth, largest_move + growth + wall_move);
 }
 
-bool neighbour_lists_expired(const DemModel& model, const DemData& data, double largest_move,
-                             double second_largest_move) {
-  return neighbour_closing(model, data, largest_move, second_largest_move) >= data.skin;
-}
-
-bool adapt_skin(const DemModel& model, DemData& data, double closing) {
-  const bool expired = closing >= data.skin;
+// The adaptive skin's part of neighbour_rebuild_due: s* and whether to rebuild at it.
+bool adapt_skin(const DemModel& model, DemData& data, double closing, bool expired) {
   const auto steps = static_cast<double>(std::max<std::int64_t>(1, data.steps - data.steps_at_build));
   const double spheres = static_cast<double>(model.sphere_count());
   // e: the list's pair candidates out of contact a sphere (the last step's count of contacts).
@@ -348,6 +346,14 @@ bool adapt_skin(const DemModel& model, DemData& data, double closing) {
   if (!expired && skin > 0.5 * data.skin) return false;
   data.skin = skin;
   return true;
+}
+
+}  // namespace
+
+bool neighbour_rebuild_due(const DemModel& model, DemData& data, double largest_move, double second_largest_move) {
+  const double closing = neighbour_closing(model, data, largest_move, second_largest_move);
+  const bool expired = closing >= data.skin;
+  return model.adaptive_skin ? adapt_skin(model, data, closing, expired) : expired;
 }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const DemModel& model, const DemData& data) {

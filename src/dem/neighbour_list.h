@@ -72,29 +72,25 @@ void begin_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild&
 void search_neighbour_candidates(const DemModel& model, const DemData& data, NeighbourBuild& build);
 void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build);
 
-// How much a gap of the last build may have closed since (m), given the largest and the second
-// largest distance a sphere has moved since the build (DemEngine tracks them while placing
-// spheres): the two largest moves plus twice the growth of the radii, or the largest move, its
-// growth and a wall's move.
-double neighbour_closing(const DemModel& model, const DemData& data, double largest_move, double second_largest_move);
-// True when the lists built last may miss a contact now: the closing has reached the skin.
-bool neighbour_lists_expired(const DemModel& model, const DemData& data, double largest_move,
-                             double second_largest_move);
-
-// The adaptive skin (numerics.dem.adaptive_skin). A list of skin s costs each step, a sphere, a
-// distance test for each of its e(s) ~ c s candidates out of contact, and a rebuild every
-// T(s) = s / u steps (u: how fast the gaps close, m a step), kappa distance tests a sphere
-// (kRebuildCostInDistanceTests); so c s + kappa u / s tests a step, least at
-// s* = sqrt(kappa u / c) = sqrt(kappa u s / e), where one rebuild costs what the list's extra
-// tests cost over its life (e T = kappa). Called before each step's rebuild check with the
-// closing: true when the lists are to be rebuilt now, at data.skin, which it has set to s*
-// (measured on the list now: e, u = closing / steps since the build), bounded to half and
-// twice the skin of the list and to [skin_min, skin_max]. It rebuilds a list that has not
-// expired once its extra tests have cost one rebuild and s* is at most half its skin (a still bed
-// sheds the candidates of a skin made for the flow that formed it). The skin changes the
-// candidates, not the forces nor their order (DemNeighbourList.ForcesDoNotDependOnTheSkin): a
-// run's results do not depend on it; its speed and memory do.
-bool adapt_skin(const DemModel& model, DemData& data, double closing);
+// Called by one thread before each step: true when the lists are to be rebuilt now, at
+// data.skin. Given the largest and the second largest distance a sphere has moved since the
+// build (DemEngine tracks them while placing spheres), a gap of the build may have closed by the
+// two largest moves plus twice the growth of the radii, or by the largest move, its growth and a
+// wall's move. The lists have expired when that closing reaches the skin.
+//
+// With model.adaptive_skin (numerics.dem.adaptive_skin) it also sets the skin. A list of skin s
+// costs each step, a sphere, a distance test for each of its e(s) ~ c s candidates out of
+// contact, and a rebuild every T(s) = s / u steps (u: how fast the gaps close, m a step), kappa
+// distance tests a sphere (kRebuildCostInDistanceTests); so c s + kappa u / s tests a step,
+// least at s* = sqrt(kappa u / c) = sqrt(kappa u s / e), where one rebuild costs what the list's
+// extra tests cost over its life (e T = kappa). An expired list is rebuilt at s* (measured on the
+// list now: e, u = closing / steps since the build), bounded to half and twice the skin of the
+// list and to [skin_min, skin_max]. A list that has not expired is rebuilt at s* once its extra
+// tests have cost one rebuild and s* is at most half its skin (a still bed sheds the candidates
+// of a skin made for the flow that formed it). The skin changes the candidates, not the forces
+// nor their order (DemNeighbourList.ForcesDoNotDependOnTheSkin): a run's results do not depend on
+// it; its speed and memory do.
+bool neighbour_rebuild_due(const DemModel& model, DemData& data, double largest_move, double second_largest_move);
 // kappa: a rebuild's cost a sphere, in distance tests of a candidate out of contact. It sets the
 // speed only, never a result. Chosen by measuring whole runs on this project's 2-core machine
 // (results/bench/adaptive_skin_2026-12-24.md): Table 1 (1986 spheres) and the falling column of

@@ -224,7 +224,7 @@ struct DemNumerics {
   // Verlet skin as a fraction of the smallest sphere radius (no absolute length in the engine).
   double neighbour_skin = 0.5;  // default 0.5
   // The rebuilds move the skin to balance the candidates' cost against the rebuilds'
-  // (neighbour_list.h, adapt_skin), from neighbour_skin at the first; no result changes.
+  // (neighbour_list.h, neighbour_rebuild_due), from neighbour_skin at the first; no result changes.
   bool adaptive_skin = true;  // default true
   int threads = 0;              // OpenMP threads; 0 = the OpenMP default
   MassPropertiesMethod mass_properties = MassPropertiesMethod::voxel;
