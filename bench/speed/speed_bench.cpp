@@ -189,7 +189,8 @@ struct Options {
 };
 
 // Child: builds one scene, runs it `runs` times and prints one line:
-// "result spheres S team T steps N seconds t1,t2,... peak_rss B contacts C".
+// "result spheres S team T steps N seconds t1,t2,... peak_rss B contacts C rebuilds K" (K: the
+// engine's neighbour builds since it was made, its first included).
 int run_case(const Options& options) {
   const auto pour = shearbox::scene::load_scene(SHEARBOX_SOURCE_DIR "/scenes/pour.json");
   std::unique_ptr<DemEngine> engine;
@@ -224,10 +225,11 @@ int run_case(const Options& options) {
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     seconds << (r ? "," : "") << elapsed.count();
   }
-  std::printf("result spheres %lld team %d steps %lld seconds %s peak_rss %ld contacts %lld\n",
+  std::printf("result spheres %lld team %d steps %lld seconds %s peak_rss %ld contacts %lld rebuilds %lld\n",
               static_cast<long long>(engine->sphere_count()), engine->team_size(), static_cast<long long>(steps),
               seconds.str().c_str(), peak_resident_bytes(),
-              static_cast<long long>(engine->contact_statistics().contact_count));
+              static_cast<long long>(engine->contact_statistics().contact_count),
+              static_cast<long long>(engine->info().neighbour_rebuilds));
   if (options.memory) print_memory_breakdown(*engine);
   return 0;
 }

@@ -31,6 +31,18 @@ ThreadPartials& partials_of_this_thread(DemData& data) {
   return data.thread_partials[static_cast<std::size_t>(omp_get_thread_num())];
 }
 
+// This thread's range of a loop's `count` iterations: its share in the step's team (as `shares`
+// hold them), or all of them outside it (construction, new sizes: one thread).
+TeamShares::Range share_of_this_thread(const TeamShares& shares, std::int64_t count) {
+  if (omp_get_num_threads() != shares.team()) return {0, count};
+  return shares.range(omp_get_thread_num(), count);
+}
+
+// The seconds since `start` this thread spent on its share, for the next move of the shares.
+void add_share_time(TeamShares& shares, double start) {
+  if (omp_get_num_threads() == shares.team()) shares.add_time(omp_get_thread_num(), omp_get_wtime() - start);
+}
+
 // Adds one thread's contact count and largest overlap to its partials; combine_statistics sums
 // them once every thread has passed a barrier.
 void add_statistics(DemData& data, std::int64_t contacts, std::int64_t particle_contacts, double max_ratio) {
@@ -65,7 +77,8 @@ void sum_wall_forces(DemData& data) {
 }
 
 // The stages below are called by every thread of the step's team (or outside any parallel
-// region, by one): their loops are `omp for` work-sharing loops with static schedules.
+// region, by one): the wall loop is an `omp for` with a static schedule; the pair loop (and the
+// gather, DemEngine::gather_and_kick) take each thread's share of TeamShares (team_shares.h).
 // A wall slot out of contact holds zeros (outputs and spring), a pair slot no record; either is
 // written only when it leaves contact, so the untouched candidates of a Verlet list cost a
 // distance test and no stores.
@@ -77,9 +90,9 @@ void pair_forces(const DemModel& model, DemData& data) {
   std::int64_t contacts = 0;
   double max_ratio = 0.0;
   // Whole blocks to each thread: a block's records are opened and closed by one (contact_records.h).
-  // nowait: the wall loop writes other arrays; the gather waits for both at the wall loop's barrier.
-#pragma omp for schedule(static) nowait
-  for (std::int64_t block = 0; block < block_count; ++block) {
+  // No barrier: the wall loop writes other arrays; the gather waits for both (all_forces).
+  const TeamShares::Range share = share_of_this_thread(data.pair_shares, block_count);
+  for (std::int64_t block = share.begin; block < share.end; ++block) {
     const std::int64_t end = std::min(pair_count, (block + 1) * kRecordBlockSlots);
     for (std::int64_t p = block * kRecordBlockSlots; p < end; ++p) {
       const ContactSlot slot = data.pairs[p];
@@ -117,7 +130,7 @@ void wall_forces(const DemModel& model, DemData& data) {
   const auto slot_count = static_cast<std::int64_t>(data.wall_contacts.size());
   std::int64_t contacts = 0;
   double max_ratio = 0.0;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (std::int64_t c = 0; c < slot_count; ++c) {
     const ContactSlot slot = data.wall_contacts[c];
     const std::int32_t sphere = slot.b;
@@ -194,15 +207,15 @@ inline void gather_body_force(const DemModel& model, DemData& data, std::int64_t
 
 template <scene::ContactLaw kLaw, bool kFriction>
 void all_forces(const DemModel& model, DemData& data) {
-  // The pair loop has no barrier of its own: the wall loop's (or this one, without walls) makes
-  // every slot visible to the gather that follows (DemEngine::gather_and_kick in a step,
-  // compute_forces outside). The statistics and the wall sums are combined after the kick's
-  // barrier (DemEngine::step), or by compute_forces.
+  // The loops have no barrier of their own: this one makes every slot visible to the gather that
+  // follows (DemEngine::gather_and_kick in a step, compute_forces outside). A thread's time on
+  // both loops moves its share of the pair loop. The statistics and the wall sums are combined
+  // after the kick's barrier (DemEngine::step), or by compute_forces.
+  const double start = omp_get_wtime();
   pair_forces<kLaw, kFriction>(model, data);
   if (model.features.walls) wall_forces<kLaw, kFriction>(model, data);
-  else {
+  add_share_time(data.pair_shares, start);
 #pragma omp barrier
-  }
 }
 
 // Without friction no tangential spring is kept; clumps differ from spheres only in stages 1 and 4.
@@ -367,8 +380,10 @@ void DemEngine::kick_drift() {
   for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
   double largest[2] = {0.0, 0.0};
   const std::int64_t batch_count = (body_count + kRotationBatch - 1) / kRotationBatch;
-#pragma omp for schedule(static) nowait
-  for (std::int64_t batch = 0; batch < batch_count; ++batch) {
+  // The gather's shares of the bodies (in batches): each thread drifts the bodies whose forces it
+  // summed, and places the spheres its share of the pair loop reads most.
+  const TeamShares::Range share = share_of_this_thread(data_.body_shares, batch_count);
+  for (std::int64_t batch = share.begin; batch < share.end; ++batch) {
     const std::int64_t first = batch * kRotationBatch;
     const std::int64_t end = std::min(first + kRotationBatch, body_count);
     Eigen::Vector3d momentum[kRotationBatch];  // L in the body frame, of the splitting's rotor
@@ -442,8 +457,9 @@ void DemEngine::gather_and_kick() {
   const bool clumps = laid_out_.features.clumps;
   const bool splitting = laid_out_.rotation_scheme == scene::RotationScheme::splitting;
   std::int64_t failed_body = body_count;
-#pragma omp for schedule(static) nowait
-  for (std::int64_t b = 0; b < body_count; ++b) {
+  const double start = omp_get_wtime();
+  const TeamShares::Range share = share_of_this_thread(data_.body_shares, body_count);
+  for (std::int64_t b = share.begin; b < share.end; ++b) {
     gather_body_force(laid_out_, data_, b);
     data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
     if (!clumps) {
@@ -462,6 +478,7 @@ void DemEngine::gather_and_kick() {
       failed_body = std::min<std::int64_t>(failed_body, data_.body_id[b]);  // the first in input order
     if (show_bodies_) show_body(static_cast<std::size_t>(b));
   }
+  add_share_time(data_.body_shares, start);
   partials_of_this_thread(data_).failed_body = failed_body;
 }
 
@@ -527,8 +544,9 @@ protocol::StepFaults DemEngine::faults() const {
 // parts (the rebuild check, a rebuild's layout and its first and last parts; the wall sums,
 // statistics and checks) run in `omp single` blocks; a rebuild's candidate search is shared out.
 // Barriers per step (5): the drift with the sphere placement, the rebuild check's single, the
-// wall loop (or an explicit one), the gather with the kick, the closing single; a rebuild adds
-// three (its first part, its search, its last part).
+// forces' (all_forces), the gather with the kick, the closing single; a rebuild adds three (its
+// first part, its search, its last part). The pair loop and the gather share their work by the
+// threads' times (team_shares.h), so that a barrier waits little for its last thread.
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = laid_out_.sphere_count() > kParallelMinimum ? threads_ : 1;
@@ -546,6 +564,9 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
       // The runtime may give fewer threads than asked: the partials follow the actual team.
       team_size_ = omp_get_num_threads();
       data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
+      // The shares a team found are kept from one call to the next (the protocol steps in runs).
+      for (TeamShares* shares : {&data_.pair_shares, &data_.body_shares})
+        if (shares->team() != team_size_) shares->reset(team_size_);
     }
     for (std::int64_t i = 0; i < count; ++i) {
       if (laid_out_.features.clumps)
@@ -570,6 +591,8 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
 #pragma omp single
       {
         combine_statistics(data_);
+        data_.pair_shares.end_step();
+        data_.body_shares.end_step();
         if (laid_out_.features.walls) sum_wall_forces(data_);
         step_faults = faults();
         ++data_.steps;

@@ -10,6 +10,7 @@
 
 #include "core/contact_parameters.h"
 #include "dem/contact_records.h"
+#include "dem/team_shares.h"
 #include "dem/wall_geometry.h"
 #include "scene/scene_spec.h"
 
@@ -178,6 +179,11 @@ struct DemData {
   // thread after a barrier. Every combination is order-free (integer sums, maxima, minima), so
   // the totals do not depend on the team.
   std::vector<ThreadPartials> thread_partials;
+  // Each thread's share of the pair loop (of its blocks) and of the gather (of the bodies),
+  // following the threads' times (team_shares.h). Not state: no result depends on them, and the
+  // state blob does not hold them.
+  TeamShares pair_shares;
+  TeamShares body_shares;
 };
 
 // Pair slot p in contact (it holds a record) or not.
