@@ -196,8 +196,8 @@ TEST(DemNeighbourList, ACloudOfManySizesWithAFarSphereListsWhatBruteForceDoes) {
 // those of one thread: the moving packing at 7 x 7 x 7 bodies (over 512 spheres, so that two
 // threads are used), stepped side by side on one thread and on two, the same pair and wall
 // slots, spheres, springs and outputs after every step through the collapse and 300 steps more,
-// and the same rebuilds, while the team's shares of the pair loop and the gather follow its
-// threads' times (team_shares.h).
+// and the same rebuilds, while the team's shares of the drift, the pair loop and the gather
+// follow its threads' times (team_shares.h).
 TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
   DemEngine alone(moving_packing(7), packing_numerics(0.5));
   DemEngine team(moving_packing(7), packing_numerics(0.5));
@@ -224,11 +224,12 @@ TEST(DemNeighbourList, ATeamOfTwoBuildsTheListsOfOneThread) {
     ASSERT_EQ(one.position, two.position) << "step " << step;
   }
   std::printf("[neighbours] %lld spheres on 1 and 2 threads: %lld builds, %zu candidate pairs at the end; thread 0's "
-              "shares of the pair loop %.4f and of the bodies %.4f\n",
+              "shares of the drift %.4f, the pair loop %.4f and the gather %.4f\n",
               static_cast<long long>(alone.sphere_count()), static_cast<long long>(one.neighbour_builds),
-              one.pairs.size(), two.pair_shares.share(0), two.body_shares.share(0));
+              one.pairs.size(), two.drift_shares.share(0), two.pair_shares.share(0), two.body_shares.share(0));
   // The shares follow the threads' clocks (team_shares.h), which never tick exactly alike: the
   // team ran on unequal shares, which must change no bit.
+  EXPECT_NE(two.drift_shares.share(0), 0.5);
   EXPECT_NE(two.pair_shares.share(0), 0.5);
   EXPECT_NE(two.body_shares.share(0), 0.5);
   EXPECT_GE(one.neighbour_builds, 5) << "the packing must rebuild several times, or the test tests little";

@@ -78,7 +78,8 @@ void sum_wall_forces(DemData& data) {
 
 // The stages below are called by every thread of the step's team (or outside any parallel
 // region, by one): the wall loop is an `omp for` with a static schedule; the pair loop (and the
-// gather, DemEngine::gather_and_kick) take each thread's share of TeamShares (team_shares.h).
+// drift and the gather, DemEngine::kick_drift and gather_and_kick) take each thread's share of
+// a TeamShares (team_shares.h).
 // A wall slot out of contact holds zeros (outputs and spring), a pair slot no record; either is
 // written only when it leaves contact, so the untouched candidates of a Verlet list cost a
 // distance test and no stores.
@@ -380,9 +381,8 @@ void DemEngine::kick_drift() {
   for (std::size_t w = 0; w < data_.wall_point.size(); ++w) data_.wall_point[w] += dt * data_.wall_velocity[w];
   double largest[2] = {0.0, 0.0};
   const std::int64_t batch_count = (body_count + kRotationBatch - 1) / kRotationBatch;
-  // The gather's shares of the bodies (in batches): each thread drifts the bodies whose forces it
-  // summed, and places the spheres its share of the pair loop reads most.
-  const TeamShares::Range share = share_of_this_thread(data_.body_shares, batch_count);
+  const double start = omp_get_wtime();
+  const TeamShares::Range share = share_of_this_thread(data_.drift_shares, batch_count);
   for (std::int64_t batch = share.begin; batch < share.end; ++batch) {
     const std::int64_t first = batch * kRotationBatch;
     const std::int64_t end = std::min(first + kRotationBatch, body_count);
@@ -434,6 +434,7 @@ void DemEngine::kick_drift() {
       }
     }
   }
+  add_share_time(data_.drift_shares, start);
   ThreadPartials& partials = partials_of_this_thread(data_);
   partials.largest_move_squared[0] = largest[0];
   partials.largest_move_squared[1] = largest[1];
@@ -545,8 +546,8 @@ protocol::StepFaults DemEngine::faults() const {
 // statistics and checks) run in `omp single` blocks; a rebuild's candidate search is shared out.
 // Barriers per step (5): the drift with the sphere placement, the rebuild check's single, the
 // forces' (all_forces), the gather with the kick, the closing single; a rebuild adds three (its
-// first part, its search, its last part). The pair loop and the gather share their work by the
-// threads' times (team_shares.h), so that a barrier waits little for its last thread.
+// first part, its search, its last part). The drift, the pair loop and the gather share their
+// work by the threads' times (team_shares.h), so that a barrier waits little for its last thread.
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = laid_out_.sphere_count() > kParallelMinimum ? threads_ : 1;
@@ -565,7 +566,7 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
       team_size_ = omp_get_num_threads();
       data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
       // The shares a team found are kept from one call to the next (the protocol steps in runs).
-      for (TeamShares* shares : {&data_.pair_shares, &data_.body_shares})
+      for (TeamShares* shares : {&data_.drift_shares, &data_.pair_shares, &data_.body_shares})
         if (shares->team() != team_size_) shares->reset(team_size_);
     }
     for (std::int64_t i = 0; i < count; ++i) {
@@ -591,8 +592,7 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
 #pragma omp single
       {
         combine_statistics(data_);
-        data_.pair_shares.end_step();
-        data_.body_shares.end_step();
+        for (TeamShares* shares : {&data_.drift_shares, &data_.pair_shares, &data_.body_shares}) shares->end_step();
         if (laid_out_.features.walls) sum_wall_forces(data_);
         step_faults = faults();
         ++data_.steps;

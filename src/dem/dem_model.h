@@ -179,9 +179,10 @@ struct DemData {
   // thread after a barrier. Every combination is order-free (integer sums, maxima, minima), so
   // the totals do not depend on the team.
   std::vector<ThreadPartials> thread_partials;
-  // Each thread's share of the pair loop (of its blocks) and of the gather (of the bodies),
-  // following the threads' times (team_shares.h). Not state: no result depends on them, and the
-  // state blob does not hold them.
+  // Each thread's share of the drift (of the bodies' rotation batches), of the pair loop (of its
+  // blocks) and of the gather (of the bodies), following the threads' times (team_shares.h). Not
+  // state: no result depends on them, and the state blob does not hold them.
+  TeamShares drift_shares;
   TeamShares pair_shares;
   TeamShares body_shares;
 };

@@ -5,11 +5,11 @@
 // dense 2e4 lattice on 2 threads (results/bench/team_shares_2026-12-24.md) the first half of the
 // pair candidates held 8.7 % more contacts in force than the second, and the second half of the
 // bodies gathered 3.4 % of their contacts from records the other thread had just written (the
-// pairs across the boundary of the two halves belong to the lower one), at a cache line from the
+// pairs across the boundary of the two halves belong to the lower one), a cache line from the
 // other core each: each thread waited about 0.15 s of the 2.7 s at one barrier or the other.
-// The boundaries follow the threads' measured times (the balancing of LAMMPS's `fix balance`, by
-// time rather than by particle count), so the shares adapt to whatever makes one range dearer:
-// contacts, cross-core reads, or a core the kernel gives to someone else.
+// The boundaries follow the threads' measured times (as LAMMPS's `balance ... weight time`
+// weighs its partitions), so the shares adapt to whatever makes one range dearer: contacts,
+// cross-core reads, or a core the kernel gives to someone else for a while.
 //
 // Which thread computes an iteration changes no result (every slot and every body is computed
 // alike, and the partial sums are order-free), so the shares may follow the clock: the results
