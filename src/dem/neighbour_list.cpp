@@ -104,15 +104,30 @@ void sort_by_key(std::vector<ContactInForce>& contacts, Key key) {
 }
 
 // The pair slots of `data.pairs` that were in contact get a record with their spring (the force
-// loop writes its outputs before anything reads them).
-void carry_pair_springs(std::vector<ContactInForce> in_contact, bool friction, DemData& data) {
-  auto key = [](const ContactSlot& s) { return std::pair{std::min(s.a, s.b), std::max(s.a, s.b)}; };
-  sort_by_key(in_contact, key);
+// loop writes its outputs before anything reads them). A contact in force is found in the row of
+// its lower sphere: `row_start` gives each sphere's run of slots, whose other spheres rise (the
+// search's rows), so the contacts need no sort by slot (which took a fifth of a rebuild of the
+// dense 2e4 lattice; without it the finish of a rebuild of the 2e5 lattice takes 0.09 s instead of
+// 0.19, results/bench/team_shares_2026-12-24.md). The contacts go in the last build's order,
+// which is the order their records are taken in each block: where a record sits changes no
+// arithmetic (contact_records.h).
+void carry_pair_springs(const std::vector<ContactInForce>& in_contact, const std::vector<std::int32_t>& row_start,
+                        bool friction, DemData& data) {
   reset_pair_records(data, friction);
-  for_each_carried(in_contact, data.pairs, key, [&](std::size_t p, const ContactInForce& contact) {
-    open_pair_record(data, static_cast<std::int64_t>(p), friction);
-    if (friction) data.pair_springs[static_cast<std::size_t>(data.pair_record[p])] = contact.spring;
-  });
+  auto higher_sphere = [](const ContactSlot& slot) { return std::max(slot.a, slot.b); };
+  for (const ContactInForce& contact : in_contact) {
+    const std::int32_t low = std::min(contact.slot.a, contact.slot.b);
+    const std::int32_t high = higher_sphere(contact.slot);
+    const auto row_begin = data.pairs.begin() + row_start[static_cast<std::size_t>(low)];
+    const auto row_end = data.pairs.begin() + row_start[static_cast<std::size_t>(low) + 1];
+    const auto at =
+        std::partition_point(row_begin, row_end, [&](const ContactSlot& slot) { return higher_sphere(slot) < high; });
+    // Not a candidate now: it would have moved more than the skin in one step since it touched.
+    if (at == row_end || higher_sphere(*at) != high) continue;
+    const auto p = static_cast<std::int64_t>(at - data.pairs.begin());
+    open_pair_record(data, p, friction);
+    if (friction) data.pair_springs[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])] = contact.spring;
+  }
 }
 
 // The same for the wall slots, whose arrays have an element a slot: sets `touching` and, with
@@ -266,9 +281,10 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
     }
   }
   release(others);
-  release(row_start);
   data.pairs = std::move(pairs);
-  carry_pair_springs(std::move(touching_pairs), model.features.friction, data);
+  carry_pair_springs(touching_pairs, row_start, model.features.friction, data);
+  release(touching_pairs);
+  release(row_start);
 
   // Per-sphere CSR of the pair slots acting on it, in input order of the other sphere: the order
   // the input layout's slot order gave, so the sums are those of the input order.
