@@ -107,26 +107,30 @@ void sort_by_key(std::vector<ContactInForce>& contacts, Key key) {
 // loop writes its outputs before anything reads them). A contact in force is found in the row of
 // its lower sphere: `row_start` gives each sphere's run of slots, whose other spheres rise (the
 // search's rows), so the contacts need no sort by slot (which took a fifth of a rebuild of the
-// dense 2e4 lattice; without it the finish of a rebuild of the 2e5 lattice takes 0.09 s instead of
-// 0.19, results/bench/team_shares_2026-12-24.md). The contacts go in the last build's order,
-// which is the order their records are taken in each block: where a record sits changes no
-// arithmetic (contact_records.h).
+// dense 2e4 lattice, and 0.1 s of the 2e5 lattice's, results/bench/team_shares_2026-12-24.md).
+// Each slot found first holds its contact's index in `pair_record`; the records are then taken
+// in slot order, as the sort gave them: taken in the contacts' order, a block's records lost the
+// order of its slots and the dense 2e5 lattice's steps cost 13 % more.
 void carry_pair_springs(const std::vector<ContactInForce>& in_contact, const std::vector<std::int32_t>& row_start,
                         bool friction, DemData& data) {
   reset_pair_records(data, friction);
   auto higher_sphere = [](const ContactSlot& slot) { return std::max(slot.a, slot.b); };
-  for (const ContactInForce& contact : in_contact) {
-    const std::int32_t low = std::min(contact.slot.a, contact.slot.b);
-    const std::int32_t high = higher_sphere(contact.slot);
-    const auto row_begin = data.pairs.begin() + row_start[static_cast<std::size_t>(low)];
-    const auto row_end = data.pairs.begin() + row_start[static_cast<std::size_t>(low) + 1];
-    const auto at =
-        std::partition_point(row_begin, row_end, [&](const ContactSlot& slot) { return higher_sphere(slot) < high; });
+  for (std::size_t c = 0; c < in_contact.size(); ++c) {
+    const ContactSlot& slot = in_contact[c].slot;
+    const auto low = static_cast<std::size_t>(std::min(slot.a, slot.b));
+    const std::int32_t high = higher_sphere(slot);
+    const auto row_begin = data.pairs.begin() + row_start[low];
+    const auto row_end = data.pairs.begin() + row_start[low + 1];
+    const auto at = std::partition_point(row_begin, row_end, [&](const ContactSlot& s) { return higher_sphere(s) < high; });
     // Not a candidate now: it would have moved more than the skin in one step since it touched.
     if (at == row_end || higher_sphere(*at) != high) continue;
-    const auto p = static_cast<std::int64_t>(at - data.pairs.begin());
-    open_pair_record(data, p, friction);
-    if (friction) data.pair_springs[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])] = contact.spring;
+    data.pair_record[static_cast<std::size_t>(at - data.pairs.begin())] = static_cast<std::int32_t>(c);
+  }
+  for (std::size_t p = 0; p < data.pairs.size(); ++p) {
+    const std::int32_t contact = data.pair_record[p];
+    if (contact == kNoRecord) continue;
+    open_pair_record(data, static_cast<std::int64_t>(p), friction);
+    if (friction) data.pair_springs[static_cast<std::size_t>(data.pair_record[p])] = in_contact[static_cast<std::size_t>(contact)].spring;
   }
 }
 
