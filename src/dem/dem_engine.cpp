@@ -320,8 +320,8 @@ DemEngine::DemEngine(const protocol::WorldDefinition& world, const scene::DemNum
 }
 
 // Called by every thread of the step's team, or by one outside a parallel region (where the
-// worksharing constructs below bind to that thread alone): the layout and a build's first and
-// last parts by one thread, the candidate search shared out.
+// worksharing constructs below bind to that thread alone): the layout and a build's first part
+// by one thread, the candidate search and the finish shared out (neighbour_list.h).
 void DemEngine::rebuild_neighbour_lists() {
 #pragma omp single
   {
@@ -331,11 +331,7 @@ void DemEngine::rebuild_neighbour_lists() {
     begin_neighbour_build(laid_out_, data_, neighbour_build_, omp_get_num_threads());
   }
   search_neighbour_candidates(laid_out_, data_, neighbour_build_);
-#pragma omp single
-  {
-    finish_neighbour_build(laid_out_, data_, neighbour_build_);
-    data_.size_scale_at_build = data_.size_scale;
-  }
+  finish_neighbour_build(laid_out_, data_, neighbour_build_);
 }
 
 void DemEngine::set_body_frames() {
@@ -542,11 +538,11 @@ protocol::StepFaults DemEngine::faults() const {
 }
 
 // One parallel region for all `count` steps: the stages share out their loops, and the serial
-// parts (the rebuild check, a rebuild's layout and its first and last parts; the wall sums,
-// statistics and checks) run in `omp single` blocks; a rebuild's candidate search is shared out.
+// parts (the rebuild check, a rebuild's layout, first part and joins; the wall sums, statistics
+// and checks) run in `omp single` blocks; a rebuild's candidate search and finish are shared out.
 // Barriers per step (5): the drift with the sphere placement, the rebuild check's single, the
-// forces' (all_forces), the gather with the kick, the closing single; a rebuild adds three (its
-// first part, its search, its last part). The drift, the pair loop and the gather share their
+// forces' (all_forces), the gather with the kick, the closing single; a rebuild adds eight (its
+// first part, its search, and the six parts of its finish). The drift, the pair loop and the gather share their
 // work by the threads' times (team_shares.h), so that a barrier waits little for its last thread.
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.

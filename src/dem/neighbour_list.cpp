@@ -104,19 +104,22 @@ void sort_by_key(std::vector<ContactInForce>& contacts, Key key) {
 }
 
 // The pair slots of `data.pairs` that were in contact get a record with their spring (the force
-// loop writes its outputs before anything reads them). A contact in force is found in the row of
-// its lower sphere: `row_start` gives each sphere's run of slots, whose other spheres rise (the
-// search's rows), so the contacts need no sort by slot (which took a fifth of a rebuild of the
-// dense 2e4 lattice, and 0.1 s of the 2e5 lattice's, results/bench/team_shares_2026-12-24.md).
-// Each slot found first holds its contact's index in `pair_record`; the records are then taken
-// in slot order, as the sort gave them: taken in the contacts' order, a block's records lost the
-// order of its slots and the dense 2e5 lattice's steps cost 13 % more.
-void carry_pair_springs(const std::vector<ContactInForce>& in_contact, const std::vector<std::int32_t>& row_start,
-                        bool friction, DemData& data) {
-  reset_pair_records(data, friction);
+// loop writes its outputs before anything reads them); by every thread of the team. A contact in
+// force is found in the row of its lower sphere: `build.row_count` now gives each sphere's run
+// of slots, whose other spheres rise (the search's rows), so the contacts need no sort by slot
+// (which took a fifth of a rebuild of the dense 2e4 lattice, and 0.1 s of the 2e5 lattice's,
+// results/bench/team_shares_2026-12-24.md). Each slot found first holds its contact's index in
+// `pair_record`; then each block takes its records in slot order, as a sort gave them (taken in
+// the contacts' order, a block's records lost the order of its slots and the dense 2e5
+// lattice's steps cost 13 % more), by the one thread that holds the block.
+void carry_pair_springs(bool friction, DemData& data, const NeighbourBuild& build) {
+  const std::vector<ContactInForce>& in_contact = build.touching_pairs;
+  const std::vector<std::int32_t>& row_start = build.row_count;
   auto higher_sphere = [](const ContactSlot& slot) { return std::max(slot.a, slot.b); };
-  for (std::size_t c = 0; c < in_contact.size(); ++c) {
-    const ContactSlot& slot = in_contact[c].slot;
+  const auto contact_count = static_cast<std::int64_t>(in_contact.size());
+#pragma omp for schedule(static)
+  for (std::int64_t c = 0; c < contact_count; ++c) {
+    const ContactSlot& slot = in_contact[static_cast<std::size_t>(c)].slot;
     const auto low = static_cast<std::size_t>(std::min(slot.a, slot.b));
     const std::int32_t high = higher_sphere(slot);
     const auto row_begin = data.pairs.begin() + row_start[low];
@@ -126,12 +129,18 @@ void carry_pair_springs(const std::vector<ContactInForce>& in_contact, const std
     if (at == row_end || higher_sphere(*at) != high) continue;
     data.pair_record[static_cast<std::size_t>(at - data.pairs.begin())] = static_cast<std::int32_t>(c);
   }
-  for (std::size_t p = 0; p < data.pairs.size(); ++p) {
-    const std::int32_t contact = data.pair_record[p];
-    if (contact == kNoRecord) continue;
-    open_pair_record(data, static_cast<std::int64_t>(p), friction);
-    if (friction) data.pair_springs[static_cast<std::size_t>(data.pair_record[p])] = in_contact[static_cast<std::size_t>(contact)].spring;
-  }
+  const auto pair_count = static_cast<std::int64_t>(data.pairs.size());
+  const auto block_count = static_cast<std::int64_t>(data.pair_blocks.size());
+#pragma omp for schedule(static)
+  for (std::int64_t block = 0; block < block_count; ++block)
+    for (std::int64_t p = block * kRecordBlockSlots; p < std::min(pair_count, (block + 1) * kRecordBlockSlots); ++p) {
+      const std::int32_t contact = data.pair_record[static_cast<std::size_t>(p)];
+      if (contact == kNoRecord) continue;
+      open_pair_record(data, p, friction);
+      if (friction)
+        data.pair_springs[static_cast<std::size_t>(data.pair_record[static_cast<std::size_t>(p)])] =
+            in_contact[static_cast<std::size_t>(contact)].spring;
+    }
 }
 
 // The same for the wall slots, whose arrays have an element a slot: sets `touching` and, with
@@ -251,11 +260,16 @@ void search_neighbour_candidates(const DemModel& model, const DemData& data, Nei
   }
 }
 
-void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build) {
+namespace {
+
+// The finish's first part, by one thread: the threads' rows joined into the pair and wall slots
+// (`build.row_count` becomes each sphere's first slot), the grid released first, and the
+// records reset.
+void join_candidate_rows(const DemModel& model, DemData& data, NeighbourBuild& build) {
   const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
-  const double largest_radius = model.largest_sphere_radius * data.size_scale;
+  build.grid = CellGrid{};
   // The threads' rows in sphere order (a static schedule gives each thread one run of spheres).
-  std::vector<std::int32_t> row_start = std::move(build.row_count);
+  std::vector<std::int32_t>& row_start = build.row_count;
   for (std::size_t a = 0; a < sphere_count; ++a) row_start[a + 1] += row_start[a];
   std::vector<std::int32_t> others(static_cast<std::size_t>(row_start[sphere_count]));
   for (std::size_t t = 0; t < build.thread_rows.size(); ++t)
@@ -266,14 +280,12 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   // The same for the wall slots: sphere_wall_start is the CSR of the rows.
   data.sphere_wall_start = std::move(build.wall_row_count);
   for (std::size_t s = 0; s < sphere_count; ++s) data.sphere_wall_start[s + 1] += data.sphere_wall_start[s];
-  std::vector<ContactSlot> wall_contacts(static_cast<std::size_t>(data.sphere_wall_start[sphere_count]));
+  build.wall_contacts.resize(static_cast<std::size_t>(data.sphere_wall_start[sphere_count]));
   for (std::size_t t = 0; t < build.thread_wall_rows.size(); ++t)
     if (build.thread_first[t] >= 0)
       std::copy(build.thread_wall_rows[t].begin(), build.thread_wall_rows[t].end(),
-                wall_contacts.begin() + data.sphere_wall_start[static_cast<std::size_t>(build.thread_first[t])]);
-  std::vector<ContactInForce> touching_pairs = std::move(build.touching_pairs);
-  std::vector<ContactInForce> touching_walls = std::move(build.touching_walls);
-  build = NeighbourBuild{};
+                build.wall_contacts.begin() + data.sphere_wall_start[static_cast<std::size_t>(build.thread_first[t])]);
+  release(build.thread_wall_rows);
   std::vector<ContactSlot> pairs;
   pairs.reserve(others.size());
   for (std::size_t a = 0; a < sphere_count; ++a) {
@@ -286,12 +298,15 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   }
   release(others);
   data.pairs = std::move(pairs);
-  carry_pair_springs(touching_pairs, row_start, model.features.friction, data);
-  release(touching_pairs);
-  release(row_start);
+  reset_pair_records(data, model.features.friction);
+}
 
-  // Per-sphere CSR of the pair slots acting on it, in input order of the other sphere: the order
-  // the input layout's slot order gave, so the sums are those of the input order.
+// The third part, by one thread: the per-sphere CSR of the pair slots acting on it (its rows
+// still unsorted), the carried contacts released.
+void count_pair_rows(const DemModel& model, DemData& data, NeighbourBuild& build) {
+  const auto sphere_count = static_cast<std::size_t>(model.sphere_count());
+  release(build.touching_pairs);
+  release(build.row_count);
   data.sphere_pair_start.assign(sphere_count + 1, 0);
   for (const auto& slot : data.pairs) {
     ++data.sphere_pair_start[static_cast<std::size_t>(slot.a) + 1];
@@ -305,22 +320,36 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
     data.sphere_pair_entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(data.pairs[p].a)]++)] = ~index;
     data.sphere_pair_entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(data.pairs[p].b)]++)] = index;
   }
+  data.sphere_pair_touching.assign(sphere_count, 0);
+}
+
+// The fourth, by the team: each row in input order of the other sphere (the order the input
+// layout's slot order gave, so the sums are those of the input order), then its mask.
+void sort_pair_rows(const DemModel& model, DemData& data) {
   auto other_id = [&](std::int32_t entry) {
     const ContactSlot& slot = data.pairs[static_cast<std::size_t>(entry >= 0 ? entry : ~entry)];
     return data.sphere_id[static_cast<std::size_t>(entry >= 0 ? slot.a : slot.b)];
   };
-  for (std::size_t s = 0; s < sphere_count; ++s)
-    std::sort(data.sphere_pair_entries.begin() + data.sphere_pair_start[s],
-              data.sphere_pair_entries.begin() + data.sphere_pair_start[s + 1],
+  const std::int64_t sphere_count = model.sphere_count();
+#pragma omp for schedule(static)
+  for (std::int64_t s = 0; s < sphere_count; ++s) {
+    std::sort(data.sphere_pair_entries.begin() + data.sphere_pair_start[static_cast<std::size_t>(s)],
+              data.sphere_pair_entries.begin() + data.sphere_pair_start[static_cast<std::size_t>(s) + 1],
               [&](std::int32_t l, std::int32_t r) { return other_id(l) < other_id(r); });
-  mark_touching_rows(data);
+    mark_touching_row(data, static_cast<std::int32_t>(s));
+  }
+}
 
+// The last, by one thread: the wall slots' springs, their sum order and outputs, and what the
+// rebuild check compares with.
+void finish_wall_slots(const DemModel& model, DemData& data, NeighbourBuild& build) {
   if (model.features.walls) {  // else no wall slot, and their arrays stay released
     auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
-    carry_wall_springs(std::move(touching_walls), wall_contacts, model.features.friction, data.wall_contact_spring,
-                       data.wall_contact_touching, wall_key);
+    carry_wall_springs(std::move(build.touching_walls), build.wall_contacts, model.features.friction,
+                       data.wall_contact_spring, data.wall_contact_touching, wall_key);
   }
-  data.wall_contacts = std::move(wall_contacts);
+  data.wall_contacts = std::move(build.wall_contacts);
+  build = NeighbourBuild{};
   data.wall_sum_order.clear();
   for (const std::int32_t s : data.sphere_slot)
     for (std::int32_t c = data.sphere_wall_start[static_cast<std::size_t>(s)];
@@ -330,9 +359,23 @@ void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild
   data.wall_contact_point.assign(data.wall_contacts.size(), Eigen::Vector3d::Zero());
   data.sphere_position_at_build = data.sphere_position;
   data.wall_point_at_build = data.wall_point;
-  data.largest_radius_at_build = largest_radius;
+  data.largest_radius_at_build = model.largest_sphere_radius * data.size_scale;
+  data.size_scale_at_build = data.size_scale;
   data.steps_at_build = data.steps;
   ++data.neighbour_builds;
+}
+
+}  // namespace
+
+void finish_neighbour_build(const DemModel& model, DemData& data, NeighbourBuild& build) {
+#pragma omp single
+  join_candidate_rows(model, data, build);
+  carry_pair_springs(model.features.friction, data, build);
+#pragma omp single
+  count_pair_rows(model, data, build);
+  sort_pair_rows(model, data);
+#pragma omp single
+  finish_wall_slots(model, data, build);
 }
 
 namespace {

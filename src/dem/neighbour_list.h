@@ -55,14 +55,16 @@ struct NeighbourBuild {
   std::vector<std::int32_t> wall_row_count;            // [sphere_count + 1]: wall candidates of sphere s at s + 1
   std::vector<std::vector<ContactSlot>> thread_wall_rows;  // [team]: each thread's wall slots, in sphere order
   std::vector<std::int64_t> thread_first;              // [team]: the first sphere of each thread's rows, or -1
+  std::vector<ContactSlot> wall_contacts;              // the finish's wall slots, joined from the threads' rows
 };
 
 // Rebuilds data.pairs, data.wall_contacts and the per-sphere CSR from data.sphere_position,
 // carrying the tangential springs of the contacts that stay in the list. In three parts, so that
 // a step's team shares the search of pair and wall candidates, the build's dearest part (90 % of
-// it on a falling column of 2e5 spheres): begin and finish by one thread (an `omp single`),
-// search by every thread of the team (an `omp for`); the lists are the same for any team
-// (DemEngine::rebuild_neighbour_lists).
+// it on a falling column of 2e5 spheres): begin by one thread (an `omp single`); search by every
+// thread of the team (an `omp for`); finish by every thread too, which joins the rows and counts
+// the CSR in `omp single`s and shares out the carried springs' records (by block) and the CSR
+// rows' sorts (by sphere). The lists are the same for any team (DemEngine::rebuild_neighbour_lists).
 // First: the last lists' contacts in force (slots and springs) into `build`, the lists released;
 // then, if the bodies are laid out afresh, their spheres renumbered (new_sphere_of: old slot ->
 // new, spatial_order.h); then the build's three parts.

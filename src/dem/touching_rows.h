@@ -47,7 +47,9 @@ inline void set_pair_touching(DemData& data, std::int32_t p, bool touching, bool
   mark_row_entry(data, data.pairs[p].b, p, touching);
 }
 
-// Every row's mask from the slots' records (after a rebuild or a restore set them in bulk).
+// Every row's mask from the slots' records (after a rebuild or a restore set them in bulk); or
+// one sphere's (a rebuild's team shares the rows out), its mask already zero.
 void mark_touching_rows(DemData& data);
+void mark_touching_row(DemData& data, std::int32_t sphere);
 
 }  // namespace shearbox::dem
