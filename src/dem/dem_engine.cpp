@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <exception>
@@ -36,6 +37,11 @@ ThreadPartials& partials_of_this_thread(DemData& data) {
 TeamShares::Range share_of_this_thread(const TeamShares& shares, std::int64_t count) {
   if (omp_get_num_threads() != shares.team()) return {0, count};
   return shares.range(omp_get_thread_num(), count);
+}
+
+// The shares of the step's three shared loops: the drift, the pair loop and the gather.
+std::array<TeamShares*, 3> loop_shares(DemData& data) {
+  return {&data.drift_shares, &data.pair_shares, &data.body_shares};
 }
 
 // The seconds since `start` this thread spent on its share, for the next move of the shares.
@@ -562,7 +568,7 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
       team_size_ = omp_get_num_threads();
       data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
       // The shares a team found are kept from one call to the next (the protocol steps in runs).
-      for (TeamShares* shares : {&data_.drift_shares, &data_.pair_shares, &data_.body_shares})
+      for (TeamShares* shares : loop_shares(data_))
         if (shares->team() != team_size_) shares->reset(team_size_);
     }
     for (std::int64_t i = 0; i < count; ++i) {
@@ -588,7 +594,7 @@ protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hoo
 #pragma omp single
       {
         combine_statistics(data_);
-        for (TeamShares* shares : {&data_.drift_shares, &data_.pair_shares, &data_.body_shares}) shares->end_step();
+        for (TeamShares* shares : loop_shares(data_)) shares->end_step();
         if (laid_out_.features.walls) sum_wall_forces(data_);
         step_faults = faults();
         ++data_.steps;
