@@ -83,45 +83,65 @@ TEST(DemRotation, TorqueFreeAsymmetricClumpConservesEnergyAndMomentum) {
   EXPECT_LT(splitting.momentum, euler.momentum);
 }
 
-// The engine turns its clumps kRotationBatch at a time (rotate_free_bodies): each body must come
-// out bit for bit as when turned alone, or a result would depend on its neighbours in the layout.
-// Eight bodies of random orientation, momentum and inertia; two of them turn by more than the
-// series' range (tan^2(phi/2) >= 1e-6, the division), one does not turn at all.
+// The engine turns its clumps kRotationBatch at a time (kick_and_turn_clumps): each body must
+// come out bit for bit as when turned alone, or a result would depend on its neighbours in the
+// layout, and its R and w must be Eigen's R(q) and R w_b to the bit, as the drift made them before
+// the lanes. Eight bodies of random orientation, momentum, torque and inertia; two of them turn by
+// more than the series' range (tan^2(phi/2) >= 1e-6, the division), one does not turn at all.
 TEST(DemRotation, ABatchTurnsEachBodyBitForBitAsAlone) {
   static_assert(kRotationBatch == 8, "the test fills one batch");
   std::mt19937_64 random(20261223);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Eigen::Quaterniond orientation[kRotationBatch];
-  Eigen::Vector3d momentum[kRotationBatch];
+  struct Clumps {
+    Eigen::Quaterniond orientation[kRotationBatch];
+    Eigen::Matrix3d rotation[kRotationBatch];
+    Eigen::Vector3d body_angular_velocity[kRotationBatch];
+    Eigen::Vector3d angular_velocity[kRotationBatch];
+    ClumpRotationArrays arrays(int n, const Eigen::Vector3d* torque, const Eigen::Vector3d* inertia,
+                               const Eigen::Vector3d* inverse_inertia) {
+      return {orientation + n, rotation + n, body_angular_velocity + n, angular_velocity + n,
+              torque + n,      inertia + n,  inverse_inertia + n};
+    }
+  } batch, alone;
+  Eigen::Vector3d torque[kRotationBatch];
+  Eigen::Vector3d inertia[kRotationBatch];
   Eigen::Vector3d inverse_inertia[kRotationBatch];
   const double time_step = 1e-5;  // s
   for (int n = 0; n < kRotationBatch; ++n) {
-    orientation[n] = Eigen::Quaterniond(unit(random), unit(random), unit(random), unit(random)).normalized();
-    const Eigen::Vector3d inertia(1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)),
-                                  1e-9 * (1.5 + unit(random)));
-    inverse_inertia[n] = inertia.cwiseInverse();
-    // |L| / I dt ~ 1e-3 rad a step: the series; n = 6, 7: ~0.3 rad, the division
+    batch.orientation[n] = Eigen::Quaterniond(unit(random), unit(random), unit(random), unit(random)).normalized();
+    batch.rotation[n] = batch.orientation[n].toRotationMatrix();
+    inertia[n] = Eigen::Vector3d(1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)), 1e-9 * (1.5 + unit(random)));
+    inverse_inertia[n] = inertia[n].cwiseInverse();
+    // |w| dt ~ 1e-3 rad a step: the series; n = 6, 7: ~0.3 rad, the division
     const double spin = n >= 6 ? 3e4 : 1e2;  // rad/s
-    momentum[n] = inertia.cwiseProduct(spin * Eigen::Vector3d(unit(random), unit(random), unit(random)));
+    batch.body_angular_velocity[n] = spin * Eigen::Vector3d(unit(random), unit(random), unit(random));
+    batch.angular_velocity[n] = batch.rotation[n] * batch.body_angular_velocity[n];
+    torque[n] = 1e-7 * Eigen::Vector3d(unit(random), unit(random), unit(random));  // N m: ~1 rad/s^2 / 1e4
   }
-  momentum[3].setZero();
+  batch.body_angular_velocity[3].setZero();
+  torque[3].setZero();
+  alone = batch;
   Eigen::Quaterniond initial[kRotationBatch];
-  std::copy(std::begin(orientation), std::end(orientation), std::begin(initial));
-  Eigen::Quaterniond alone[kRotationBatch];
-  Eigen::Vector3d alone_momentum[kRotationBatch];
+  std::copy(std::begin(batch.orientation), std::end(batch.orientation), std::begin(initial));
+  for (int n = 0; n < kRotationBatch; ++n)
+    kick_and_turn_clumps<1>(alone.arrays(n, torque, inertia, inverse_inertia), time_step);
+  kick_and_turn_clumps<kRotationBatch>(batch.arrays(0, torque, inertia, inverse_inertia), time_step);
   for (int n = 0; n < kRotationBatch; ++n) {
-    alone[n] = orientation[n];
-    alone_momentum[n] = momentum[n];
-    rotate_free_bodies<1>(&alone[n], &alone_momentum[n], &inverse_inertia[n], time_step);
-  }
-  rotate_free_bodies<kRotationBatch>(orientation, momentum, inverse_inertia, time_step);
-  for (int n = 0; n < kRotationBatch; ++n) {
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(orientation[n].coeffs()[i], alone[n].coeffs()[i]) << "body " << n;
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(momentum[n][i], alone_momentum[n][i]) << "body " << n;
+    for (int i = 0; i < 4; ++i)
+      EXPECT_EQ(batch.orientation[n].coeffs()[i], alone.orientation[n].coeffs()[i]) << "body " << n;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(batch.body_angular_velocity[n][i], alone.body_angular_velocity[n][i]) << "body " << n;
+      EXPECT_EQ(batch.angular_velocity[n][i], alone.angular_velocity[n][i]) << "body " << n;
+    }
+    EXPECT_TRUE(batch.rotation[n] == alone.rotation[n]) << "body " << n;
+    // Eigen's R(q) and R w_b, to the bit.
+    EXPECT_TRUE(batch.rotation[n] == batch.orientation[n].toRotationMatrix()) << "body " << n;
+    const Eigen::Vector3d space = batch.rotation[n] * batch.body_angular_velocity[n];
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(batch.angular_velocity[n][i], space[i]) << "body " << n << " row " << i;
   }
   // And they did turn, by about |w| dt (1e-3 rad; 0.3 rad for the last two), but for body 3.
   for (int n = 0; n < kRotationBatch; ++n) {
-    const double angle = orientation[n].angularDistance(initial[n]);
+    const double angle = batch.orientation[n].angularDistance(initial[n]);
     if (n == 3)
       EXPECT_LT(angle, 1e-12);
     else

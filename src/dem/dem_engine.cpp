@@ -373,7 +373,7 @@ void DemEngine::update_sphere_positions() { place_spheres(laid_out_, data_, data
 // Stage 1: the first half kick and the drift of each body and, in the same pass, its spheres'
 // positions (as update_sphere_positions) and each thread's two largest sphere moves since the last
 // neighbour build (for neighbour_rebuild_due). The bodies go in batches of kRotationBatch, whose
-// free rotors turn together (rotate_free_bodies): the same arithmetic per body, interleaved.
+// clumps turn together (kick_and_turn_clumps): the same arithmetic per body, in SIMD lanes.
 template <bool kClumps>
 void DemEngine::kick_drift() {
   const double dt = laid_out_.time_step;
@@ -388,43 +388,42 @@ void DemEngine::kick_drift() {
   for (std::int64_t batch = share.begin; batch < share.end; ++batch) {
     const std::int64_t first = batch * kRotationBatch;
     const std::int64_t end = std::min(first + kRotationBatch, body_count);
-    Eigen::Vector3d momentum[kRotationBatch];  // L in the body frame, of the splitting's rotor
     for (std::int64_t b = first; b < end; ++b) {
       data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
       data_.position[b] += dt * data_.velocity[b];
-      Eigen::Quaterniond& q = data_.orientation[b];
       if constexpr (!kClumps) {
         // A sphere: isotropic, no gyroscopic term; the orientation is only reported.
+        Eigen::Quaterniond& q = data_.orientation[b];
         data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
         const double angle = data_.angular_velocity[b].norm() * dt;
         if (angle > 0.0)
           q = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, data_.angular_velocity[b].normalized())) * q).normalized();
-      } else if (splitting) {
-        momentum[b - first] = laid_out_.body_inertia[b].cwiseProduct(data_.body_angular_velocity[b]) +
-                              0.5 * dt * (data_.rotation[b].transpose() * data_.torque[b]);
-      } else {
-        paper_euler_rotation(q, data_.body_angular_velocity[b], laid_out_.body_inertia[b], data_.torque[b], dt);
+      } else if (!splitting) {
+        paper_euler_rotation(data_.orientation[b], data_.body_angular_velocity[b], laid_out_.body_inertia[b],
+                             data_.torque[b], dt);
+        data_.rotation[b] = data_.orientation[b].toRotationMatrix();
+        data_.angular_velocity[b] = data_.rotation[b] * data_.body_angular_velocity[b];  // Eq. 12
       }
     }
     if constexpr (kClumps) {
       if (splitting) {
-        Eigen::Quaterniond* orientation = &data_.orientation[static_cast<std::size_t>(first)];
-        const Eigen::Vector3d* inverse_inertia = &laid_out_.body_inverse_inertia[static_cast<std::size_t>(first)];
+        const auto f = static_cast<std::size_t>(first);
+        const ClumpRotationArrays clumps{&data_.orientation[f],      &data_.rotation[f],
+                                         &data_.body_angular_velocity[f], &data_.angular_velocity[f],
+                                         &data_.torque[f],           &laid_out_.body_inertia[f],
+                                         &laid_out_.body_inverse_inertia[f]};
         if (end - first == kRotationBatch) {
-          rotate_free_bodies<kRotationBatch>(orientation, momentum, inverse_inertia, dt);
+          kick_and_turn_clumps<kRotationBatch>(clumps, dt);
         } else {
           for (std::int64_t n = 0; n < end - first; ++n)
-            rotate_free_bodies<1>(orientation + n, momentum + n, inverse_inertia + n, dt);
+            kick_and_turn_clumps<1>(
+                {clumps.orientation + n, clumps.rotation + n, clumps.body_angular_velocity + n,
+                 clumps.angular_velocity + n, clumps.torque + n, clumps.inertia + n, clumps.inverse_inertia + n},
+                dt);
         }
       }
     }
     for (std::int64_t b = first; b < end; ++b) {
-      if constexpr (kClumps) {
-        Eigen::Vector3d& body_angular_velocity = data_.body_angular_velocity[b];
-        if (splitting) body_angular_velocity = laid_out_.body_inverse_inertia[b].cwiseProduct(momentum[b - first]);
-        data_.rotation[b] = data_.orientation[b].toRotationMatrix();
-        data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;  // Eq. 12
-      }
       const std::int32_t first_sphere = laid_out_.body_first_sphere[b];
       for (std::int32_t s = first_sphere; s < first_sphere + laid_out_.body_sphere_count[b]; ++s) {
         data_.sphere_position[s] = placed_sphere<kClumps>(laid_out_, data_, b, s);

@@ -14,54 +14,137 @@ namespace {
 // of a slightly modified H_k(L_k), so each sub-step stays symplectic and keeps L_k, |L| and the
 // spatial L exactly (to rounding); the error is O(theta^3), below the splitting's own.
 //
-// The turn about axis kAxis of `kCount` bodies, each statement done for the whole batch before
-// the next: a body's five sub-steps are one chain of dependent multiplications, and one body
-// alone left the core waiting on it (a third of a settled pour's step before the batch,
-// results/bench/profile_2026-12-23.md); across a batch the chains overlap. Each body's
-// arithmetic is that of a batch of one.
+// A batch's rotation state in structure-of-arrays form: lane n is body n. The stages below loop
+// over the lanes statement by statement, which the compiler turns into SIMD lanes (two bodies a
+// packed instruction with SSE2); in the bodies' own array-of-structures form it could not, and
+// one body alone left the core waiting on its rotor's chain of dependent multiplications (a third
+// of a settled pour's step, results/bench/profile_2026-12-23.md). Each lane's arithmetic is that
+// of a batch of one, operation for operation, and in Eigen's order where Eigen did it before
+// (R^T v and R v below).
+template <int kCount>
+struct RotationLanes {
+  double w[kCount], v[3][kCount];  // q = (w, v): body -> space
+  double momentum[3][kCount];      // L in the body frame
+  double inverse_inertia[3][kCount];
+  double rotation[3][3][kCount];  // R(q), [row][column]
+};
+
 template <int kAxis, int kCount>
-inline void rotate_about_axis(Eigen::Quaterniond* q, Eigen::Vector3d* momentum, const Eigen::Vector3d* inverse_inertia,
-                              double h) {
+inline void rotate_about_axis(RotationLanes<kCount>& lanes, double h) {
   constexpr int i = (kAxis + 1) % 3;
   constexpr int j = (kAxis + 2) % 3;
+  double half_angle[kCount];   // tan(phi / 2)
+  double t2[kCount];
+  double denominator[kCount];  // 1 / (1 + t^2)
   for (int n = 0; n < kCount; ++n) {
-    const double half_angle = 0.5 * h * momentum[n][kAxis] * inverse_inertia[n][kAxis];  // tan(phi / 2)
-    // 1 / (1 + t^2): a division would sit on the body's dependency chain, five times a step; for
-    // the small turns of a DEM step the series is exact to rounding (its error t^8 < 1e-24).
-    const double t2 = half_angle * half_angle;
-    const double denominator = t2 < 1e-6 ? 1.0 - t2 * (1.0 - t2 * (1.0 - t2)) : 1.0 / (1.0 + t2);
-    const double c = (1.0 - t2) * denominator;        // cos(phi)
-    const double s = 2.0 * half_angle * denominator;  // sin(phi)
-    const double li = momentum[n][i];
-    const double lj = momentum[n][j];
-    momentum[n][i] = c * li + s * lj;
-    momentum[n][j] = -s * li + c * lj;
-    // q <- q (1, tan(phi/2) e_k): the turn times 1/cos(phi/2); rotate_free_bodies normalises q
+    half_angle[n] = 0.5 * h * lanes.momentum[kAxis][n] * lanes.inverse_inertia[kAxis][n];
+    t2[n] = half_angle[n] * half_angle[n];
+    // A division would sit on the body's dependency chain, five times a step; for the small
+    // turns of a DEM step the series is exact to rounding (its error t^8 < 1e-24).
+    denominator[n] = 1.0 - t2[n] * (1.0 - t2[n] * (1.0 - t2[n]));
+  }
+  for (int n = 0; n < kCount; ++n)  // the rare large turn, apart: the lanes above need no branch
+    if (!(t2[n] < 1e-6)) denominator[n] = 1.0 / (1.0 + t2[n]);
+  for (int n = 0; n < kCount; ++n) {
+    const double c = (1.0 - t2[n]) * denominator[n];        // cos(phi)
+    const double s = 2.0 * half_angle[n] * denominator[n];  // sin(phi)
+    const double li = lanes.momentum[i][n];
+    const double lj = lanes.momentum[j][n];
+    lanes.momentum[i][n] = c * li + s * lj;
+    lanes.momentum[j][n] = -s * li + c * lj;
+    // q <- q (1, tan(phi/2) e_k): the turn times 1/cos(phi/2); kick_and_turn_clumps normalises q
     // at the end. Written out: (w, v) (1, t e_k) = (w - t v_k, v + t w e_k + t v x e_k).
-    const double t = half_angle;
-    const double w = q[n].w();
-    const Eigen::Vector3d v = q[n].vec();
-    q[n].w() = w - t * v[kAxis];
-    q[n].vec()[kAxis] = v[kAxis] + t * w;
-    q[n].vec()[i] = v[i] + t * v[j];  // (v x e_k)_i = v_j
-    q[n].vec()[j] = v[j] - t * v[i];  // (v x e_k)_j = -v_i
+    const double t = half_angle[n];
+    const double w = lanes.w[n];
+    const double vk = lanes.v[kAxis][n];
+    const double vi = lanes.v[i][n];
+    const double vj = lanes.v[j][n];
+    lanes.w[n] = w - t * vk;
+    lanes.v[kAxis][n] = vk + t * w;
+    lanes.v[i][n] = vi + t * vj;  // (v x e_k)_i = v_j
+    lanes.v[j][n] = vj - t * vi;  // (v x e_k)_j = -v_i
+  }
+}
+
+// R(q) of every lane, as Eigen's Quaternion::toRotationMatrix forms it.
+template <int kCount>
+inline void set_rotation_matrices(RotationLanes<kCount>& lanes) {
+  for (int n = 0; n < kCount; ++n) {
+    const double tx = 2.0 * lanes.v[0][n];
+    const double ty = 2.0 * lanes.v[1][n];
+    const double tz = 2.0 * lanes.v[2][n];
+    const double twx = tx * lanes.w[n];
+    const double twy = ty * lanes.w[n];
+    const double twz = tz * lanes.w[n];
+    const double txx = tx * lanes.v[0][n];
+    const double txy = ty * lanes.v[0][n];
+    const double txz = tz * lanes.v[0][n];
+    const double tyy = ty * lanes.v[1][n];
+    const double tyz = tz * lanes.v[1][n];
+    const double tzz = tz * lanes.v[2][n];
+    lanes.rotation[0][0][n] = 1.0 - (tyy + tzz);
+    lanes.rotation[0][1][n] = txy - twz;
+    lanes.rotation[0][2][n] = txz + twy;
+    lanes.rotation[1][0][n] = txy + twz;
+    lanes.rotation[1][1][n] = 1.0 - (txx + tzz);
+    lanes.rotation[1][2][n] = tyz - twx;
+    lanes.rotation[2][0][n] = txz - twy;
+    lanes.rotation[2][1][n] = tyz + twx;
+    lanes.rotation[2][2][n] = 1.0 - (txx + tyy);
   }
 }
 
 }  // namespace
 
 template <int kCount>
-void rotate_free_bodies(Eigen::Quaterniond* q, Eigen::Vector3d* body_momentum, const Eigen::Vector3d* inverse_inertia,
-                        double time_step) {
-  rotate_about_axis<0, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  rotate_about_axis<1, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  rotate_about_axis<2, kCount>(q, body_momentum, inverse_inertia, time_step);
-  rotate_about_axis<1, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  rotate_about_axis<0, kCount>(q, body_momentum, inverse_inertia, 0.5 * time_step);
-  for (int n = 0; n < kCount; ++n) q[n].normalize();
+void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step) {
+  RotationLanes<kCount> lanes;
+  const double half_step = 0.5 * time_step;
+  for (int n = 0; n < kCount; ++n) {
+    lanes.w[n] = clumps.orientation[n].w();
+    const Eigen::Matrix3d& rotation = clumps.rotation[n];
+    const Eigen::Vector3d& torque = clumps.torque[n];
+    for (int k = 0; k < 3; ++k) {
+      lanes.v[k][n] = clumps.orientation[n].vec()[k];
+      lanes.inverse_inertia[k][n] = clumps.inverse_inertia[n][k];
+      // L = I w_b + dt/2 R^T T: the first half kick in the body frame, dt/2 R^T T as Eigen forms
+      // it, (dt/2 R^T) T.
+      const double kick = ((rotation(0, k) * half_step) * torque[0] + (rotation(1, k) * half_step) * torque[1]) +
+                          (rotation(2, k) * half_step) * torque[2];
+      lanes.momentum[k][n] = clumps.inertia[n][k] * clumps.body_angular_velocity[n][k] + kick;
+    }
+  }
+  rotate_about_axis<0, kCount>(lanes, 0.5 * time_step);
+  rotate_about_axis<1, kCount>(lanes, 0.5 * time_step);
+  rotate_about_axis<2, kCount>(lanes, time_step);
+  rotate_about_axis<1, kCount>(lanes, 0.5 * time_step);
+  rotate_about_axis<0, kCount>(lanes, 0.5 * time_step);
+  for (int n = 0; n < kCount; ++n) {
+    Eigen::Quaterniond& q = clumps.orientation[n];
+    q.w() = lanes.w[n];
+    for (int k = 0; k < 3; ++k) q.vec()[k] = lanes.v[k][n];
+    q.normalize();
+    lanes.w[n] = q.w();
+    for (int k = 0; k < 3; ++k) lanes.v[k][n] = q.vec()[k];
+  }
+  set_rotation_matrices(lanes);
+  for (int n = 0; n < kCount; ++n) {
+    double body_angular_velocity[3];
+    for (int k = 0; k < 3; ++k) {
+      body_angular_velocity[k] = lanes.inverse_inertia[k][n] * lanes.momentum[k][n];
+      clumps.body_angular_velocity[n][k] = body_angular_velocity[k];
+      for (int c = 0; c < 3; ++c) clumps.rotation[n](k, c) = lanes.rotation[k][c][n];
+    }
+    // w = R w_b (Eq. 12), in Eigen's order for a 3 x 3 product: its last row sums the other way.
+    const auto& r = lanes.rotation;
+    const double* wb = body_angular_velocity;
+    clumps.angular_velocity[n] = Eigen::Vector3d((r[0][0][n] * wb[0] + r[0][1][n] * wb[1]) + r[0][2][n] * wb[2],
+                                                 (r[1][0][n] * wb[0] + r[1][1][n] * wb[1]) + r[1][2][n] * wb[2],
+                                                 r[2][0][n] * wb[0] + (r[2][1][n] * wb[1] + r[2][2][n] * wb[2]));
+  }
 }
-template void rotate_free_bodies<1>(Eigen::Quaterniond*, Eigen::Vector3d*, const Eigen::Vector3d*, double);
-template void rotate_free_bodies<kRotationBatch>(Eigen::Quaterniond*, Eigen::Vector3d*, const Eigen::Vector3d*, double);
+template void kick_and_turn_clumps<1>(const ClumpRotationArrays&, double);
+template void kick_and_turn_clumps<kRotationBatch>(const ClumpRotationArrays&, double);
 
 void paper_euler_rotation(Eigen::Quaterniond& q, Eigen::Vector3d& body_angular_velocity,
                           const Eigen::Vector3d& inertia, const Eigen::Vector3d& space_torque, double time_step) {

@@ -10,14 +10,26 @@ namespace shearbox::dem {
 // a rotation about one principal axis, composed symmetrically (x/2, y/2, z, y/2, x/2):
 // Dullweber, Leimkuhler and McLachlan (1997), with Cayley rotations (rigid_body_integrator.cpp).
 // Symplectic and time-reversible; |L| and the space-frame L are conserved to rounding, energy
-// errors stay bounded. It turns kCount bodies at once (1 or kRotationBatch): q[n] body -> space, body_momentum[n] L in
-// the body frame (both updated), inverse_inertia[n] the inverse principal moments. Each body's result is bit for bit
-// that of a batch of one, but the bodies' chains of dependent operations are interleaved, so the core overlaps them
-// (the engine's drift turns kRotationBatch at a time).
+// errors stay bounded.
+//
+// The drift's rotation of kCount clumps (1 or kRotationBatch) at once, the arrays pointing at the
+// first: the first half kick of the body-frame momentum, L = I w_b + dt/2 R^T T, the free rotor over
+// dt, then w_b = I^-1 L, R = R(q) and the space-frame w = R w_b (Eq. 12). `orientation` (body ->
+// space), `rotation`, `body_angular_velocity` and `angular_velocity` are updated; `torque` is the
+// space-frame torque. Each body's result is bit for bit that of a batch of one; across a batch the
+// bodies run in SIMD lanes (the engine's drift turns kRotationBatch at a time).
 inline constexpr int kRotationBatch = 8;
+struct ClumpRotationArrays {
+  Eigen::Quaterniond* orientation;
+  Eigen::Matrix3d* rotation;
+  Eigen::Vector3d* body_angular_velocity;  // rad/s
+  Eigen::Vector3d* angular_velocity;       // rad/s, space frame
+  const Eigen::Vector3d* torque;           // N m, space frame
+  const Eigen::Vector3d* inertia;          // kg m^2, principal
+  const Eigen::Vector3d* inverse_inertia;  // 1/(kg m^2)
+};
 template <int kCount>
-void rotate_free_bodies(Eigen::Quaterniond* q, Eigen::Vector3d* body_momentum, const Eigen::Vector3d* inverse_inertia,
-                        double time_step);
+void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step);
 
 // The paper's explicit scheme: Euler's equations (Eqs. 8-10, Eq. 8 corrected in NOTES.md) for the
 // body angular velocity with the body torque of Eq. 11, the quaternion rate of Eq. 13, both by
