@@ -83,12 +83,13 @@ TEST(DemRotation, TorqueFreeAsymmetricClumpConservesEnergyAndMomentum) {
   EXPECT_LT(splitting.momentum, euler.momentum);
 }
 
-// The engine turns its clumps kRotationBatch at a time (kick_and_turn_clumps): each body must
-// come out bit for bit as when turned alone, or a result would depend on its neighbours in the
-// layout, and its R and w must be Eigen's R(q) and R w_b to the bit, as the drift made them before
-// the lanes. Eight bodies of random orientation, momentum, torque and inertia; two of them turn by
-// more than the series' range (tan^2(phi/2) >= 1e-6, the division), one does not turn at all.
-TEST(DemRotation, ABatchTurnsEachBodyBitForBitAsAlone) {
+// The engine turns and kicks its clumps kRotationBatch at a time (kick_and_turn_clumps,
+// kick_clumps): each body must come out bit for bit as when turned alone, or a result would depend
+// on its neighbours in the layout, and its R and w must be Eigen's R(q) and R w_b to the bit, as
+// the drift and the kick made them before the lanes. Eight bodies of random orientation, momentum,
+// torque and inertia; two of them turn by more than the series' range (tan^2(phi/2) >= 1e-6, the
+// division), one does not turn at all.
+TEST(DemRotation, ABatchTurnsAndKicksEachBodyBitForBitAsAlone) {
   static_assert(kRotationBatch == 8, "the test fills one batch");
   std::mt19937_64 random(20261223);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -146,6 +147,25 @@ TEST(DemRotation, ABatchTurnsEachBodyBitForBitAsAlone) {
       EXPECT_LT(angle, 1e-12);
     else
       EXPECT_GT(angle, n >= 6 ? 0.01 : 1e-5) << "body " << n;
+  }
+
+  // The second half kick (kick_clumps): the batch as alone, and Eigen's w_b + dt/2 I^-1 R^T T and
+  // R w_b to the bit, as the gather's kick made them before the lanes.
+  for (int n = 0; n < kRotationBatch; ++n) torque[n] = 1e-7 * Eigen::Vector3d(unit(random), unit(random), unit(random));
+  Eigen::Vector3d expected[kRotationBatch];
+  for (int n = 0; n < kRotationBatch; ++n)
+    expected[n] = batch.body_angular_velocity[n] +
+                  0.5 * time_step * inverse_inertia[n].cwiseProduct(batch.rotation[n].transpose() * torque[n]);
+  for (int n = 0; n < kRotationBatch; ++n) kick_clumps<1>(alone.arrays(n, torque, inertia, inverse_inertia), time_step);
+  kick_clumps<kRotationBatch>(batch.arrays(0, torque, inertia, inverse_inertia), time_step);
+  for (int n = 0; n < kRotationBatch; ++n) {
+    const Eigen::Vector3d space = batch.rotation[n] * expected[n];
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(batch.body_angular_velocity[n][i], alone.body_angular_velocity[n][i]) << "body " << n;
+      EXPECT_EQ(batch.angular_velocity[n][i], alone.angular_velocity[n][i]) << "body " << n;
+      EXPECT_EQ(batch.body_angular_velocity[n][i], expected[n][i]) << "body " << n;
+      EXPECT_EQ(batch.angular_velocity[n][i], space[i]) << "body " << n << " row " << i;
+    }
   }
 }
 

@@ -461,24 +461,41 @@ void DemEngine::gather_and_kick() {
   std::int64_t failed_body = body_count;
   const double start = omp_get_wtime();
   const TeamShares::Range share = share_of_this_thread(data_.body_shares, body_count);
-  for (std::int64_t b = share.begin; b < share.end; ++b) {
-    gather_body_force(laid_out_, data_, b);
-    data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
-    if (!clumps) {
-      data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
-    } else if (splitting) {
-      // L_b += dt/2 R^T T, i.e. w_b += dt/2 I^-1 R^T T.
-      Eigen::Vector3d& body_angular_velocity = data_.body_angular_velocity[b];
-      body_angular_velocity += 0.5 * dt * laid_out_.body_inverse_inertia[b].cwiseProduct(
-                                              data_.rotation[b].transpose() * data_.torque[b]);
-      data_.angular_velocity[b] = data_.rotation[b] * body_angular_velocity;
+  // Batches of kRotationBatch bodies, whose clumps take their angular kick together (kick_clumps:
+  // the same arithmetic per body, in SIMD lanes).
+  for (std::int64_t first = share.begin; first < share.end; first += kRotationBatch) {
+    const std::int64_t end = std::min(first + kRotationBatch, share.end);
+    for (std::int64_t b = first; b < end; ++b) {
+      gather_body_force(laid_out_, data_, b);
+      data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
+      if (!clumps) data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
     }
-    // A body that crosses its smallest sphere's radius in one step has run away.
-    const double travel = data_.velocity[b].norm() * dt;
-    if (!(travel < sphere_radius_now(laid_out_, data_, laid_out_.body_smallest_sphere[b])) ||
-        !std::isfinite(data_.angular_velocity[b].squaredNorm()))
-      failed_body = std::min<std::int64_t>(failed_body, data_.body_id[b]);  // the first in input order
-    if (show_bodies_) show_body(static_cast<std::size_t>(b));
+    if (clumps && splitting) {
+      const auto f = static_cast<std::size_t>(first);
+      const ClumpRotationArrays batch{nullptr,
+                                      &data_.rotation[f],
+                                      &data_.body_angular_velocity[f],
+                                      &data_.angular_velocity[f],
+                                      &data_.torque[f],
+                                      nullptr,
+                                      &laid_out_.body_inverse_inertia[f]};
+      if (end - first == kRotationBatch) {
+        kick_clumps<kRotationBatch>(batch, dt);
+      } else {
+        for (std::int64_t n = 0; n < end - first; ++n)
+          kick_clumps<1>({nullptr, batch.rotation + n, batch.body_angular_velocity + n, batch.angular_velocity + n,
+                          batch.torque + n, nullptr, batch.inverse_inertia + n},
+                         dt);
+      }
+    }
+    for (std::int64_t b = first; b < end; ++b) {
+      // A body that crosses its smallest sphere's radius in one step has run away.
+      const double travel = data_.velocity[b].norm() * dt;
+      if (!(travel < sphere_radius_now(laid_out_, data_, laid_out_.body_smallest_sphere[b])) ||
+          !std::isfinite(data_.angular_velocity[b].squaredNorm()))
+        failed_body = std::min<std::int64_t>(failed_body, data_.body_id[b]);  // the first in input order
+      if (show_bodies_) show_body(static_cast<std::size_t>(b));
+    }
   }
   add_share_time(data_.body_shares, start);
   partials_of_this_thread(data_).failed_body = failed_body;

@@ -146,6 +146,41 @@ void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step) {
 template void kick_and_turn_clumps<1>(const ClumpRotationArrays&, double);
 template void kick_and_turn_clumps<kRotationBatch>(const ClumpRotationArrays&, double);
 
+template <int kCount>
+void kick_clumps(const ClumpRotationArrays& clumps, double time_step) {
+  double rotation[3][3][kCount];  // [row][column]
+  double kick[3][kCount];         // R^T T, then dt/2 I^-1 R^T T
+  double body_angular_velocity[3][kCount];
+  for (int n = 0; n < kCount; ++n)
+    for (int k = 0; k < 3; ++k) {
+      for (int c = 0; c < 3; ++c) rotation[k][c][n] = clumps.rotation[n](k, c);
+      kick[k][n] = clumps.torque[n][k];  // T, until the product below
+      body_angular_velocity[k][n] = clumps.body_angular_velocity[n][k];
+    }
+  const double half_step = 0.5 * time_step;
+  for (int n = 0; n < kCount; ++n) {
+    const double torque[3] = {kick[0][n], kick[1][n], kick[2][n]};
+    for (int k = 0; k < 3; ++k) {
+      const double body_torque =
+          (rotation[0][k][n] * torque[0] + rotation[1][k][n] * torque[1]) + rotation[2][k][n] * torque[2];
+      kick[k][n] = half_step * (clumps.inverse_inertia[n][k] * body_torque);
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+    for (int n = 0; n < kCount; ++n) body_angular_velocity[k][n] += kick[k][n];
+  for (int n = 0; n < kCount; ++n) {
+    const auto& r = rotation;
+    const double wb[3] = {body_angular_velocity[0][n], body_angular_velocity[1][n], body_angular_velocity[2][n]};
+    for (int k = 0; k < 3; ++k) clumps.body_angular_velocity[n][k] = wb[k];
+    // w = R w_b (Eq. 12), in Eigen's order for a 3 x 3 product: its last row sums the other way.
+    clumps.angular_velocity[n] = Eigen::Vector3d((r[0][0][n] * wb[0] + r[0][1][n] * wb[1]) + r[0][2][n] * wb[2],
+                                                 (r[1][0][n] * wb[0] + r[1][1][n] * wb[1]) + r[1][2][n] * wb[2],
+                                                 r[2][0][n] * wb[0] + (r[2][1][n] * wb[1] + r[2][2][n] * wb[2]));
+  }
+}
+template void kick_clumps<1>(const ClumpRotationArrays&, double);
+template void kick_clumps<kRotationBatch>(const ClumpRotationArrays&, double);
+
 void paper_euler_rotation(Eigen::Quaterniond& q, Eigen::Vector3d& body_angular_velocity,
                           const Eigen::Vector3d& inertia, const Eigen::Vector3d& space_torque, double time_step) {
   const Eigen::Vector3d& w = body_angular_velocity;

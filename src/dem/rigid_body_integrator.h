@@ -31,6 +31,12 @@ struct ClumpRotationArrays {
 template <int kCount>
 void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step);
 
+// The splitting's second half kick of kCount clumps, in lanes as above: w_b += dt/2 I^-1 R^T T
+// (L += dt/2 R^T T), then w = R w_b (Eq. 12). Reads `rotation`, `torque` and `inverse_inertia`,
+// updates `body_angular_velocity` and `angular_velocity`.
+template <int kCount>
+void kick_clumps(const ClumpRotationArrays& clumps, double time_step);
+
 // The paper's explicit scheme: Euler's equations (Eqs. 8-10, Eq. 8 corrected in NOTES.md) for the
 // body angular velocity with the body torque of Eq. 11, the quaternion rate of Eq. 13, both by
 // explicit Euler from the values at the start of the step, then Eq. 6's normalisation.
