@@ -7,13 +7,6 @@
 namespace shearbox::dem {
 namespace {
 
-// The flow of H_k = L_k^2 / (2 I_k) for h turns the body about its axis k by theta = h L_k / I_k:
-// q <- q (cos phi/2, sin phi/2 e_k), and the body components of the fixed spatial L turn by -phi
-// about e_k. We turn by the Cayley angle phi = 2 atan(theta / 2) = theta - theta^3/12 + ...,
-// which needs no trigonometry (sin and cos were a third of a clump step): it is the exact flow
-// of a slightly modified H_k(L_k), so each sub-step stays symplectic and keeps L_k, |L| and the
-// spatial L exactly (to rounding); the error is O(theta^3), below the splitting's own.
-//
 // A batch's rotation state in structure-of-arrays form: lane n is body n. The stages below loop
 // over the lanes statement by statement, which the compiler turns into SIMD lanes (two bodies a
 // packed instruction with SSE2); in the bodies' own array-of-structures form it could not, and
@@ -29,6 +22,13 @@ struct RotationLanes {
   double rotation[3][3][kCount];  // R(q), [row][column]
 };
 
+// The flow of H_k = L_k^2 / (2 I_k) for h turns the body about its axis k by theta = h L_k / I_k:
+// q <- q (cos phi/2, sin phi/2 e_k), and the body components of the fixed spatial L turn by -phi
+// about e_k. We turn by the Cayley angle phi = 2 atan(theta / 2) = theta - theta^3/12 + ...,
+// which needs no trigonometry (sin and cos were a third of a clump step): it is the exact flow
+// of a slightly modified H_k(L_k), so each sub-step stays symplectic and keeps L_k, |L| and the
+// spatial L exactly (to rounding); the error is O(theta^3), below the splitting's own.
+// rotate_about_axis turns every lane about axis kAxis for h.
 template <int kAxis, int kCount>
 inline void rotate_about_axis(RotationLanes<kCount>& lanes, double h) {
   constexpr int i = (kAxis + 1) % 3;
@@ -64,6 +64,15 @@ inline void rotate_about_axis(RotationLanes<kCount>& lanes, double h) {
     lanes.v[i][n] = vi + t * vj;  // (v x e_k)_i = v_j
     lanes.v[j][n] = vj - t * vi;  // (v x e_k)_j = -v_i
   }
+}
+
+// R v for lane n in Eigen's order for a 3 x 3 product (Matrix3d * Vector3d): its first two rows
+// are summed (a0 + a1) + a2, as one packed pair, and its last a0 + (a1 + a2).
+template <int kCount>
+[[gnu::always_inline]] inline Eigen::Vector3d rotated(const double (&r)[3][3][kCount], int n, const double (&v)[3]) {
+  return {(r[0][0][n] * v[0] + r[0][1][n] * v[1]) + r[0][2][n] * v[2],
+          (r[1][0][n] * v[0] + r[1][1][n] * v[1]) + r[1][2][n] * v[2],
+          r[2][0][n] * v[0] + (r[2][1][n] * v[1] + r[2][2][n] * v[2])};
 }
 
 // R(q) of every lane, as Eigen's Quaternion::toRotationMatrix forms it.
@@ -135,12 +144,7 @@ void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step) {
       clumps.body_angular_velocity[n][k] = body_angular_velocity[k];
       for (int c = 0; c < 3; ++c) clumps.rotation[n](k, c) = lanes.rotation[k][c][n];
     }
-    // w = R w_b (Eq. 12), in Eigen's order for a 3 x 3 product: its last row sums the other way.
-    const auto& r = lanes.rotation;
-    const double* wb = body_angular_velocity;
-    clumps.angular_velocity[n] = Eigen::Vector3d((r[0][0][n] * wb[0] + r[0][1][n] * wb[1]) + r[0][2][n] * wb[2],
-                                                 (r[1][0][n] * wb[0] + r[1][1][n] * wb[1]) + r[1][2][n] * wb[2],
-                                                 r[2][0][n] * wb[0] + (r[2][1][n] * wb[1] + r[2][2][n] * wb[2]));
+    clumps.angular_velocity[n] = rotated(lanes.rotation, n, body_angular_velocity);  // Eq. 12
   }
 }
 template void kick_and_turn_clumps<1>(const ClumpRotationArrays&, double);
@@ -149,18 +153,16 @@ template void kick_and_turn_clumps<kRotationBatch>(const ClumpRotationArrays&, d
 template <int kCount>
 void kick_clumps(const ClumpRotationArrays& clumps, double time_step) {
   double rotation[3][3][kCount];  // [row][column]
-  double kick[3][kCount];         // R^T T, then dt/2 I^-1 R^T T
+  double kick[3][kCount];         // dt/2 I^-1 R^T T
   double body_angular_velocity[3][kCount];
-  for (int n = 0; n < kCount; ++n)
-    for (int k = 0; k < 3; ++k) {
-      for (int c = 0; c < 3; ++c) rotation[k][c][n] = clumps.rotation[n](k, c);
-      kick[k][n] = clumps.torque[n][k];  // T, until the product below
-      body_angular_velocity[k][n] = clumps.body_angular_velocity[n][k];
-    }
   const double half_step = 0.5 * time_step;
   for (int n = 0; n < kCount; ++n) {
-    const double torque[3] = {kick[0][n], kick[1][n], kick[2][n]};
+    const Eigen::Vector3d& torque = clumps.torque[n];
     for (int k = 0; k < 3; ++k) {
+      for (int c = 0; c < 3; ++c) rotation[k][c][n] = clumps.rotation[n](k, c);
+      body_angular_velocity[k][n] = clumps.body_angular_velocity[n][k];
+    }
+    for (int k = 0; k < 3; ++k) {  // R^T T summed (a0 + a1) + a2, as Eigen does
       const double body_torque =
           (rotation[0][k][n] * torque[0] + rotation[1][k][n] * torque[1]) + rotation[2][k][n] * torque[2];
       kick[k][n] = half_step * (clumps.inverse_inertia[n][k] * body_torque);
@@ -169,13 +171,9 @@ void kick_clumps(const ClumpRotationArrays& clumps, double time_step) {
   for (int k = 0; k < 3; ++k)
     for (int n = 0; n < kCount; ++n) body_angular_velocity[k][n] += kick[k][n];
   for (int n = 0; n < kCount; ++n) {
-    const auto& r = rotation;
-    const double wb[3] = {body_angular_velocity[0][n], body_angular_velocity[1][n], body_angular_velocity[2][n]};
-    for (int k = 0; k < 3; ++k) clumps.body_angular_velocity[n][k] = wb[k];
-    // w = R w_b (Eq. 12), in Eigen's order for a 3 x 3 product: its last row sums the other way.
-    clumps.angular_velocity[n] = Eigen::Vector3d((r[0][0][n] * wb[0] + r[0][1][n] * wb[1]) + r[0][2][n] * wb[2],
-                                                 (r[1][0][n] * wb[0] + r[1][1][n] * wb[1]) + r[1][2][n] * wb[2],
-                                                 r[2][0][n] * wb[0] + (r[2][1][n] * wb[1] + r[2][2][n] * wb[2]));
+    const double lane[3] = {body_angular_velocity[0][n], body_angular_velocity[1][n], body_angular_velocity[2][n]};
+    for (int k = 0; k < 3; ++k) clumps.body_angular_velocity[n][k] = lane[k];
+    clumps.angular_velocity[n] = rotated(rotation, n, lane);  // Eq. 12
   }
 }
 template void kick_clumps<1>(const ClumpRotationArrays&, double);
