@@ -566,76 +566,86 @@ protocol::StepFaults DemEngine::faults() const {
 // forces' (all_forces), the gather with the kick, the closing single; a rebuild adds eight (its
 // first part, its search, and the six parts of its finish). The drift, the pair loop and the gather share their
 // work by the threads' times (team_shares.h), so that a barrier waits little for its last thread.
+// `count` steps by the calling thread's team (or by the calling thread alone, outside any
+// parallel region): every thread of the team calls this.
+void DemEngine::run_steps(TeamRun& run) {
+#pragma omp single
+  {
+    // The runtime may give fewer threads than asked: the partials follow the actual team.
+    team_size_ = omp_get_num_threads();
+    data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
+    // The shares a team found are kept from one call to the next (the protocol steps in runs).
+    for (TeamShares* shares : loop_shares(data_))
+      if (shares->team() != team_size_) shares->reset(team_size_);
+  }
+  for (std::int64_t i = 0; i < run.count; ++i) {
+    if (laid_out_.features.clumps)
+      kick_drift<true>();
+    else
+      kick_drift<false>();
+#pragma omp single
+    {
+      double largest[2] = {0.0, 0.0};  // the two largest moves over all threads' two largest
+      for (const ThreadPartials& partials : data_.thread_partials)
+        for (const double move_squared : partials.largest_move_squared)
+          if (move_squared > largest[1]) {
+            largest[1] = std::min(move_squared, largest[0]);
+            largest[0] = std::max(move_squared, largest[0]);
+          }
+      run.rebuild_now = neighbour_rebuild_due(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
+    }
+    if (run.rebuild_now) rebuild_neighbour_lists();  // the same for every thread: set before the barrier
+    force_stage_(laid_out_, data_);
+    gather_and_kick();
+#pragma omp barrier
+#pragma omp single
+    {
+      combine_statistics(data_);
+      for (TeamShares* shares : loop_shares(data_)) shares->end_step();
+      if (laid_out_.features.walls) sum_wall_forces(data_);
+      run.faults = faults();
+      ++data_.steps;
+      data_.time = static_cast<double>(data_.steps) * laid_out_.time_step;
+      if (show_bodies_) shown_step_ = data_.steps;  // the kick copied every body
+      run.stop = run.faults.any();
+      // An exception must not leave an OpenMP region (std::terminate): the hook's is kept and
+      // rethrown once the team has stopped.
+      if (!run.stop && run.hook) {
+        try {
+          run.stop = !run.hook->after_step(*this);
+        } catch (...) {
+          run.hook_error = std::current_exception();
+          run.stop = true;
+        }
+      }
+      show_bodies_ = bodies_asked_;
+      bodies_asked_ = false;
+    }
+    if (run.stop) break;
+  }
+}
+
 protocol::StepFaults DemEngine::step(std::int64_t count, protocol::StepHook* hook) {
   // The threads asked of the runtime: the requested count, or 1 for a scene too small to share out.
   const int team = laid_out_.sphere_count() > kParallelMinimum ? threads_ : 1;
-  protocol::StepFaults step_faults;
-  std::exception_ptr hook_error;  // what the hook threw, carried out of the parallel region
-  bool stop = false;
-  bool rebuild_now = false;  // this step rebuilds its lists: set by one thread, read by the team
+  TeamRun run;
+  run.count = count;
+  run.hook = hook;
   in_step_ = true;
-  show_bodies_ = bodies_asked_;  // asked since the last step: the kick keeps them shown
+  show_bodies_ = bodies_asked_;  // asked since the last step began: the kick keeps them shown
   bodies_asked_ = false;
+  // One thread steps outside any parallel region: a team of one would still pay libgomp's barrier,
+  // a futex call each (5 a step, 4 % of the settled pour's step), where orphaned barriers cost
+  // nothing. Both ways run the same code.
+  if (team > 1) {
 #pragma omp parallel num_threads(team)
-  {
-#pragma omp single
-    {
-      // The runtime may give fewer threads than asked: the partials follow the actual team.
-      team_size_ = omp_get_num_threads();
-      data_.thread_partials.assign(static_cast<std::size_t>(team_size_), ThreadPartials{});
-      // The shares a team found are kept from one call to the next (the protocol steps in runs).
-      for (TeamShares* shares : loop_shares(data_))
-        if (shares->team() != team_size_) shares->reset(team_size_);
-    }
-    for (std::int64_t i = 0; i < count; ++i) {
-      if (laid_out_.features.clumps)
-        kick_drift<true>();
-      else
-        kick_drift<false>();
-#pragma omp single
-      {
-        double largest[2] = {0.0, 0.0};  // the two largest moves over all threads' two largest
-        for (const ThreadPartials& partials : data_.thread_partials)
-          for (const double move_squared : partials.largest_move_squared)
-            if (move_squared > largest[1]) {
-              largest[1] = std::min(move_squared, largest[0]);
-              largest[0] = std::max(move_squared, largest[0]);
-            }
-        rebuild_now = neighbour_rebuild_due(laid_out_, data_, std::sqrt(largest[0]), std::sqrt(largest[1]));
-      }
-      if (rebuild_now) rebuild_neighbour_lists();  // the same for every thread: set before the barrier
-      force_stage_(laid_out_, data_);
-      gather_and_kick();
-#pragma omp barrier
-#pragma omp single
-      {
-        combine_statistics(data_);
-        for (TeamShares* shares : loop_shares(data_)) shares->end_step();
-        if (laid_out_.features.walls) sum_wall_forces(data_);
-        step_faults = faults();
-        ++data_.steps;
-        data_.time = static_cast<double>(data_.steps) * laid_out_.time_step;
-        if (show_bodies_) shown_step_ = data_.steps;  // the kick copied every body
-        stop = step_faults.any();
-        // An exception must not leave an OpenMP region (std::terminate): the hook's is kept and
-        // rethrown once the team has stopped.
-        if (!stop && hook) {
-          try {
-            stop = !hook->after_step(*this);
-          } catch (...) {
-            hook_error = std::current_exception();
-            stop = true;
-          }
-        }
-        show_bodies_ = bodies_asked_;
-        bodies_asked_ = false;
-      }
-      if (stop) break;
-    }
+    run_steps(run);
+  } else {
+    run_steps(run);
   }
   in_step_ = false;
-  if (hook_error) std::rethrow_exception(hook_error);
-  return step_faults;
+  if (run.hook_error) std::rethrow_exception(run.hook_error);
+  return run.faults;
 }
 
 protocol::BodyStateView DemEngine::bodies() const {

@@ -13,6 +13,7 @@
 //                     runaway
 #pragma once
 
+#include <exception>
 #include <memory>
 
 #include "core/engine.h"
@@ -79,6 +80,16 @@ class DemEngine final : public protocol::Engine {
   using ForceStage = void (*)(const DemModel&, DemData&);
 
  private:
+  // What one step() call's team shares: the calls asked, and what one thread sets for all.
+  struct TeamRun {
+    std::int64_t count = 0;
+    protocol::StepHook* hook = nullptr;
+    protocol::StepFaults faults;
+    std::exception_ptr hook_error;  // what the hook threw, carried out of the parallel region
+    bool stop = false;
+    bool rebuild_now = false;  // this step rebuilds its lists
+  };
+  void run_steps(TeamRun& run);  // called by each thread of the step's team
   void compute_forces();
   template <bool kClumps>
   void kick_drift();  // and places the spheres, tracking the threads' largest moves since the build
