@@ -83,12 +83,12 @@ TEST(DemRotation, TorqueFreeAsymmetricClumpConservesEnergyAndMomentum) {
   EXPECT_LT(splitting.momentum, euler.momentum);
 }
 
-// The engine turns and kicks its clumps kRotationBatch at a time (kick_and_turn_clumps,
-// kick_clumps): each body must come out bit for bit as when turned alone, or a result would depend
-// on its neighbours in the layout, and its R and w must be Eigen's R(q) and R w_b to the bit, as
-// the drift and the kick made them before the lanes. Eight bodies of random orientation, momentum,
-// torque and inertia; two of them turn by more than the series' range (tan^2(phi/2) >= 1e-6, the
-// division), one does not turn at all.
+// The engine turns and kicks its clumps kRotationBatch at a time in lanes (kick_and_turn_clumps,
+// kick_clumps): each body must come out bit for bit as when turned alone, one by one, or a result
+// would depend on its neighbours in the layout; and its R and w must be Eigen's R(q) and R w_b to
+// the bit, as the drift and the kick made them before the lanes. Eight bodies of random
+// orientation, momentum, torque and inertia; two of them turn by more than the series' range
+// (tan^2(phi/2) >= 1e-6, the division), one does not turn at all.
 TEST(DemRotation, ABatchTurnsAndKicksEachBodyBitForBitAsAlone) {
   static_assert(kRotationBatch == 8, "the test fills one batch");
   std::mt19937_64 random(20261223);
@@ -100,8 +100,9 @@ TEST(DemRotation, ABatchTurnsAndKicksEachBodyBitForBitAsAlone) {
     Eigen::Vector3d angular_velocity[kRotationBatch];
     ClumpRotationArrays arrays(int n, const Eigen::Vector3d* torque, const Eigen::Vector3d* inertia,
                                const Eigen::Vector3d* inverse_inertia) {
-      return {orientation + n, rotation + n, body_angular_velocity + n, angular_velocity + n,
-              torque + n,      inertia + n,  inverse_inertia + n};
+      return ClumpRotationArrays{orientation, rotation, body_angular_velocity, angular_velocity,
+                                 torque,      inertia,  inverse_inertia}
+          .from(n);
     }
   } batch, alone;
   Eigen::Vector3d torque[kRotationBatch];
@@ -125,8 +126,8 @@ TEST(DemRotation, ABatchTurnsAndKicksEachBodyBitForBitAsAlone) {
   Eigen::Quaterniond initial[kRotationBatch];
   std::copy(std::begin(batch.orientation), std::end(batch.orientation), std::begin(initial));
   for (int n = 0; n < kRotationBatch; ++n)
-    kick_and_turn_clumps<1>(alone.arrays(n, torque, inertia, inverse_inertia), time_step);
-  kick_and_turn_clumps<kRotationBatch>(batch.arrays(0, torque, inertia, inverse_inertia), time_step);
+    kick_and_turn_clumps(alone.arrays(n, torque, inertia, inverse_inertia), 1, time_step);
+  kick_and_turn_clumps(batch.arrays(0, torque, inertia, inverse_inertia), kRotationBatch, time_step);
   for (int n = 0; n < kRotationBatch; ++n) {
     for (int i = 0; i < 4; ++i)
       EXPECT_EQ(batch.orientation[n].coeffs()[i], alone.orientation[n].coeffs()[i]) << "body " << n;
@@ -156,8 +157,8 @@ TEST(DemRotation, ABatchTurnsAndKicksEachBodyBitForBitAsAlone) {
   for (int n = 0; n < kRotationBatch; ++n)
     expected[n] = batch.body_angular_velocity[n] +
                   0.5 * time_step * inverse_inertia[n].cwiseProduct(batch.rotation[n].transpose() * torque[n]);
-  for (int n = 0; n < kRotationBatch; ++n) kick_clumps<1>(alone.arrays(n, torque, inertia, inverse_inertia), time_step);
-  kick_clumps<kRotationBatch>(batch.arrays(0, torque, inertia, inverse_inertia), time_step);
+  for (int n = 0; n < kRotationBatch; ++n) kick_clumps(alone.arrays(n, torque, inertia, inverse_inertia), 1, time_step);
+  kick_clumps(batch.arrays(0, torque, inertia, inverse_inertia), kRotationBatch, time_step);
   for (int n = 0; n < kRotationBatch; ++n) {
     const Eigen::Vector3d space = batch.rotation[n] * expected[n];
     for (int i = 0; i < 3; ++i) {

@@ -406,22 +406,7 @@ void DemEngine::kick_drift() {
       }
     }
     if constexpr (kClumps) {
-      if (splitting) {
-        const auto f = static_cast<std::size_t>(first);
-        const ClumpRotationArrays clumps{&data_.orientation[f],      &data_.rotation[f],
-                                         &data_.body_angular_velocity[f], &data_.angular_velocity[f],
-                                         &data_.torque[f],           &laid_out_.body_inertia[f],
-                                         &laid_out_.body_inverse_inertia[f]};
-        if (end - first == kRotationBatch) {
-          kick_and_turn_clumps<kRotationBatch>(clumps, dt);
-        } else {
-          for (std::int64_t n = 0; n < end - first; ++n)
-            kick_and_turn_clumps<1>(
-                {clumps.orientation + n, clumps.rotation + n, clumps.body_angular_velocity + n,
-                 clumps.angular_velocity + n, clumps.torque + n, clumps.inertia + n, clumps.inverse_inertia + n},
-                dt);
-        }
-      }
+      if (splitting) kick_and_turn_clumps(clump_arrays(first), end - first, dt);
     }
     for (std::int64_t b = first; b < end; ++b) {
       const std::int32_t first_sphere = laid_out_.body_first_sphere[b];
@@ -441,6 +426,12 @@ void DemEngine::kick_drift() {
   partials.largest_move_squared[1] = largest[1];
   // Every thread's spheres and moves (and the walls) before the neighbour check reads them.
 #pragma omp barrier
+}
+
+ClumpRotationArrays DemEngine::clump_arrays(std::int64_t first) {
+  const auto f = static_cast<std::size_t>(first);
+  return {&data_.orientation[f], &data_.rotation[f],     &data_.body_angular_velocity[f],     &data_.angular_velocity[f],
+          &data_.torque[f],      &laid_out_.body_inertia[f], &laid_out_.body_inverse_inertia[f]};
 }
 
 inline void DemEngine::show_body(std::size_t slot) const {
@@ -470,24 +461,7 @@ void DemEngine::gather_and_kick() {
       data_.velocity[b] += 0.5 * dt * laid_out_.body_inverse_mass[b] * data_.force[b];
       if (!clumps) data_.angular_velocity[b] += 0.5 * dt * laid_out_.body_inverse_inertia[b].x() * data_.torque[b];
     }
-    if (clumps && splitting) {
-      const auto f = static_cast<std::size_t>(first);
-      const ClumpRotationArrays batch{nullptr,
-                                      &data_.rotation[f],
-                                      &data_.body_angular_velocity[f],
-                                      &data_.angular_velocity[f],
-                                      &data_.torque[f],
-                                      nullptr,
-                                      &laid_out_.body_inverse_inertia[f]};
-      if (end - first == kRotationBatch) {
-        kick_clumps<kRotationBatch>(batch, dt);
-      } else {
-        for (std::int64_t n = 0; n < end - first; ++n)
-          kick_clumps<1>({nullptr, batch.rotation + n, batch.body_angular_velocity + n, batch.angular_velocity + n,
-                          batch.torque + n, nullptr, batch.inverse_inertia + n},
-                         dt);
-      }
-    }
+    if (clumps && splitting) kick_clumps(clump_arrays(first), end - first, dt);
     for (std::int64_t b = first; b < end; ++b) {
       // A body that crosses its smallest sphere's radius in one step has run away.
       const double travel = data_.velocity[b].norm() * dt;
@@ -559,15 +533,15 @@ protocol::StepFaults DemEngine::faults() const {
   return faults;
 }
 
-// One parallel region for all `count` steps: the stages share out their loops, and the serial
-// parts (the rebuild check, a rebuild's layout, first part and joins; the wall sums, statistics
-// and checks) run in `omp single` blocks; a rebuild's candidate search and finish are shared out.
-// Barriers per step (5): the drift with the sphere placement, the rebuild check's single, the
-// forces' (all_forces), the gather with the kick, the closing single; a rebuild adds eight (its
-// first part, its search, and the six parts of its finish). The drift, the pair loop and the gather share their
-// work by the threads' times (team_shares.h), so that a barrier waits little for its last thread.
-// `count` steps by the calling thread's team (or by the calling thread alone, outside any
-// parallel region): every thread of the team calls this.
+// `run.count` steps, called by every thread of the step's team in one parallel region for all
+// of them (or by one thread outside any region, step()). The stages share out their loops, and
+// the serial parts (the rebuild check, a rebuild's layout, first part and joins; the wall sums,
+// statistics and checks) run in `omp single` blocks; a rebuild's candidate search and finish are
+// shared out. Barriers per step (5): the drift with the sphere placement, the rebuild check's
+// single, the forces' (all_forces), the gather with the kick, the closing single; a rebuild adds
+// eight (its first part, its search, and the six parts of its finish). The drift, the pair loop
+// and the gather share their work by the threads' times (team_shares.h), so that a barrier waits
+// little for its last thread.
 void DemEngine::run_steps(TeamRun& run) {
 #pragma omp single
   {

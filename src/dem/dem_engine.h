@@ -20,6 +20,7 @@
 #include "core/time_step.h"
 #include "dem/dem_model.h"
 #include "dem/neighbour_list.h"
+#include "dem/rigid_body_integrator.h"
 #include "dem/spatial_order.h"
 #include "scene/scene_spec.h"
 
@@ -94,6 +95,7 @@ class DemEngine final : public protocol::Engine {
   template <bool kClumps>
   void kick_drift();  // and places the spheres, tracking the threads' largest moves since the build
   void gather_and_kick();
+  ClumpRotationArrays clump_arrays(std::int64_t first);  // the rotation arrays from body slot `first` on
   protocol::StepFaults faults() const;  // of the step just taken
   void update_sphere_positions();
   void set_body_frames();  // rotation and body_angular_velocity from orientation and angular_velocity

@@ -84,25 +84,6 @@ void release(std::vector<T>& values) {
   std::vector<T>().swap(values);
 }
 
-// Calls carry(i, contact) for each slot i of `current` (sorted by `key`) that is a slot of
-// `in_contact` (the last build's slots in contact, sorted by `key`, their spheres already
-// renumbered to the current layout), in ascending i.
-template <class Key, class Carry>
-void for_each_carried(const std::vector<ContactInForce>& in_contact, const std::vector<ContactSlot>& current, Key key,
-                      Carry carry) {
-  std::size_t p = 0;
-  for (std::size_t i = 0; i < current.size(); ++i) {
-    while (p < in_contact.size() && key(in_contact[p].slot) < key(current[i])) ++p;
-    if (p < in_contact.size() && key(in_contact[p].slot) == key(current[i])) carry(i, in_contact[p]);
-  }
-}
-
-template <class Key>
-void sort_by_key(std::vector<ContactInForce>& contacts, Key key) {
-  std::sort(contacts.begin(), contacts.end(),
-            [&](const ContactInForce& l, const ContactInForce& r) { return key(l.slot) < key(r.slot); });
-}
-
 // The pair slots of `data.pairs` that were in contact get a record with their spring (the force
 // loop writes its outputs before anything reads them); by every thread of the team. A contact in
 // force is found in the row of its lower sphere: `build.row_count` now gives each sphere's run
@@ -145,20 +126,25 @@ void carry_pair_springs(bool friction, DemData& data, const NeighbourBuild& buil
 
 // The same for the wall slots, whose arrays have an element a slot: sets `touching` and, with
 // friction, `springs` (without friction there is no tangential history and `springs` is left
-// empty).
-template <class Key>
+// empty). The last build's slots in contact (their spheres already renumbered to the current
+// layout) and the current slots are both taken in (sphere, wall) order, the current slots' own.
 void carry_wall_springs(std::vector<ContactInForce> in_contact, const std::vector<ContactSlot>& current, bool friction,
-                        std::vector<Eigen::Vector3d>& springs, std::vector<std::uint8_t>& touching, Key key) {
-  sort_by_key(in_contact, key);
+                        std::vector<Eigen::Vector3d>& springs, std::vector<std::uint8_t>& touching) {
+  auto key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
+  std::sort(in_contact.begin(), in_contact.end(),
+            [&](const ContactInForce& l, const ContactInForce& r) { return key(l.slot) < key(r.slot); });
   if (friction)
     springs.assign(current.size(), Eigen::Vector3d::Zero());
   else
     release(springs);
   touching.assign(current.size(), 0);
-  for_each_carried(in_contact, current, key, [&](std::size_t i, const ContactInForce& contact) {
-    if (friction) springs[i] = contact.spring;
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    while (c < in_contact.size() && key(in_contact[c].slot) < key(current[i])) ++c;
+    if (c == in_contact.size() || key(in_contact[c].slot) != key(current[i])) continue;
+    if (friction) springs[i] = in_contact[c].spring;
     touching[i] = 1;
-  });
+  }
 }
 
 }  // namespace
@@ -344,9 +330,8 @@ void sort_pair_rows(const DemModel& model, DemData& data) {
 // rebuild check compares with.
 void finish_wall_slots(const DemModel& model, DemData& data, NeighbourBuild& build) {
   if (model.features.walls) {  // else no wall slot, and their arrays stay released
-    auto wall_key = [](const ContactSlot& s) { return std::pair{s.b, s.a}; };
     carry_wall_springs(std::move(build.touching_walls), build.wall_contacts, model.features.friction,
-                       data.wall_contact_spring, data.wall_contact_touching, wall_key);
+                       data.wall_contact_spring, data.wall_contact_touching);
   }
   data.wall_contacts = std::move(build.wall_contacts);
   build = NeighbourBuild{};

@@ -1,6 +1,7 @@
 #include "dem/rigid_body_integrator.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "clump/rotation.h"
 
@@ -52,7 +53,7 @@ inline void rotate_about_axis(RotationLanes<kCount>& lanes, double h) {
     const double lj = lanes.momentum[j][n];
     lanes.momentum[i][n] = c * li + s * lj;
     lanes.momentum[j][n] = -s * li + c * lj;
-    // q <- q (1, tan(phi/2) e_k): the turn times 1/cos(phi/2); kick_and_turn_clumps normalises q
+    // q <- q (1, tan(phi/2) e_k): the turn times 1/cos(phi/2); kick_and_turn_lanes normalises q
     // at the end. Written out: (w, v) (1, t e_k) = (w - t v_k, v + t w e_k + t v x e_k).
     const double t = half_angle[n];
     const double w = lanes.w[n];
@@ -103,10 +104,10 @@ inline void set_rotation_matrices(RotationLanes<kCount>& lanes) {
   }
 }
 
-}  // namespace
-
+// kick_and_turn_clumps for kCount clumps (1 or kRotationBatch) in lanes. Out of line, as each
+// lane function is: inlined into in_batches, the settled pour took 1.5 % longer (measured).
 template <int kCount>
-void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step) {
+[[gnu::noinline]] void kick_and_turn_lanes(const ClumpRotationArrays& clumps, double time_step) {
   RotationLanes<kCount> lanes;
   const double half_step = 0.5 * time_step;
   for (int n = 0; n < kCount; ++n) {
@@ -147,11 +148,9 @@ void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step) {
     clumps.angular_velocity[n] = rotated(lanes.rotation, n, body_angular_velocity);  // Eq. 12
   }
 }
-template void kick_and_turn_clumps<1>(const ClumpRotationArrays&, double);
-template void kick_and_turn_clumps<kRotationBatch>(const ClumpRotationArrays&, double);
-
+// kick_clumps for kCount clumps in lanes.
 template <int kCount>
-void kick_clumps(const ClumpRotationArrays& clumps, double time_step) {
+[[gnu::noinline]] void kick_lanes(const ClumpRotationArrays& clumps, double time_step) {
   double rotation[3][3][kCount];  // [row][column]
   double kick[3][kCount];         // dt/2 I^-1 R^T T
   double body_angular_velocity[3][kCount];
@@ -176,8 +175,27 @@ void kick_clumps(const ClumpRotationArrays& clumps, double time_step) {
     clumps.angular_velocity[n] = rotated(rotation, n, lane);  // Eq. 12
   }
 }
-template void kick_clumps<1>(const ClumpRotationArrays&, double);
-template void kick_clumps<kRotationBatch>(const ClumpRotationArrays&, double);
+// `count` clumps through `lanes`: kRotationBatch at a time, the rest one by one.
+template <class Lanes>
+void in_batches(const ClumpRotationArrays& clumps, std::int64_t count, Lanes lanes) {
+  std::int64_t n = 0;
+  for (; n + kRotationBatch <= count; n += kRotationBatch) lanes(clumps.from(n), std::integral_constant<int, kRotationBatch>{});
+  for (; n < count; ++n) lanes(clumps.from(n), std::integral_constant<int, 1>{});
+}
+
+}  // namespace
+
+void kick_and_turn_clumps(const ClumpRotationArrays& clumps, std::int64_t count, double time_step) {
+  in_batches(clumps, count, [&](const ClumpRotationArrays& batch, auto lanes) {
+    kick_and_turn_lanes<decltype(lanes)::value>(batch, time_step);
+  });
+}
+
+void kick_clumps(const ClumpRotationArrays& clumps, std::int64_t count, double time_step) {
+  in_batches(clumps, count, [&](const ClumpRotationArrays& batch, auto lanes) {
+    kick_lanes<decltype(lanes)::value>(batch, time_step);
+  });
+}
 
 void paper_euler_rotation(Eigen::Quaterniond& q, Eigen::Vector3d& body_angular_velocity,
                           const Eigen::Vector3d& inertia, const Eigen::Vector3d& space_torque, double time_step) {

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 
 namespace shearbox::dem {
 
@@ -12,12 +13,12 @@ namespace shearbox::dem {
 // Symplectic and time-reversible; |L| and the space-frame L are conserved to rounding, energy
 // errors stay bounded.
 //
-// The drift's rotation of kCount clumps (1 or kRotationBatch) at once, the arrays pointing at the
-// first: the first half kick of the body-frame momentum, L = I w_b + dt/2 R^T T, the free rotor over
-// dt, then w_b = I^-1 L, R = R(q) and the space-frame w = R w_b (Eq. 12). `orientation` (body ->
-// space), `rotation`, `body_angular_velocity` and `angular_velocity` are updated; `torque` is the
-// space-frame torque. Each body's result is bit for bit that of a batch of one; across a batch the
-// bodies run in SIMD lanes (the engine's drift turns kRotationBatch at a time).
+// The drift's rotation of `count` clumps, the arrays pointing at the first: the first half kick
+// of the body-frame momentum, L = I w_b + dt/2 R^T T, the free rotor over dt, then w_b = I^-1 L,
+// R = R(q) and the space-frame w = R w_b (Eq. 12). `orientation` (body -> space), `rotation`,
+// `body_angular_velocity` and `angular_velocity` are updated; `torque` is the space-frame torque.
+// The clumps go kRotationBatch at a time in SIMD lanes, the rest one by one; each body's result
+// is bit for bit the same either way.
 inline constexpr int kRotationBatch = 8;
 struct ClumpRotationArrays {
   Eigen::Quaterniond* orientation;
@@ -27,15 +28,18 @@ struct ClumpRotationArrays {
   const Eigen::Vector3d* torque;           // N m, space frame
   const Eigen::Vector3d* inertia;          // kg m^2, principal
   const Eigen::Vector3d* inverse_inertia;  // 1/(kg m^2)
+  // The same arrays from the n-th clump on.
+  ClumpRotationArrays from(std::int64_t n) const {
+    return {orientation + n, rotation + n, body_angular_velocity + n, angular_velocity + n,
+            torque + n,      inertia + n,  inverse_inertia + n};
+  }
 };
-template <int kCount>
-void kick_and_turn_clumps(const ClumpRotationArrays& clumps, double time_step);
+void kick_and_turn_clumps(const ClumpRotationArrays& clumps, std::int64_t count, double time_step);
 
-// The splitting's second half kick of kCount clumps, in lanes as above: w_b += dt/2 I^-1 R^T T
+// The splitting's second half kick of `count` clumps, in lanes as above: w_b += dt/2 I^-1 R^T T
 // (L += dt/2 R^T T), then w = R w_b (Eq. 12). Reads `rotation`, `torque` and `inverse_inertia`,
 // updates `body_angular_velocity` and `angular_velocity`.
-template <int kCount>
-void kick_clumps(const ClumpRotationArrays& clumps, double time_step);
+void kick_clumps(const ClumpRotationArrays& clumps, std::int64_t count, double time_step);
 
 // The paper's explicit scheme: Euler's equations (Eqs. 8-10, Eq. 8 corrected in NOTES.md) for the
 // body angular velocity with the body torque of Eq. 11, the quaternion rate of Eq. 13, both by
